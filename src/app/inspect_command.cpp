@@ -1,0 +1,28 @@
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/inspect_report.h"
+#include "app/rig_json.h"
+#include "app/rig_source.h"
+
+namespace app {
+
+int report_load_failure(const std::string& source, const std::string& reason) {
+  std::fprintf(stderr, "rigscope: cannot load '%s': %s\n", source.c_str(), reason.c_str());
+  return kExitBadInput;
+}
+
+int run_inspect(const InspectArgs& args) {
+  const io::LoadResult loaded = load_source(args.source);
+  if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
+  const InspectReport report = make_inspect_report(*loaded.rig, args.candidates);
+  if (args.json) {
+    std::cout << to_json(report).dump(2) << "\n";
+  } else {
+    std::cout << format_text(report);
+  }
+  return kExitOk;
+}
+
+}  // namespace app

@@ -1,0 +1,98 @@
+#include "app/inspect_report.h"
+
+#include <chrono>
+#include <cstdio>
+#include <sstream>
+
+namespace app {
+
+InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates) {
+  InspectReport report;
+  report.rig = &r;
+  report.candidates = candidates;
+  const rig::CandidateSet set = rig::make_candidates(r.skeleton, candidates);
+  report.candidate_count = r.skeleton.joint_count() > 0 ? set.joints.size() : 0;
+  const int joints = r.skeleton.joint_count();
+  for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+    SchemeReport s;
+    s.scheme = scheme;
+    if (scheme == rig::Scheme::kAuthored) {
+      for (const rig::Mesh& m : r.meshes) rig::accumulate(m.authored, joints, &s.stats);
+    } else {
+      const auto start = std::chrono::steady_clock::now();
+      std::vector<rig::VertexWeights> weights;
+      weights.reserve(r.meshes.size());
+      for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(scheme, m, set));
+      s.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+      for (const rig::VertexWeights& w : weights) rig::accumulate(w, joints, &s.stats);
+    }
+    report.schemes.push_back(std::move(s));
+  }
+  return report;
+}
+
+namespace {
+
+std::string fmt(const char* f, double v) {
+  char buf[64];
+  std::snprintf(buf, sizeof buf, f, v);
+  return buf;
+}
+
+}  // namespace
+
+std::string format_text(const InspectReport& report) {
+  const rig::Rig& r = *report.rig;
+  const rig::Skeleton& s = r.skeleton;
+  std::ostringstream o;
+  o << "source: " << r.source << "\n";
+  o << "meshes: " << r.meshes.size() << ", vertices: " << r.vertex_count() << ", triangles: " << r.triangle_count()
+    << "\n";
+  for (size_t i = 0; i < r.meshes.size(); ++i) {
+    const rig::Mesh& m = r.meshes[i];
+    o << "  [" << i << "] " << m.name << ": " << m.vertex_count() << " vertices, " << m.triangle_count()
+      << " triangles";
+    if (m.has_color)
+      o << ", colour " << fmt("%.3g", m.color.r) << " " << fmt("%.3g", m.color.g) << " " << fmt("%.3g", m.color.b);
+    o << "\n";
+  }
+  int bones = 0;
+  for (int j = 0; j < s.joint_count(); ++j) bones += s.is_bone(j) ? 1 : 0;
+  o << "joints: " << s.joint_count() << " (" << bones << " bones)\n";
+  std::vector<int> depth(static_cast<size_t>(s.joint_count()), 0);
+  for (int j = 0; j < s.joint_count(); ++j) {
+    depth[j] = s.parents[j] < 0 ? 0 : depth[s.parents[j]] + 1;
+    o << "  " << std::string(static_cast<size_t>(2 * depth[j]), ' ') << s.names[j];
+    if (s.is_bone(j)) o << "  [bone]";
+    if (s.flags[j] & rig::kJointSynthetic) o << "  [no node in file]";
+    o << "\n";
+  }
+  o << "clips: " << r.clips.size() << "\n";
+  for (size_t i = 0; i < r.clips.size(); ++i) {
+    const rig::Clip& c = r.clips[i];
+    o << "  [" << i << "] " << (c.name.empty() ? "(unnamed)" : c.name) << ": " << fmt("%.4g", c.duration_s) << " s = "
+      << fmt("%.6g", c.duration_ticks) << " ticks at " << fmt("%.6g", c.ticks_per_second) << " ticks/s (file: "
+      << fmt("%.6g", c.ticks_per_second_raw) << "), " << c.channel_count() << " channels\n";
+  }
+  o << "schemes (candidates: " << (report.candidates == rig::Candidates::kBones ? "bones" : "all joints") << ", "
+    << report.candidate_count << " joints):\n";
+  for (const SchemeReport& sr : report.schemes) {
+    const rig::WeightStats& st = sr.stats;
+    o << "  " << rig::to_string(sr.scheme) << ": max influences " << st.max_influences << ", >4: " << st.over_four
+      << ", sum off 1: " << st.sum_off << ", outside [0,1]: " << st.out_of_range << ", unweighted: " << st.unweighted;
+    if (sr.scheme != rig::Scheme::kAuthored) o << ", computed in " << fmt("%.3f", sr.compute_ms) << " ms";
+    o << "\n    vertices per dominant joint:";
+    bool any = false;
+    for (size_t j = 0; j < st.dominant.size(); ++j) {
+      if (st.dominant[j] == 0) continue;
+      o << " " << s.names[j] << "=" << st.dominant[j];
+      any = true;
+    }
+    o << (any ? "\n" : " none\n");
+  }
+  o << "warnings: " << r.warnings.size() << "\n";
+  for (const rig::Diagnostic& d : r.warnings) o << "  [" << d.code << "] " << d.message << "\n";
+  return o.str();
+}
+
+}  // namespace app

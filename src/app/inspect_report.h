@@ -1,0 +1,35 @@
+#pragma once
+// What `rigscope inspect` reports about a rig: counts, the joint tree, clips, weight statistics
+// per scheme and the load warnings, computed once and then printed as text or JSON.
+
+#include <string>
+#include <vector>
+
+#include "rig/rig.h"
+#include "rig/schemes.h"
+#include "rig/weight_stats.h"
+
+namespace app {
+
+// Statistics of one weighting scheme over every mesh of the rig.
+struct SchemeReport {
+  rig::Scheme scheme;
+  rig::WeightStats stats;
+  double compute_ms = 0.0;  // wall time to compute the weights of every mesh (0 for authored)
+};
+
+struct InspectReport {
+  const rig::Rig* rig = nullptr;
+  rig::Candidates candidates = rig::Candidates::kBones;
+  size_t candidate_count = 0;
+  std::vector<SchemeReport> schemes;  // authored, nearest, two-bone
+};
+
+// Computes every scheme's weights over `candidates` and their statistics. `rig` must outlive
+// the report.
+InspectReport make_inspect_report(const rig::Rig& rig, rig::Candidates candidates);
+
+// Writes the report for a person: one section per topic, the joint tree indented by depth.
+std::string format_text(const InspectReport& report);
+
+}  // namespace app

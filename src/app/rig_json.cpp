@@ -1,0 +1,85 @@
+#include "app/rig_json.h"
+
+namespace app {
+
+using nlohmann::json;
+
+namespace {
+
+json stats_json(const rig::WeightStats& st, const rig::Skeleton& s) {
+  json dominant = json::object();
+  for (size_t j = 0; j < st.dominant.size(); ++j)
+    if (st.dominant[j] > 0) dominant[s.names[j]] = st.dominant[j];
+  return {{"vertices", st.vertices},       {"influences", st.influences}, {"max_influences", st.max_influences},
+          {"over_four", st.over_four},     {"sum_off", st.sum_off},       {"out_of_range", st.out_of_range},
+          {"unweighted", st.unweighted},   {"dominant", dominant}};
+}
+
+}  // namespace
+
+json to_json(const InspectReport& report) {
+  const rig::Rig& r = *report.rig;
+  const rig::Skeleton& s = r.skeleton;
+  json meshes = json::array();
+  for (const rig::Mesh& m : r.meshes) {
+    json jm = {{"name", m.name}, {"vertices", m.vertex_count()}, {"triangles", m.triangle_count()}};
+    if (m.has_color) jm["color"] = {m.color.r, m.color.g, m.color.b, m.color.a};
+    meshes.push_back(jm);
+  }
+  json joints = json::array();
+  for (int j = 0; j < s.joint_count(); ++j)
+    joints.push_back({{"name", s.names[j]},
+                      {"parent", s.parents[j]},
+                      {"bone", s.is_bone(j)},
+                      {"synthetic", (s.flags[j] & rig::kJointSynthetic) != 0}});
+  json clips = json::array();
+  for (const rig::Clip& c : r.clips)
+    clips.push_back({{"name", c.name},
+                     {"duration_s", c.duration_s},
+                     {"duration_ticks", c.duration_ticks},
+                     {"ticks_per_second", c.ticks_per_second},
+                     {"ticks_per_second_raw", c.ticks_per_second_raw},
+                     {"channels", c.channel_count()}});
+  json schemes = json::object();
+  for (const SchemeReport& sr : report.schemes) {
+    json js = stats_json(sr.stats, s);
+    js["compute_ms"] = sr.compute_ms;
+    schemes[rig::to_string(sr.scheme)] = js;
+  }
+  json warnings = json::array();
+  for (const rig::Diagnostic& d : r.warnings) warnings.push_back({{"code", d.code}, {"message", d.message}});
+  return {{"source", r.source},
+          {"vertices", r.vertex_count()},
+          {"triangles", r.triangle_count()},
+          {"meshes", meshes},
+          {"joints", joints},
+          {"clips", clips},
+          {"candidates", report.candidates == rig::Candidates::kBones ? "bones" : "all"},
+          {"candidate_joints", report.candidate_count},
+          {"schemes", schemes},
+          {"warnings", warnings}};
+}
+
+json weights_to_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
+                     const std::vector<rig::VertexWeights>& weights) {
+  json meshes = json::array();
+  for (size_t m = 0; m < r.meshes.size(); ++m) {
+    const rig::Mesh& mesh = r.meshes[m];
+    const rig::VertexWeights& w = weights[m];
+    json vertices = json::array();
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+      json inf = json::array();
+      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i)
+        inf.push_back({{"joint", r.skeleton.names[i->joint]}, {"weight", i->weight}});
+      const glm::vec3& p = mesh.positions[v];
+      vertices.push_back({{"position", {p.x, p.y, p.z}}, {"influences", inf}});
+    }
+    meshes.push_back({{"name", mesh.name}, {"vertices", vertices}});
+  }
+  return {{"source", r.source},
+          {"scheme", rig::to_string(scheme)},
+          {"candidates", candidates == rig::Candidates::kBones ? "bones" : "all"},
+          {"meshes", meshes}};
+}
+
+}  // namespace app

@@ -1,0 +1,17 @@
+#pragma once
+// Where a rig comes from on the command line: a file path, or "demo:NAME" for a built-in rig.
+
+#include <string>
+
+#include "io/load.h"
+
+namespace app {
+
+// The rig used when no file is given.
+inline constexpr const char* kDefaultSource = "demo:arm";
+
+// Loads `source`: "demo:NAME" builds a demo rig (see rig::make_demo_rig), anything else is read
+// as a file through io::load_rig. Fails with a reason for an unknown demo name or a bad file.
+io::LoadResult load_source(const std::string& source, const io::LoadOptions& options = {});
+
+}  // namespace app

@@ -1,0 +1,59 @@
+#include "io/load.h"
+
+#include <exception>
+#include <system_error>
+#include <filesystem>
+
+#include <assimp/Importer.hpp>
+#include <assimp/config.h>
+#include <assimp/scene.h>
+
+#include "io/scene_convert.h"
+
+namespace io {
+
+namespace {
+
+std::string trim(std::string s) {
+  while (!s.empty() && (s.back() == '\n' || s.back() == '\r' || s.back() == ' ' || s.back() == '.')) s.pop_back();
+  return s;
+}
+
+}  // namespace
+
+LoadResult load_rig(const std::string& path, const LoadOptions& options) {
+  LoadResult result;
+  std::error_code ec;
+  const std::filesystem::file_status st = std::filesystem::status(path, ec);
+  if (ec || !std::filesystem::exists(st)) {
+    result.error = "no such file";
+    return result;
+  }
+  if (std::filesystem::is_directory(st)) {
+    result.error = "it is a folder, not a file";
+    return result;
+  }
+  try {
+    Assimp::Importer importer;
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.preserve_fbx_pivots);
+    // No post-processing: no aiProcess_LimitBoneWeights (rigscope reports truncation itself) and
+    // no triangulation or vertex joining, so vertex indices match the file's weights.
+    const aiScene* scene = importer.ReadFile(path, 0);
+    if (!scene) {
+      const std::string reason = trim(importer.GetErrorString());
+      result.error = reason.empty() ? "Assimp could not read it" : reason;
+      return result;
+    }
+    result = convert_scene(*scene, path);
+  } catch (const std::bad_alloc&) {
+    result = LoadResult{};
+    result.error = "out of memory while importing";
+  } catch (const std::exception& e) {
+    result = LoadResult{};
+    result.error = std::string("import failed: ") + e.what();
+  }
+  return result;
+}
+
+}  // namespace io

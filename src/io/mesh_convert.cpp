@@ -1,0 +1,152 @@
+// Meshes: model-space bind geometry, triangles, material colour and every authored weight.
+
+#include <cmath>
+
+#include <assimp/material.h>
+#include <assimp/scene.h>
+
+#include "io/assimp_util.h"
+#include "io/convert_context.h"
+#include "rig/weight_stats.h"
+
+namespace io::detail {
+
+namespace {
+
+glm::vec4 material_color(const aiScene& scene, unsigned index, bool* found) {
+  *found = false;
+  if (index >= scene.mNumMaterials || !scene.mMaterials[index]) return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+  const aiMaterial* mat = scene.mMaterials[index];
+  aiColor4D c;
+  if (aiGetMaterialColor(mat, AI_MATKEY_BASE_COLOR, &c) == aiReturn_SUCCESS ||
+      aiGetMaterialColor(mat, AI_MATKEY_COLOR_DIFFUSE, &c) == aiReturn_SUCCESS) {
+    if (std::isfinite(c.r) && std::isfinite(c.g) && std::isfinite(c.b)) {
+      *found = true;
+      return glm::vec4(c.r, c.g, c.b, std::isfinite(c.a) ? c.a : 1.0f);
+    }
+  }
+  return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
+}
+
+}  // namespace
+
+void convert_meshes(ConvertContext* ctx) {
+  const aiScene& scene = *ctx->scene;
+  rig::Rig& r = ctx->rig;
+  const int joints = r.skeleton.joint_count();
+  size_t skipped_faces = 0, bad_indices = 0, bad_weight_vertices = 0, null_bones = 0;
+  std::vector<size_t> bone_weight_count(static_cast<size_t>(joints), 0);
+  std::vector<uint8_t> bone_listed(static_cast<size_t>(joints), 0);
+
+  for (unsigned m = 0; m < scene.mNumMeshes; ++m) {
+    const aiMesh* src = scene.mMeshes[m];
+    rig::Mesh mesh;
+    if (!src) {
+      mesh.name = "mesh " + std::to_string(m);
+      r.meshes.push_back(std::move(mesh));
+      ctx->warn("mesh.null", "mesh " + std::to_string(m) + " is missing from the file");
+      continue;
+    }
+    mesh.name = src->mName.length > 0 ? to_string(src->mName) : "mesh " + std::to_string(m);
+    const int node = ctx->mesh_node[m];
+    mesh.node_to_model = node >= 0 ? ctx->nodes[node].global : glm::mat4(1.0f);
+    if (node < 0) ctx->warn("mesh.no_node", "mesh '" + mesh.name + "' is held by no node: shown at the origin");
+    mesh.color = material_color(scene, src->mMaterialIndex, &mesh.has_color);
+
+    const glm::mat4& M = mesh.node_to_model;
+    const glm::mat3 basis(M);
+    const glm::mat3 normal_matrix(glm::cross(basis[1], basis[2]), glm::cross(basis[2], basis[0]),
+                                  glm::cross(basis[0], basis[1]));
+    const float det = glm::dot(basis[0], normal_matrix[0]);
+    const unsigned nv = src->mVertices ? src->mNumVertices : 0;
+    mesh.positions.resize(nv);
+    for (unsigned v = 0; v < nv; ++v) mesh.positions[v] = glm::vec3(M * glm::vec4(to_glm(src->mVertices[v]), 1.0f));
+
+    for (unsigned f = 0; f < (src->mFaces ? src->mNumFaces : 0); ++f) {
+      const aiFace& face = src->mFaces[f];
+      if (face.mNumIndices < 3 || !face.mIndices) {
+        ++skipped_faces;
+        continue;
+      }
+      bool in_range = true;
+      for (unsigned k = 0; k < face.mNumIndices; ++k) in_range = in_range && face.mIndices[k] < nv;
+      if (!in_range) {
+        ++bad_indices;
+        continue;
+      }
+      // Polygons become triangle fans: the file is read without Assimp's triangulation so that
+      // its vertices and weights stay exactly as written.
+      for (unsigned k = 1; k + 1 < face.mNumIndices; ++k) {
+        mesh.indices.push_back(face.mIndices[0]);
+        mesh.indices.push_back(face.mIndices[k]);
+        mesh.indices.push_back(face.mIndices[k + 1]);
+      }
+    }
+
+    if (src->mNormals) {
+      mesh.normals.resize(nv);
+      for (unsigned v = 0; v < nv; ++v) {
+        glm::vec3 n = normal_matrix * to_glm(src->mNormals[v]);
+        if (det < 0.0f) n = -n;
+        const float len = glm::length(n);
+        mesh.normals[v] = (std::isfinite(len) && len > 0.0f) ? n / len : glm::vec3(0.0f, 0.0f, 1.0f);
+      }
+    } else {
+      mesh.normals = rig::compute_normals(mesh.positions, mesh.indices);
+    }
+
+    rig::WeightsBuilder builder;
+    if (src->mNumBones > 0 && src->mBones) {
+      for (unsigned b = 0; b < src->mNumBones; ++b) {
+        const aiBone* bone = src->mBones[b];
+        if (!bone) {
+          ++null_bones;
+          continue;
+        }
+        const int j = ctx->joint_by_name.at(to_string(bone->mName));
+        bone_listed[j] = 1;
+        for (unsigned w = 0; w < (bone->mWeights ? bone->mNumWeights : 0); ++w) {
+          builder.add(bone->mWeights[w].mVertexId, static_cast<uint32_t>(j), bone->mWeights[w].mWeight);
+          if (bone->mWeights[w].mWeight > 0.0f) ++bone_weight_count[j];
+        }
+      }
+    } else if (node >= 0 && ctx->nodes[node].joint >= 0 && nv > 0) {
+      // A mesh without bones moves rigidly with its node: bind every vertex to that joint.
+      const uint32_t j = static_cast<uint32_t>(ctx->nodes[node].joint);
+      for (unsigned v = 0; v < nv; ++v) builder.add(v, j, 1.0f);
+      ctx->warn("mesh.rigid", "mesh '" + mesh.name + "' has no bones: bound rigidly to its node '" +
+                                  r.skeleton.names[j] + "'");
+    }
+    size_t dropped = 0;
+    mesh.authored = builder.build(nv, &dropped);
+    bad_weight_vertices += dropped;
+    r.meshes.push_back(std::move(mesh));
+  }
+
+  if (skipped_faces > 0)
+    ctx->warn("mesh.non_triangle", std::to_string(skipped_faces) + " point or line primitives are not drawn");
+  if (bad_indices > 0)
+    ctx->warn("mesh.bad_index", std::to_string(bad_indices) + " faces index past their mesh's vertices and were dropped");
+  if (bad_weight_vertices > 0)
+    ctx->warn("weights.bad_vertex", std::to_string(bad_weight_vertices) +
+                                        " bone weights name a vertex past their mesh's vertices and were dropped");
+  if (null_bones > 0) ctx->warn("bones.null", std::to_string(null_bones) + " bones are missing from the file");
+
+  int empty_bones = 0;
+  std::string names;
+  for (int j = 0; j < joints; ++j) {
+    if (bone_listed[j] && bone_weight_count[j] == 0) {
+      if (empty_bones < 5) names += (empty_bones ? ", '" : "'") + r.skeleton.names[j] + "'";
+      ++empty_bones;
+    }
+  }
+  if (empty_bones > 0)
+    ctx->warn("bones.no_weight", std::to_string(empty_bones) + " bones carry no weight (" + names +
+                                     (empty_bones > 5 ? ", ..." : "") + ")");
+
+  rig::WeightStats stats;
+  for (const rig::Mesh& mesh : r.meshes) accumulate(mesh.authored, joints, &stats);
+  report(stats, "authored", &r.warnings);
+}
+
+}  // namespace io::detail

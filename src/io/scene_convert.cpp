@@ -1,0 +1,39 @@
+#include "io/scene_convert.h"
+
+#include <exception>
+
+#include <assimp/scene.h>
+
+#include "io/convert_context.h"
+
+namespace io {
+
+LoadResult convert_scene(const aiScene& scene, const std::string& source) {
+  LoadResult result;
+  if (!scene.mRootNode) {
+    result.error = "the file has no node tree";
+    return result;
+  }
+  try {
+    detail::ConvertContext ctx;
+    ctx.scene = &scene;
+    ctx.rig.source = source;
+    detail::collect_nodes(&ctx);
+    detail::build_skeleton(&ctx);
+    detail::convert_meshes(&ctx);
+    detail::convert_clips(&ctx);
+    const std::string problem = rig::validate(ctx.rig);
+    if (!problem.empty()) {
+      result.error = "inconsistent data after conversion: " + problem;
+      return result;
+    }
+    result.rig = std::move(ctx.rig);
+  } catch (const std::bad_alloc&) {
+    result.error = "out of memory while converting the scene";
+  } catch (const std::exception& e) {
+    result.error = std::string("conversion failed: ") + e.what();
+  }
+  return result;
+}
+
+}  // namespace io

@@ -1,0 +1,55 @@
+#include "rig/pose.h"
+
+#include <cmath>
+
+namespace rig {
+
+void local_to_model(const int32_t* parents, int count, const glm::mat4* local, glm::mat4* model) {
+  for (int i = 0; i < count; ++i) {
+    const int32_t p = parents[i];
+    model[i] = p < 0 ? local[i] : model[p] * local[i];
+  }
+}
+
+void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning) {
+  for (int i = 0; i < count; ++i) skinning[i] = model[i] * inverse_bind[i];
+}
+
+void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
+  const size_t n = static_cast<size_t>(skeleton.joint_count());
+  local_.assign(n, glm::mat4(1.0f));
+  model_.assign(n, glm::mat4(1.0f));
+  skinning_.assign(n, glm::mat4(1.0f));
+  if (clip) cursor_.reset(*clip);
+  evaluate_rest(skeleton);
+}
+
+void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+  sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
+  const int n = skeleton.joint_count();
+  local_to_model(skeleton.parents.data(), n, local_.data(), model_.data());
+  skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+}
+
+void Pose::evaluate_rest(const Skeleton& skeleton) {
+  const int n = skeleton.joint_count();
+  for (int i = 0; i < n; ++i) local_[i] = skeleton.rest_local[i];
+  local_to_model(skeleton.parents.data(), n, local_.data(), model_.data());
+  skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+}
+
+void Pose::evaluate_bind(const Skeleton& skeleton) {
+  const int n = skeleton.joint_count();
+  for (int i = 0; i < n; ++i) {
+    const glm::mat4& ib = skeleton.inverse_bind[i];
+    const float det = glm::determinant(ib);
+    model_[i] = (std::isfinite(det) && std::fabs(det) > 1e-20f) ? glm::inverse(ib) : glm::mat4(1.0f);
+  }
+  for (int i = 0; i < n; ++i) {
+    const int32_t p = skeleton.parents[i];
+    local_[i] = p < 0 ? model_[i] : glm::inverse(model_[p]) * model_[i];
+  }
+  skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+}
+
+}  // namespace rig

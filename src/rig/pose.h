@@ -1,0 +1,48 @@
+#pragma once
+// From local joint transforms to model-space matrices and skinning matrices (ozz's
+// LocalToModelJob), with buffers allocated once per rig and reused every frame.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rig/clip.h"
+#include "rig/sampler.h"
+#include "rig/skeleton.h"
+
+namespace rig {
+
+// model[i] = model[parent[i]] * local[i], roots take local as is; one forward pass, which is
+// valid because parents precede children. All pointers hold `count` matrices; `model` may not
+// alias `local`.
+void local_to_model(const int32_t* parents, int count, const glm::mat4* local, glm::mat4* model);
+
+// skinning[i] = model[i] * inverse_bind[i]: maps a bind-pose model-space vertex to its posed
+// model-space position. All pointers hold `count` matrices.
+void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning);
+
+// The per-rig pose state: local, model and skinning matrices plus the sampling cursor. reset()
+// allocates; the evaluate functions allocate nothing and leave all three arrays filled.
+class Pose {
+ public:
+  // Sizes the buffers for `skeleton` and, if given, the cursor for `clip`; leaves the rest pose.
+  void reset(const Skeleton& skeleton, const Clip* clip);
+  // Samples `clip` at playback time `time_s` (looped or clamped, see clip_time). The clip must be
+  // the one given to reset().
+  void evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop);
+  // The file's rest pose: every joint at its node transform.
+  void evaluate_rest(const Skeleton& skeleton);
+  // The bind pose: every joint where its inverse bind matrix puts it, so that skinning matrices
+  // are the identity and meshes show their bind positions.
+  void evaluate_bind(const Skeleton& skeleton);
+
+  const std::vector<glm::mat4>& local() const { return local_; }
+  const std::vector<glm::mat4>& model() const { return model_; }
+  const std::vector<glm::mat4>& skinning() const { return skinning_; }
+
+ private:
+  std::vector<glm::mat4> local_, model_, skinning_;
+  SamplingCursor cursor_;
+};
+
+}  // namespace rig

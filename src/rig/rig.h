@@ -1,0 +1,30 @@
+#pragma once
+// A loaded rig: skeleton, meshes, clips and the warnings found while converting them.
+
+#include <string>
+#include <vector>
+
+#include "rig/clip.h"
+#include "rig/diagnostics.h"
+#include "rig/mesh.h"
+#include "rig/skeleton.h"
+
+namespace rig {
+
+// Everything rigscope knows about a model after load. Nothing here refers back to the file.
+struct Rig {
+  std::string source;  // the path it was loaded from, or "demo:NAME"
+  Skeleton skeleton;
+  std::vector<Mesh> meshes;
+  std::vector<Clip> clips;
+  Diagnostics warnings;
+
+  size_t vertex_count() const;
+  size_t triangle_count() const;
+};
+
+// Returns an empty string when skeleton, meshes and clips are consistent with each other
+// (see the validate functions of each); otherwise the first problem.
+std::string validate(const Rig& rig);
+
+}  // namespace rig

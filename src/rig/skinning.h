@@ -1,0 +1,23 @@
+#pragma once
+// CPU linear blend skinning: the reference for tests, vertex picking and export.
+
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
+#include "rig/weights.h"
+
+namespace rig {
+
+// Skins `count` bind-pose positions and normals (model space) with `skinning` matrices (one per
+// joint, see skinning_matrices) and writes the posed ones to out_positions / out_normals.
+// Each vertex blends its influences' matrices with weights divided by their sum, so weights that
+// do not sum to 1 still give a rigid bind pose; a vertex whose weights sum to 0 or less, or that
+// has none, keeps its bind position. Normals use the cofactor of the blended 3x3 (the inverse
+// transpose up to scale), so non-uniform scale keeps them perpendicular; they come out unit length.
+// normals and out_normals may both be null. Every influence's joint must be < joint_count.
+void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexWeights& weights,
+                       const glm::vec3* positions, const glm::vec3* normals, size_t count,
+                       glm::vec3* out_positions, glm::vec3* out_normals);
+
+}  // namespace rig

@@ -1,0 +1,54 @@
+#include "rig/weight_stats.h"
+
+#include <cmath>
+
+namespace rig {
+
+void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
+  const size_t jn = static_cast<size_t>(joint_count > 0 ? joint_count : 0);
+  if (s->dominant.size() < jn) s->dominant.resize(jn, 0);
+  if (s->influenced.size() < jn) s->influenced.resize(jn, 0);
+  const size_t n = w.vertex_count();
+  s->vertices += n;
+  s->influences += w.influences.size();
+  for (size_t v = 0; v < n; ++v) {
+    const uint32_t count = w.count(v);
+    if (count > s->max_influences) s->max_influences = count;
+    if (count > 4) ++s->over_four;
+    float sum = 0.0f, best = 0.0f;
+    int best_joint = -1;
+    for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
+      const bool finite = std::isfinite(i->weight);
+      if (!finite || i->weight < 0.0f || i->weight > 1.0f) ++s->out_of_range;
+      if (!finite) continue;
+      sum += i->weight;
+      if (i->weight > 0.0f && i->joint < jn) {
+        ++s->influenced[i->joint];
+        if (best_joint < 0 || i->weight > best) {
+          best = i->weight;
+          best_joint = static_cast<int>(i->joint);
+        }
+      }
+    }
+    if (best_joint < 0) {
+      ++s->unweighted;
+    } else {
+      ++s->dominant[static_cast<size_t>(best_joint)];
+      if (std::fabs(sum - 1.0f) > 1e-3f) ++s->sum_off;
+    }
+  }
+}
+
+void report(const WeightStats& s, const std::string& what, Diagnostics* out) {
+  auto add = [&](const char* code, size_t n, const std::string& text) {
+    if (n > 0) out->push_back({code, std::to_string(n) + " " + text});
+  };
+  add("weights.over_four", s.over_four,
+      "vertices have more than 4 " + what + " influences (at most " + std::to_string(s.max_influences) +
+          "); the GPU keeps the 4 largest");
+  add("weights.sum", s.sum_off, "vertices have " + what + " weights that do not sum to 1 (off by more than 1e-3)");
+  add("weights.range", s.out_of_range, what + " weights lie outside [0,1] or are not finite");
+  add("weights.unweighted", s.unweighted, "vertices have no " + what + " weight: they stay at their bind position");
+}
+
+}  // namespace rig

@@ -1,0 +1,58 @@
+#include "rig/weights.h"
+
+#include <algorithm>
+#include <string>
+
+namespace rig {
+
+VertexWeights WeightsBuilder::build(size_t vertex_count, size_t* dropped) const {
+  VertexWeights w;
+  w.offsets.assign(vertex_count + 1, 0);
+  size_t out_of_range = 0;
+  for (const Entry& e : entries_) {
+    if (e.vertex < vertex_count) {
+      ++w.offsets[e.vertex + 1];
+    } else {
+      ++out_of_range;
+    }
+  }
+  if (dropped) *dropped = out_of_range;
+  for (size_t v = 0; v < vertex_count; ++v) w.offsets[v + 1] += w.offsets[v];
+  w.influences.resize(w.offsets.back());
+  std::vector<uint32_t> fill(w.offsets.begin(), w.offsets.end() - 1);
+  for (const Entry& e : entries_)
+    if (e.vertex < vertex_count) w.influences[fill[e.vertex]++] = e.influence;
+  for (size_t v = 0; v < vertex_count; ++v) {
+    std::stable_sort(w.influences.begin() + w.offsets[v], w.influences.begin() + w.offsets[v + 1],
+                     [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+  }
+  return w;
+}
+
+std::string validate(const VertexWeights& w, size_t vertex_count, int joint_count) {
+  if (w.offsets.size() != vertex_count + 1)
+    return "weights are sized for " + std::to_string(w.vertex_count()) + " vertices, the mesh has " +
+           std::to_string(vertex_count);
+  if (w.offsets.front() != 0 || w.offsets.back() != w.influences.size())
+    return "weight offsets do not span the influence list";
+  for (size_t v = 0; v < vertex_count; ++v)
+    if (w.offsets[v + 1] < w.offsets[v]) return "weight offsets decrease at vertex " + std::to_string(v);
+  for (const Influence& i : w.influences)
+    if (static_cast<int64_t>(i.joint) >= joint_count)
+      return "an influence names joint " + std::to_string(i.joint) + " of " + std::to_string(joint_count);
+  return {};
+}
+
+int dominant_joint(const VertexWeights& w, size_t v) {
+  int best = -1;
+  float best_w = 0.0f;
+  for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
+    if (best < 0 || i->weight > best_w) {
+      best = static_cast<int>(i->joint);
+      best_w = i->weight;
+    }
+  }
+  return best;
+}
+
+}  // namespace rig
