@@ -1,0 +1,57 @@
+find_package(GTest REQUIRED)
+include(GoogleTest)
+
+# Where the read-only test models live: Debian's assimp-testmodels and the workspace's
+# ../shared/models. Tests that need them skip with a message when they are absent.
+set(RIGSCOPE_ASSIMP_MODELS /usr/share/assimp/models CACHE PATH "assimp-testmodels folder")
+get_filename_component(default_shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
+set(RIGSCOPE_SHARED_MODELS ${default_shared_models} CACHE PATH "Extra test models (../shared/models)")
+
+# rigscope_test(NAME SOURCES... LIBS ...): one GoogleTest executable registered test by test.
+function(rigscope_test name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;LIBS" ${ARGN})
+  add_executable(${name} ${ARG_SOURCES})
+  target_include_directories(${name} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${name} PRIVATE ${ARG_LIBS} GTest::gtest GTest::gtest_main rigscope_warnings)
+  target_compile_definitions(${name} PRIVATE
+    RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}"
+    RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}"
+    RIGSCOPE_EXE="$<TARGET_FILE:rigscope>")
+  gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
+endfunction()
+
+rigscope_test(rig_tests
+  SOURCES
+    rig/clip_test.cpp
+    rig/demo_rig_test.cpp
+    rig/pose_alloc_test.cpp
+    rig/pose_test.cpp
+    rig/sampler_test.cpp
+    rig/schemes_test.cpp
+    rig/skeleton_test.cpp
+    rig/skinning_test.cpp
+    rig/transform_test.cpp
+    rig/weight_stats_test.cpp
+    rig/weights_test.cpp
+  LIBS rigscope_rig)
+
+rigscope_test(io_tests
+  SOURCES
+    io/assimp_reference.cpp
+    io/bind_skinning_test.cpp
+    io/load_test.cpp
+    io/reference_pose_test.cpp
+    io/test_models.cpp
+  LIBS rigscope_io assimp::assimp)
+
+rigscope_test(app_tests
+  SOURCES
+    app/cli_test.cpp
+    app/inspect_report_test.cpp
+    io/test_models.cpp
+  LIBS rigscope_app assimp::assimp)
+add_dependencies(app_tests rigscope)
+
+# The counting operator new/delete replacement pairs malloc with free on purpose; GCC 12 cannot
+# see that the replaced operators are the ones in use.
+set_source_files_properties(rig/pose_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)

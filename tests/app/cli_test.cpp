@@ -1,0 +1,205 @@
+// The rigscope executable run as a user would: exit codes, messages, and counts that agree with
+// Assimp's own command-line tool.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <filesystem>
+#include <fstream>
+#include <regex>
+#include <sstream>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+#include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
+
+#include "io/test_models.h"
+
+namespace {
+
+struct Outcome {
+  int exit_code = -1;
+  std::string out, err;
+};
+
+std::string slurp(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream s;
+  s << in.rdbuf();
+  return s.str();
+}
+
+std::string quote(const std::string& s) {
+  std::string q = "'";
+  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return q + "'";
+}
+
+// Runs a shell command line, capturing stdout and stderr in temporary files.
+Outcome run(const std::string& command) {
+  // Unique names: ctest runs tests of this file in parallel processes.
+  static int serial = 0;
+  const std::string stem = testing::TempDir() + "/rigscope_cli_" + std::to_string(getpid()) + "_" + std::to_string(++serial);
+  const std::string out = stem + ".out", err = stem + ".err";
+  const int status = std::system((command + " >" + quote(out) + " 2>" + quote(err) + " </dev/null").c_str());
+  Outcome r;
+  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+  r.out = slurp(out);
+  r.err = slurp(err);
+  std::filesystem::remove(out);
+  std::filesystem::remove(err);
+  return r;
+}
+
+Outcome rigscope(const std::string& args) { return run(quote(RIGSCOPE_EXE) + " " + args); }
+
+int count_lines(const std::string& s) {
+  int n = 0;
+  for (char c : s) n += c == '\n' ? 1 : 0;
+  return n;
+}
+
+// Reads "Meshes: N" and "Animations: N" from `assimp info FILE -r`.
+bool assimp_info_counts(const std::string& path, int* meshes, int* animations) {
+  const Outcome r = run("assimp info " + quote(path) + " -r");
+  if (r.exit_code != 0) return false;
+  std::smatch m;
+  if (!std::regex_search(r.out, m, std::regex(R"(\nMeshes:\s+(\d+))"))) return false;
+  *meshes = std::stoi(m[1]);
+  if (!std::regex_search(r.out, m, std::regex(R"(\nAnimations:\s+(\d+))"))) return false;
+  *animations = std::stoi(m[1]);
+  return true;
+}
+
+class InspectReal : public ::testing::TestWithParam<test_models::Model> {};
+
+TEST_P(InspectReal, CountsAgreeWithAssimpInfo) {
+  const test_models::Model& model = GetParam();
+  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
+  int meshes = -1, animations = -1;
+  ASSERT_TRUE(assimp_info_counts(model.path, &meshes, &animations)) << "assimp info failed on " << model.path;
+  const Outcome r = rigscope("inspect --json " + quote(model.path));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(static_cast<int>(j["meshes"].size()), meshes);
+  EXPECT_EQ(static_cast<int>(j["clips"].size()), animations);
+  EXPECT_EQ(j["source"], model.path);
+  for (const char* scheme : {"authored", "nearest", "two-bone"}) EXPECT_TRUE(j["schemes"].contains(scheme));
+  // The text form too.
+  const Outcome text = rigscope("inspect " + quote(model.path));
+  ASSERT_EQ(text.exit_code, 0) << text.err;
+  EXPECT_NE(text.out.find("meshes: " + std::to_string(meshes)), std::string::npos);
+  EXPECT_NE(text.out.find("clips: " + std::to_string(animations)), std::string::npos);
+}
+
+TEST_P(InspectReal, WeightsJsonCoversEveryVertexWithNormalisedComputedWeights) {
+  const test_models::Model& model = GetParam();
+  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
+  const std::string out = testing::TempDir() + "/rigscope_weights_" + std::to_string(getpid()) + ".json";
+  for (const char* scheme : {"nearest", "two-bone", "authored"}) {
+    std::filesystem::remove(out);
+    const Outcome r = rigscope("weights " + quote(model.path) + " --scheme " + scheme + " --output " + quote(out));
+    ASSERT_EQ(r.exit_code, 0) << r.err;
+    const nlohmann::json j = nlohmann::json::parse(slurp(out));
+    EXPECT_EQ(j["scheme"], scheme);
+    Assimp::Importer importer;
+    const aiScene* scene = importer.ReadFile(model.path, 0);
+    ASSERT_NE(scene, nullptr);
+    ASSERT_EQ(j["meshes"].size(), scene->mNumMeshes);
+    for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+      const nlohmann::json& vertices = j["meshes"][m]["vertices"];
+      ASSERT_EQ(vertices.size(), scene->mMeshes[m]->mNumVertices);
+      if (std::string(scheme) == "authored") continue;
+      for (const nlohmann::json& v : vertices) {
+        ASSERT_EQ(v["position"].size(), 3u);
+        double sum = 0.0;
+        for (const nlohmann::json& i : v["influences"]) sum += i["weight"].get<double>();
+        ASSERT_NEAR(sum, 1.0, 1e-5);
+      }
+    }
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealModels, InspectReal, ::testing::ValuesIn(test_models::skinned_models()),
+                         [](const auto& p) { return test_models::label_of(p.param); });
+
+TEST(InspectInvalid, EveryFileAssimpRefusesExitsTwoWithOneLine) {
+  const std::filesystem::path dir = std::filesystem::path(RIGSCOPE_ASSIMP_MODELS) / "invalid";
+  if (!std::filesystem::is_directory(dir)) GTEST_SKIP() << dir << " is not installed";
+  int refused = 0;
+  for (const auto& entry : std::filesystem::directory_iterator(dir)) {
+    const std::string name = entry.path().filename().string();
+    // OutOfMemory.off costs Assimp about 80 s and 16 GB: the robustness issue isolates it.
+    if (name == "OutOfMemory.off" || name == "readme.txt") continue;
+    const std::string path = entry.path().string();
+    Assimp::Importer importer;
+    const bool assimp_loads = importer.ReadFile(path, 0) != nullptr;
+    const Outcome r = rigscope("inspect " + quote(path));
+    if (assimp_loads) {
+      EXPECT_EQ(r.exit_code, 0) << name << ": Assimp loads it, so rigscope should: " << r.err;
+      continue;
+    }
+    ++refused;
+    EXPECT_EQ(r.exit_code, 2) << name;
+    EXPECT_EQ(count_lines(r.err), 1) << name << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("rigscope: cannot load '" + path + "': ", 0), 0u) << r.err;
+    EXPECT_TRUE(r.out.empty()) << name;
+  }
+  EXPECT_GT(refused, 10);
+}
+
+TEST(Cli, HelpListsTheSubcommands) {
+  for (const char* args : {"--help", "inspect --help", "weights --help"}) {
+    const Outcome r = rigscope(args);
+    EXPECT_EQ(r.exit_code, 0) << args;
+    EXPECT_NE(r.out.find("--"), std::string::npos) << args;
+  }
+  const Outcome top = rigscope("--help");
+  EXPECT_NE(top.out.find("inspect"), std::string::npos);
+  EXPECT_NE(top.out.find("weights"), std::string::npos);
+}
+
+TEST(Cli, BadArgumentsExitTwoWithOneLine) {
+  for (const char* args : {"--no-such-flag", "weights demo:arm --scheme linear --output /tmp/x.json",
+                           "weights demo:arm", "inspect demo:arm --candidates some"}) {
+    const Outcome r = rigscope(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind("rigscope: ", 0), 0u) << r.err;
+  }
+}
+
+TEST(Cli, MissingFileAndUnknownDemo) {
+  Outcome r = rigscope("inspect /nonexistent/rig.fbx");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(r.err, "rigscope: cannot load '/nonexistent/rig.fbx': no such file\n");
+  r = rigscope("inspect demo:dragon");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1);
+}
+
+TEST(Cli, DefaultsToTheDemoArm) {
+  const Outcome r = rigscope("inspect");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_NE(r.out.find("source: demo:arm"), std::string::npos);
+  const Outcome json = rigscope("inspect demo:mannequin --json --candidates all");
+  ASSERT_EQ(json.exit_code, 0) << json.err;
+  EXPECT_EQ(nlohmann::json::parse(json.out)["candidates"], "all");
+}
+
+TEST(Cli, WeightsOutputIsReplacedWholeAndUnwritablePathsFail) {
+  const std::string out = testing::TempDir() + "/rigscope_replace_" + std::to_string(getpid()) + ".json";
+  { std::ofstream(out) << "old"; }
+  Outcome r = rigscope("weights demo:arm --scheme nearest --output " + quote(out));
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  EXPECT_EQ(nlohmann::json::parse(slurp(out))["scheme"], "nearest");
+  EXPECT_FALSE(std::filesystem::exists(out + ".tmp"));
+  r = rigscope("weights demo:arm --output /nonexistent/dir/w.json");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_EQ(count_lines(r.err), 1);
+}
+
+}  // namespace

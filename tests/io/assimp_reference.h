@@ -1,0 +1,29 @@
+#pragma once
+// An independent reference written for the tests: a plain recursive evaluation over Assimp's own
+// node tree, looking channels up by name and keys by linear scan, with Assimp's own math. It
+// shares no code with src/ so that agreement means something.
+
+#include <map>
+#include <memory>
+#include <string>
+
+#include <assimp/Importer.hpp>
+#include <assimp/scene.h>
+
+namespace reference {
+
+// Imports `path` with the settings rigscope uses (no post-processing, Collada names, FBX pivots
+// folded). Returns null when Assimp refuses it.
+const aiScene* import(Assimp::Importer* importer, const std::string& path);
+
+// Global transform of every node at `time_s` of animation `anim` (null: the rest pose), keyed by
+// node name; the first node of a name in depth-first order wins, as in rigscope.
+std::map<std::string, aiMatrix4x4> globals_at(const aiScene& scene, const aiAnimation* anim, double time_s);
+
+// The global transform of the first node (depth-first) that holds mesh `mesh`, or identity.
+aiMatrix4x4 mesh_node_global(const aiScene& scene, unsigned mesh);
+
+// Diagonal of the bounding box of every mesh's vertices in model space.
+float model_size(const aiScene& scene);
+
+}  // namespace reference

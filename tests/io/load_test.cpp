@@ -1,0 +1,234 @@
+// What the loader keeps of real files, checked against Assimp's own view of the same file, and
+// the warnings it raises on constructed scenes.
+
+#include <unistd.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "io/assimp_reference.h"
+#include "io/load.h"
+#include "io/scene_convert.h"
+#include "io/test_models.h"
+#include "rig/weight_stats.h"
+
+namespace {
+
+class LoadReal : public ::testing::TestWithParam<test_models::Model> {};
+
+TEST_P(LoadReal, KeepsEveryMeshClipAndWeightAssimpReports) {
+  const test_models::Model& model = GetParam();
+  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
+  Assimp::Importer importer;
+  const aiScene* scene = reference::import(&importer, model.path);
+  ASSERT_NE(scene, nullptr);
+  const io::LoadResult loaded = io::load_rig(model.path);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const rig::Rig& r = *loaded.rig;
+  EXPECT_EQ(rig::validate(r), "");
+
+  ASSERT_EQ(r.meshes.size(), scene->mNumMeshes);
+  std::set<std::string> node_names;
+  std::vector<const aiNode*> stack{scene->mRootNode};
+  while (!stack.empty()) {
+    const aiNode* n = stack.back();
+    stack.pop_back();
+    node_names.insert(n->mName.C_Str());
+    for (unsigned i = 0; i < n->mNumChildren; ++i) stack.push_back(n->mChildren[i]);
+  }
+  std::set<std::string> bones_without_node;
+  size_t over_four = 0, sum_off = 0;
+  uint32_t max_influences = 0;
+  for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
+    const aiMesh* src = scene->mMeshes[m];
+    EXPECT_EQ(r.meshes[m].vertex_count(), src->mNumVertices);
+    if (src->mNumBones == 0) continue;
+    std::vector<uint32_t> count(src->mNumVertices, 0);
+    std::vector<float> sum(src->mNumVertices, 0.0f);
+    for (unsigned b = 0; b < src->mNumBones; ++b) {
+      const aiBone* bone = src->mBones[b];
+      if (!node_names.count(bone->mName.C_Str())) bones_without_node.insert(bone->mName.C_Str());
+      for (unsigned w = 0; w < bone->mNumWeights; ++w) {
+        ++count[bone->mWeights[w].mVertexId];
+        sum[bone->mWeights[w].mVertexId] += bone->mWeights[w].mWeight;
+      }
+    }
+    for (unsigned v = 0; v < src->mNumVertices; ++v) {
+      max_influences = std::max(max_influences, count[v]);
+      over_four += count[v] > 4 ? 1 : 0;
+      sum_off += (count[v] > 0 && std::fabs(sum[v] - 1.0f) > 1e-3f) ? 1 : 0;
+    }
+  }
+  rig::WeightStats stats;
+  for (const rig::Mesh& m : r.meshes) rig::accumulate(m.authored, r.skeleton.joint_count(), &stats);
+  EXPECT_EQ(stats.max_influences, max_influences);
+  EXPECT_EQ(stats.over_four, over_four);
+  EXPECT_EQ(stats.sum_off, sum_off);
+  EXPECT_EQ(rig::count_code(r.warnings, "weights.over_four"), over_four > 0 ? 1 : 0);
+  EXPECT_EQ(rig::count_code(r.warnings, "weights.sum"), sum_off > 0 ? 1 : 0);
+
+  int synthetic = 0;
+  for (uint8_t f : r.skeleton.flags) synthetic += (f & rig::kJointSynthetic) ? 1 : 0;
+  EXPECT_EQ(synthetic, static_cast<int>(bones_without_node.size()));
+  EXPECT_EQ(rig::count_code(r.warnings, "bones.no_node"), bones_without_node.empty() ? 0 : 1);
+
+  ASSERT_EQ(r.clips.size(), scene->mNumAnimations);
+  for (unsigned a = 0; a < scene->mNumAnimations; ++a) {
+    const aiAnimation* anim = scene->mAnimations[a];
+    const rig::Clip& c = r.clips[a];
+    EXPECT_EQ(c.name, anim->mName.C_Str());
+    EXPECT_EQ(c.ticks_per_second_raw, anim->mTicksPerSecond);
+    EXPECT_EQ(c.duration_ticks, anim->mDuration);
+    const double tps = anim->mTicksPerSecond > 0.0 ? anim->mTicksPerSecond : 25.0;
+    EXPECT_NEAR(c.duration_s, anim->mDuration / tps, 1e-5);
+    EXPECT_EQ(c.channel_count(), static_cast<int>(anim->mNumChannels));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(RealModels, LoadReal, ::testing::ValuesIn(test_models::skinned_models()),
+                         [](const auto& p) { return test_models::label_of(p.param); });
+
+TEST(LoadReal, TraitsTheFactsSheetPointsOut) {
+  const std::string a = RIGSCOPE_ASSIMP_MODELS;
+  const io::LoadResult anim_test = io::load_rig(a + "/X/anim_test.x");
+  if (!anim_test.ok()) GTEST_SKIP() << "assimp-testmodels is not installed";
+  EXPECT_EQ(rig::count_code(anim_test.rig->warnings, "bones.no_node"), 1);
+  const io::LoadResult wuson = io::load_rig(a + "/X/Testwuson.X");
+  ASSERT_TRUE(wuson.ok());
+  EXPECT_EQ(rig::count_code(wuson.rig->warnings, "clip.zero_duration"), 1);
+  EXPECT_EQ(wuson.rig->clips[2].duration_s, 0.0f);
+  EXPECT_EQ(wuson.rig->clips[0].ticks_per_second, 4800.0);
+}
+
+TEST(Load, FailsWithAReasonOnMissingAndUnreadableFiles) {
+  io::LoadResult r = io::load_rig("/nonexistent/model.dae");
+  EXPECT_FALSE(r.ok());
+  EXPECT_EQ(r.error, "no such file");
+  r = io::load_rig("/tmp");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("folder"), std::string::npos);
+  const std::string bad = testing::TempDir() + "/rigscope_not_a_model_" + std::to_string(getpid()) + ".gltf";
+  FILE* f = std::fopen(bad.c_str(), "wb");
+  ASSERT_NE(f, nullptr);
+  std::fputs("{ this is not a glTF file", f);
+  std::fclose(f);
+  r = io::load_rig(bad);
+  EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(r.error.empty());
+}
+
+// A constructed scene: root -> arm -> hand, one mesh of 3 vertices bound to "arm", "hand" and
+// "ghost" (no node), and a clip with no ticks per second, unsorted keys and a channel for a
+// node that does not exist.
+struct ConstructedScene : ::testing::Test {
+  aiScene* scene = new aiScene();
+  ~ConstructedScene() override { delete scene; }
+
+  static aiNode* node(const char* name, aiNode* parent, const aiVector3D& offset) {
+    aiNode* n = new aiNode(name);
+    n->mTransformation = aiMatrix4x4::Translation(offset, n->mTransformation);
+    n->mParent = parent;
+    return n;
+  }
+  static aiBone* bone(const char* name, unsigned vertex, float weight) {
+    aiBone* b = new aiBone();
+    b->mName = name;
+    b->mNumWeights = 1;
+    b->mWeights = new aiVertexWeight[1];
+    b->mWeights[0] = aiVertexWeight(vertex, weight);
+    return b;
+  }
+
+  void SetUp() override {
+    aiNode* root = node("root", nullptr, aiVector3D(0, 0, 0));
+    aiNode* arm = node("arm", root, aiVector3D(1, 0, 0));
+    aiNode* hand = node("hand", arm, aiVector3D(1, 0, 0));
+    root->addChildren(1, &arm);
+    arm->addChildren(1, &hand);
+    root->mNumMeshes = 1;
+    root->mMeshes = new unsigned[1]{0};
+    scene->mRootNode = root;
+
+    aiMesh* mesh = new aiMesh();
+    mesh->mName = "tri";
+    mesh->mNumVertices = 3;
+    mesh->mVertices = new aiVector3D[3]{aiVector3D(1, 0, 0), aiVector3D(2, 0, 0), aiVector3D(2, 1, 0)};
+    mesh->mNumFaces = 1;
+    mesh->mFaces = new aiFace[1];
+    mesh->mFaces[0].mNumIndices = 3;
+    mesh->mFaces[0].mIndices = new unsigned[3]{0, 1, 2};
+    aiMatrix4x4 to_arm, to_hand, to_ghost;
+    aiMatrix4x4::Translation(aiVector3D(-1, 0, 0), to_arm);
+    aiMatrix4x4::Translation(aiVector3D(-2, 0, 0), to_hand);
+    aiMatrix4x4::Translation(aiVector3D(-2, -1, 0), to_ghost);
+    mesh->mNumBones = 3;
+    mesh->mBones = new aiBone*[3]{bone("arm", 0, 1.0f), bone("hand", 1, 0.5f), bone("ghost", 2, 1.0f)};
+    mesh->mBones[0]->mOffsetMatrix = to_arm;
+    mesh->mBones[1]->mOffsetMatrix = to_hand;
+    mesh->mBones[2]->mOffsetMatrix = to_ghost;
+    scene->mNumMeshes = 1;
+    scene->mMeshes = new aiMesh*[1]{mesh};
+
+    aiAnimation* anim = new aiAnimation();
+    anim->mName = "wave";
+    anim->mTicksPerSecond = 0.0;
+    anim->mDuration = 50.0;
+    aiNodeAnim* ch = new aiNodeAnim();
+    ch->mNodeName = "hand";
+    ch->mNumPositionKeys = 2;
+    ch->mPositionKeys = new aiVectorKey[2]{aiVectorKey(50.0, aiVector3D(3, 0, 0)), aiVectorKey(0.0, aiVector3D(1, 0, 0))};
+    aiNodeAnim* stray = new aiNodeAnim();
+    stray->mNodeName = "tail";
+    stray->mNumRotationKeys = 1;
+    stray->mRotationKeys = new aiQuatKey[1]{aiQuatKey(0.0, aiQuaternion())};
+    anim->mNumChannels = 2;
+    anim->mChannels = new aiNodeAnim*[2]{ch, stray};
+    scene->mNumAnimations = 1;
+    scene->mAnimations = new aiAnimation*[1]{anim};
+  }
+};
+
+TEST_F(ConstructedScene, ConvertsAndWarns) {
+  const io::LoadResult r = io::convert_scene(*scene, "constructed");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const rig::Rig& rig = *r.rig;
+  EXPECT_EQ(rig::validate(rig), "");
+  ASSERT_EQ(rig.skeleton.joint_count(), 4);  // root, arm, hand, ghost
+  EXPECT_EQ(rig.skeleton.names[3], "ghost");
+  EXPECT_TRUE(rig.skeleton.flags[3] & rig::kJointSynthetic);
+  EXPECT_EQ(rig::count_code(rig.warnings, "bones.no_node"), 1);
+  EXPECT_EQ(rig::count_code(rig.warnings, "clip.ticks_per_second"), 1);
+  EXPECT_EQ(rig::count_code(rig.warnings, "clip.unsorted_keys"), 1);
+  EXPECT_EQ(rig::count_code(rig.warnings, "clip.unbound_channel"), 1);
+  EXPECT_EQ(rig::count_code(rig.warnings, "weights.sum"), 1);  // the hand vertex sums to 0.5
+  const rig::Clip& c = rig.clips[0];
+  EXPECT_EQ(c.ticks_per_second, 25.0);
+  EXPECT_NEAR(c.duration_s, 2.0f, 1e-6f);
+  const rig::Track& t = c.joints[2].translation;
+  ASSERT_EQ(t.count, 2u);
+  EXPECT_EQ(c.translation_times_s[t.first], 0.0f);  // sorted
+  EXPECT_NEAR(c.translation_times_s[t.first + 1], 2.0f, 1e-6f);
+  EXPECT_EQ(c.translation_values[t.first].x, 1.0f);
+}
+
+TEST_F(ConstructedScene, RejectsASceneWithoutNodes) {
+  aiScene empty;
+  const io::LoadResult r = io::convert_scene(empty, "empty");
+  EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(r.error.empty());
+}
+
+TEST_F(ConstructedScene, DropsOutOfRangeWeightsAndFacesWithAWarning) {
+  scene->mMeshes[0]->mBones[0]->mWeights[0].mVertexId = 99;
+  scene->mMeshes[0]->mFaces[0].mIndices[2] = 7;
+  const io::LoadResult r = io::convert_scene(*scene, "constructed");
+  ASSERT_TRUE(r.ok()) << r.error;
+  EXPECT_EQ(rig::count_code(r.rig->warnings, "weights.bad_vertex"), 1);
+  EXPECT_EQ(rig::count_code(r.rig->warnings, "mesh.bad_index"), 1);
+  EXPECT_EQ(r.rig->meshes[0].triangle_count(), 0u);
+}
+
+}  // namespace

@@ -1,0 +1,50 @@
+#include "rig/clip.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "rig/clip_fixture.h"
+
+namespace {
+
+TEST(TicksPerSecond, ZeroOrInvalidMeansTwentyFive) {
+  EXPECT_EQ(rig::effective_ticks_per_second(0.0), 25.0);
+  EXPECT_EQ(rig::effective_ticks_per_second(-3.0), 25.0);
+  EXPECT_EQ(rig::effective_ticks_per_second(std::numeric_limits<double>::quiet_NaN()), 25.0);
+  EXPECT_EQ(rig::effective_ticks_per_second(std::numeric_limits<double>::infinity()), 25.0);
+  EXPECT_EQ(rig::effective_ticks_per_second(24.0), 24.0);
+  EXPECT_EQ(rig::effective_ticks_per_second(4800.0), 4800.0);
+}
+
+TEST(ClipValidate, AcceptsAWellFormedClip) {
+  rig::Clip c = fixture::empty_clip(2, 1.0f);
+  fixture::key_translation(&c, 1, {0.0f, 1.0f}, {glm::vec3(0), glm::vec3(1)});
+  EXPECT_EQ(rig::validate(c, 2), "");
+  EXPECT_EQ(c.channel_count(), 1);
+}
+
+TEST(ClipValidate, RejectsBadInput) {
+  rig::Clip c = fixture::empty_clip(2, 1.0f);
+  EXPECT_NE(rig::validate(c, 3), "");  // joint count mismatch
+
+  rig::Clip unsorted = fixture::empty_clip(1, 1.0f);
+  fixture::key_translation(&unsorted, 0, {1.0f, 0.0f}, {glm::vec3(0), glm::vec3(1)});
+  EXPECT_NE(rig::validate(unsorted, 1), "");
+
+  rig::Clip nan_time = fixture::empty_clip(1, 1.0f);
+  fixture::key_translation(&nan_time, 0, {0.0f, std::nanf("")}, {glm::vec3(0), glm::vec3(1)});
+  EXPECT_NE(rig::validate(nan_time, 1), "");
+
+  rig::Clip outside = fixture::empty_clip(1, 1.0f);
+  outside.joints[0].translation = {5, 2, rig::Interpolation::kLinear};
+  EXPECT_NE(rig::validate(outside, 1), "");
+
+  rig::Clip no_tangents = fixture::empty_clip(1, 1.0f);
+  fixture::key_translation(&no_tangents, 0, {0.0f, 1.0f}, {glm::vec3(0), glm::vec3(1)},
+                           rig::Interpolation::kCubicSpline);
+  EXPECT_NE(rig::validate(no_tangents, 1), "");
+}
+
+}  // namespace

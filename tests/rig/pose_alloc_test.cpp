@@ -1,0 +1,62 @@
+// A frame allocates nothing: Pose::evaluate and CPU skinning run under a counting operator new.
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+#include <gtest/gtest.h>
+
+#include "rig/demo_rig.h"
+#include "rig/pose.h"
+#include "rig/skinning.h"
+
+namespace {
+std::atomic<bool> g_counting{false};
+std::atomic<long> g_allocations{0};
+}  // namespace
+
+void* operator new(std::size_t size) {
+  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
+  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
+  throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+namespace {
+
+TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
+  for (const std::string& name : rig::demo_rig_names()) {
+    rig::Rig r;
+    ASSERT_TRUE(rig::make_demo_rig(name, &r));
+    const rig::Clip& clip = r.clips[0];
+    const rig::Mesh& mesh = r.meshes[0];
+    rig::Pose pose;
+    pose.reset(r.skeleton, &clip);
+    std::vector<glm::vec3> positions(mesh.vertex_count()), normals(mesh.vertex_count());
+    g_allocations = 0;
+    g_counting = true;
+    for (int frame = 0; frame < 240; ++frame) {
+      // Forward playback, a backwards scrub every 50 frames, and the bind and rest poses.
+      const float t = frame % 50 == 49 ? 0.1f : static_cast<float>(frame) / 60.0f;
+      pose.evaluate(r.skeleton, clip, t, true);
+      rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), mesh.authored, mesh.positions.data(),
+                             mesh.normals.data(), mesh.vertex_count(), positions.data(), normals.data());
+    }
+    pose.evaluate_bind(r.skeleton);
+    pose.evaluate_rest(r.skeleton);
+    g_counting = false;
+    EXPECT_EQ(g_allocations.load(), 0) << name;
+  }
+}
+
+TEST(PoseAllocation, TheCounterSeesAllocations) {
+  g_allocations = 0;
+  g_counting = true;
+  std::vector<int>* v = new std::vector<int>(10);
+  g_counting = false;
+  delete v;
+  EXPECT_GE(g_allocations.load(), 2);
+}
+
+}  // namespace

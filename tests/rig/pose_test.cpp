@@ -1,0 +1,65 @@
+#include "rig/pose.h"
+
+#include <glm/gtc/constants.hpp>
+#include <glm/gtc/matrix_transform.hpp>
+#include <gtest/gtest.h>
+
+#include "rig/clip_fixture.h"
+#include "test_math.h"
+
+namespace {
+
+const glm::vec3 kZ(0.0f, 0.0f, 1.0f);
+
+TEST(LocalToModel, OneForwardPassOverParents) {
+  // A branching tree: 0 -> 1 -> 3 and 0 -> 2.
+  const int32_t parents[] = {-1, 0, 0, 1};
+  const glm::mat4 t = glm::translate(glm::mat4(1.0f), glm::vec3(1, 0, 0));
+  const glm::mat4 r = glm::mat4_cast(glm::angleAxis(glm::half_pi<float>(), kZ));
+  const glm::mat4 local[] = {r, t, t, t};
+  glm::mat4 model[4];
+  rig::local_to_model(parents, 4, local, model);
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(model[3][3]), glm::vec3(0, 2, 0), 1e-6f));
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(model[2][3]), glm::vec3(0, 1, 0), 1e-6f));
+}
+
+TEST(Pose, RestAndBindOfABoundAtRestChainGiveIdentitySkinning) {
+  const rig::Skeleton s = fixture::chain(4);
+  rig::Pose pose;
+  pose.reset(s, nullptr);
+  for (const glm::mat4& m : pose.skinning()) EXPECT_TRUE(testing_math::near_mat4(m, glm::mat4(1.0f), 1e-6f));
+  pose.evaluate_bind(s);
+  for (const glm::mat4& m : pose.skinning()) EXPECT_TRUE(testing_math::near_mat4(m, glm::mat4(1.0f), 1e-6f));
+}
+
+TEST(Pose, BindPoseLocalsRebuildTheBindModelMatrices) {
+  rig::Skeleton s = fixture::chain(3);
+  // Bind joint 2 somewhere its rest transform does not put it.
+  s.inverse_bind[2] = glm::inverse(glm::translate(glm::mat4(1.0f), glm::vec3(1, 3, 0)));
+  rig::Pose pose;
+  pose.reset(s, nullptr);
+  pose.evaluate_bind(s);
+  std::vector<glm::mat4> rebuilt(3);
+  rig::local_to_model(s.parents.data(), 3, pose.local().data(), rebuilt.data());
+  for (int i = 0; i < 3; ++i) EXPECT_TRUE(testing_math::near_mat4(rebuilt[i], pose.model()[i], 1e-5f));
+}
+
+TEST(Pose, EvaluateRotatesChildrenWithTheirParent) {
+  const rig::Skeleton s = fixture::chain(3);
+  rig::Clip c = fixture::empty_clip(3, 1.0f);
+  fixture::key_rotation(&c, 1, {0.0f, 1.0f}, {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::half_pi<float>(), kZ)});
+  rig::Pose pose;
+  pose.reset(s, &c);
+  pose.evaluate(s, c, 1.0f, false);
+  // Joint 1 at (1,0,0) turns 90 degrees about Z: joint 2 moves from (2,0,0) to (1,1,0).
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1, 1, 0), 1e-5f));
+  // The skinning matrix moves a bind-pose point at joint 2 to the same place.
+  const glm::vec3 p = glm::vec3(pose.skinning()[2] * glm::vec4(2, 0, 0, 1));
+  EXPECT_TRUE(testing_math::near_vec3(p, glm::vec3(1, 1, 0), 1e-5f));
+  // Looping wraps 1.5 s to 0.5 s: half the turn.
+  pose.evaluate(s, c, 1.5f, true);
+  const float h = std::sqrt(0.5f);
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1 + h, h, 0), 1e-5f));
+}
+
+}  // namespace

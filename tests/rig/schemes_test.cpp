@@ -1,0 +1,151 @@
+#include "rig/schemes.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "rig/clip_fixture.h"
+#include "rig/demo_rig.h"
+
+namespace {
+
+rig::CandidateSet set_of(const std::vector<glm::vec3>& positions) {
+  rig::CandidateSet c;
+  for (size_t i = 0; i < positions.size(); ++i) c.joints.push_back(static_cast<uint32_t>(i));
+  c.positions = positions;
+  return c;
+}
+
+// Every vertex: influences finite, in [0,1], summing to 1, joints among the candidates.
+void expect_well_formed(const rig::VertexWeights& w, const rig::CandidateSet& c, size_t vertices) {
+  ASSERT_EQ(w.vertex_count(), vertices);
+  ASSERT_EQ(rig::validate(w, vertices, 1 << 20), "");
+  for (size_t v = 0; v < vertices; ++v) {
+    ASSERT_GE(w.count(v), 1u) << "vertex " << v;
+    float sum = 0.0f;
+    for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+      ASSERT_TRUE(std::isfinite(i->weight));
+      ASSERT_GE(i->weight, 0.0f);
+      ASSERT_LE(i->weight, 1.0f);
+      ASSERT_NE(std::find(c.joints.begin(), c.joints.end(), i->joint), c.joints.end());
+      sum += i->weight;
+    }
+    ASSERT_NEAR(sum, 1.0f, 1e-6f) << "vertex " << v;
+  }
+}
+
+TEST(Scheme, NamesRoundTrip) {
+  for (rig::Scheme s : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+    rig::Scheme back = rig::Scheme::kAuthored;
+    ASSERT_TRUE(rig::parse_scheme(rig::to_string(s), &back));
+    EXPECT_EQ(back, s);
+  }
+  rig::Scheme untouched = rig::Scheme::kNearest;
+  EXPECT_FALSE(rig::parse_scheme("linear", &untouched));
+  EXPECT_EQ(untouched, rig::Scheme::kNearest);
+}
+
+TEST(Nearest, PicksTheClosestJointAndBreaksTiesByIndex) {
+  const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(2, 0, 0), glm::vec3(4, 0, 0)});
+  const std::vector<glm::vec3> v = {glm::vec3(0.9f, 0, 0), glm::vec3(1.1f, 0, 0), glm::vec3(1, 0, 0),
+                                    glm::vec3(9, 0, 0)};
+  const rig::VertexWeights w = rig::compute_nearest(v, c);
+  expect_well_formed(w, c, v.size());
+  EXPECT_EQ(w.begin(0)->joint, 0u);
+  EXPECT_EQ(w.begin(1)->joint, 1u);
+  EXPECT_EQ(w.begin(2)->joint, 0u);  // equidistant: the lower index
+  EXPECT_EQ(w.begin(3)->joint, 2u);
+}
+
+TEST(TwoBone, WeightsAreInverseDistanceShares) {
+  const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(4, 0, 0), glm::vec3(0, 50, 0)});
+  const std::vector<glm::vec3> v = {glm::vec3(1, 0, 0)};  // d1 = 1 (joint 0), d2 = 3 (joint 1)
+  const rig::VertexWeights w = rig::compute_two_bone(v, c);
+  expect_well_formed(w, c, 1);
+  ASSERT_EQ(w.count(0), 2u);
+  EXPECT_EQ(w.begin(0)[0].joint, 0u);
+  EXPECT_NEAR(w.begin(0)[0].weight, 0.75f, 1e-6f);  // d2 / (d1 + d2)
+  EXPECT_EQ(w.begin(0)[1].joint, 1u);
+  EXPECT_NEAR(w.begin(0)[1].weight, 0.25f, 1e-6f);  // d1 / (d1 + d2)
+}
+
+TEST(TwoBone, VertexOnAJointGetsWeightOne) {
+  const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(1, 0, 0)});
+  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(1, 0, 0)}, c);
+  expect_well_formed(w, c, 1);
+  ASSERT_EQ(w.count(0), 1u);
+  EXPECT_EQ(w.begin(0)->joint, 1u);
+  EXPECT_EQ(w.begin(0)->weight, 1.0f);
+}
+
+TEST(TwoBone, EquidistantJointsShareEqually) {
+  const rig::CandidateSet c = set_of({glm::vec3(-1, 0, 0), glm::vec3(1, 0, 0)});
+  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(0, 3, 0)}, c);
+  expect_well_formed(w, c, 1);
+  ASSERT_EQ(w.count(0), 2u);
+  EXPECT_NEAR(w.begin(0)[0].weight, 0.5f, 1e-6f);
+}
+
+TEST(TwoBone, CoincidentJointsGiveFiniteWeights) {
+  const rig::CandidateSet c = set_of({glm::vec3(1, 1, 1), glm::vec3(1, 1, 1), glm::vec3(5, 5, 5)});
+  // On the coincident pair (d1 = d2 = 0) and away from it (d1 = d2 > 0).
+  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(1, 1, 1), glm::vec3(1, 2, 1)}, c);
+  expect_well_formed(w, c, 2);
+  for (size_t v = 0; v < 2; ++v) {
+    ASSERT_EQ(w.count(v), 2u);
+    EXPECT_NEAR(w.begin(v)[0].weight, 0.5f, 1e-6f);
+  }
+}
+
+TEST(Schemes, DegenerateCandidateSets) {
+  const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(1)};
+  // No candidate: no influences, but well-formed offsets.
+  const rig::VertexWeights none = rig::compute_two_bone(v, rig::CandidateSet{});
+  EXPECT_EQ(rig::validate(none, 2, 0), "");
+  EXPECT_EQ(none.influences.size(), 0u);
+  EXPECT_EQ(rig::compute_nearest(v, rig::CandidateSet{}).influences.size(), 0u);
+  // One candidate: weight 1 everywhere.
+  const rig::CandidateSet one = set_of({glm::vec3(3)});
+  expect_well_formed(rig::compute_two_bone(v, one), one, 2);
+  // No vertices.
+  EXPECT_EQ(rig::compute_nearest({}, one).vertex_count(), 0u);
+  // A NaN vertex still gets one finite influence.
+  const rig::CandidateSet two = set_of({glm::vec3(0), glm::vec3(1)});
+  expect_well_formed(rig::compute_two_bone({glm::vec3(std::nanf(""))}, two), two, 1);
+  expect_well_formed(rig::compute_nearest({glm::vec3(std::nanf(""))}, two), two, 1);
+}
+
+TEST(Candidates, BonesByDefaultAllJointsOnRequest) {
+  rig::Skeleton s = fixture::chain(4);
+  s.flags[0] = 0;  // a root that binds nothing
+  EXPECT_EQ(rig::candidate_joints(s, rig::Candidates::kBones), (std::vector<uint32_t>{1, 2, 3}));
+  EXPECT_EQ(rig::candidate_joints(s, rig::Candidates::kAllJoints), (std::vector<uint32_t>{0, 1, 2, 3}));
+  for (uint8_t& f : s.flags) f = 0;  // no bones at all: every joint
+  EXPECT_EQ(rig::candidate_joints(s, rig::Candidates::kBones).size(), 4u);
+  const rig::CandidateSet c = rig::make_candidates(fixture::chain(3), rig::Candidates::kBones);
+  ASSERT_EQ(c.positions.size(), 3u);
+  EXPECT_NEAR(c.positions[2].x, 2.0f, 1e-6f);
+}
+
+TEST(Schemes, DemoArmDiffersBetweenNearestAndTwoBoneOnlyNearJoints) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  const rig::Mesh& m = arm.meshes[0];
+  const rig::CandidateSet c = rig::make_candidates(arm.skeleton, rig::Candidates::kBones);
+  const rig::VertexWeights nearest = rig::compute_weights(rig::Scheme::kNearest, m, c);
+  const rig::VertexWeights two = rig::compute_weights(rig::Scheme::kTwoBone, m, c);
+  expect_well_formed(nearest, c, m.vertex_count());
+  expect_well_formed(two, c, m.vertex_count());
+  // Nearest binds each vertex wholly; two-bone blends, so the dominant joint agrees while the
+  // dominant weight drops below 1 between joints.
+  size_t blended = 0;
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    EXPECT_EQ(rig::dominant_joint(nearest, v), rig::dominant_joint(two, v));
+    if (two.begin(v)->weight < 0.99f) ++blended;
+  }
+  EXPECT_GT(blended, m.vertex_count() / 2);
+  EXPECT_EQ(rig::compute_weights(rig::Scheme::kAuthored, m, c).influences.size(), m.authored.influences.size());
+}
+
+}  // namespace

@@ -1,0 +1,46 @@
+#include "rig/weight_stats.h"
+
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+namespace {
+
+TEST(WeightStats, CountsEveryKindOfProblem) {
+  rig::WeightsBuilder b;
+  for (uint32_t j = 0; j < 6; ++j) b.add(0, j, 1.0f / 6.0f);  // six influences, sums to 1
+  b.add(1, 0, 0.5f);                                          // sums to 0.5
+  b.add(2, 1, 1.5f);                                          // outside [0,1]
+  b.add(3, 2, std::nanf(""));                                 // not finite, and no usable weight
+  // vertex 4 has no influence
+  const rig::VertexWeights w = b.build(5);
+  rig::WeightStats s;
+  rig::accumulate(w, 6, &s);
+  EXPECT_EQ(s.vertices, 5u);
+  EXPECT_EQ(s.max_influences, 6u);
+  EXPECT_EQ(s.over_four, 1u);
+  EXPECT_EQ(s.sum_off, 2u);
+  EXPECT_EQ(s.out_of_range, 2u);
+  EXPECT_EQ(s.unweighted, 2u);
+  EXPECT_EQ(s.dominant[0], 2u);  // vertex 0 (tie -> first) and vertex 1
+  EXPECT_EQ(s.dominant[1], 1u);
+  rig::Diagnostics d;
+  rig::report(s, "authored", &d);
+  EXPECT_EQ(rig::count_code(d, "weights.over_four"), 1);
+  EXPECT_EQ(rig::count_code(d, "weights.sum"), 1);
+  EXPECT_EQ(rig::count_code(d, "weights.range"), 1);
+  EXPECT_EQ(rig::count_code(d, "weights.unweighted"), 1);
+}
+
+TEST(WeightStats, CleanWeightsRaiseNoWarning) {
+  rig::WeightsBuilder b;
+  b.add(0, 0, 0.25f);
+  b.add(0, 1, 0.75f);
+  rig::WeightStats s;
+  rig::accumulate(b.build(1), 2, &s);
+  rig::Diagnostics d;
+  rig::report(s, "authored", &d);
+  EXPECT_TRUE(d.empty());
+}
+
+}  // namespace
