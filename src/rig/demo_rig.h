@@ -16,7 +16,7 @@ std::vector<std::string> demo_rig_names();
 // unknown name.
 // - "arm": a tube 4.5 units long along +X on 5 joints one unit apart (shoulder, elbow, forearm, wrist, hand) with
 //   smooth authored weights and a 2 s bend-and-twist clip keyed at 30 fps.
-// - "mannequin": a 15-joint figure about 1.8 units tall (+Y up) built from tubes, with a 1 s
+// - "mannequin": a 16-joint figure about 1.8 units tall (+Y up) built from tubes, with a 1 s
 //   walk cycle keyed at 30 fps.
 bool make_demo_rig(const std::string& name, Rig* out);
 
