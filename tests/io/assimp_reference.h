@@ -13,8 +13,8 @@
 namespace reference {
 
 // Imports `path` with the settings rigscope uses (no post-processing, Collada names, FBX pivots
-// folded). Returns null when Assimp refuses it.
-const aiScene* import(Assimp::Importer* importer, const std::string& path);
+// folded unless `preserve_fbx_pivots`). Returns null when Assimp refuses it.
+const aiScene* import(Assimp::Importer* importer, const std::string& path, bool preserve_fbx_pivots = false);
 
 // Global transform of every node at `time_s` of animation `anim` (null: the rest pose), keyed by
 // node name; the first node of a name in depth-first order wins, as in rigscope.

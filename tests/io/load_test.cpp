@@ -13,6 +13,8 @@
 #include "io/load.h"
 #include "io/scene_convert.h"
 #include "io/test_models.h"
+#include "rig/pose.h"
+#include "rig/skinning.h"
 #include "rig/weight_stats.h"
 
 namespace {
@@ -212,6 +214,38 @@ TEST_F(ConstructedScene, ConvertsAndWarns) {
   EXPECT_EQ(c.translation_times_s[t.first], 0.0f);  // sorted
   EXPECT_NEAR(c.translation_times_s[t.first + 1], 2.0f, 1e-6f);
   EXPECT_EQ(c.translation_values[t.first].x, 1.0f);
+}
+
+// The mesh hangs under a node moved 5 units up: positions must come out in model space and the
+// rest pose (bound at rest) must skin them in place.
+TEST_F(ConstructedScene, MeshNodeTransformIsKept) {
+  aiNode* root = scene->mRootNode;
+  aiNode* body = node("body", root, aiVector3D(0, 5, 0));
+  root->addChildren(1, &body);
+  delete[] root->mMeshes;
+  root->mMeshes = nullptr;
+  root->mNumMeshes = 0;
+  body->mNumMeshes = 1;
+  body->mMeshes = new unsigned[1]{0};
+  // Offsets now map the body's space to each bone: inverse(bone global) * body global.
+  aiMatrix4x4 up;
+  aiMatrix4x4::Translation(aiVector3D(0, 5, 0), up);
+  for (unsigned b = 0; b < 3; ++b) {
+    aiBone* bone = scene->mMeshes[0]->mBones[b];
+    bone->mOffsetMatrix = bone->mOffsetMatrix * up;
+  }
+  const io::LoadResult r = io::convert_scene(*scene, "constructed");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const rig::Mesh& m = r.rig->meshes[0];
+  EXPECT_NEAR(m.positions[0].y, 5.0f, 1e-6f);
+  EXPECT_NEAR(m.positions[2].y, 6.0f, 1e-6f);
+  EXPECT_EQ(rig::count_code(r.rig->warnings, "pose.rest_differs"), 0);
+  rig::Pose pose;
+  pose.reset(r.rig->skeleton, nullptr);
+  std::vector<glm::vec3> skinned(3);
+  rig::skin_linear_blend(pose.skinning().data(), r.rig->skeleton.joint_count(), m.authored, m.positions.data(),
+                         nullptr, 3, skinned.data(), nullptr);
+  for (int v = 0; v < 3; ++v) EXPECT_LE(glm::length(skinned[v] - m.positions[v]), 1e-5f) << v;
 }
 
 TEST_F(ConstructedScene, RejectsASceneWithoutNodes) {
