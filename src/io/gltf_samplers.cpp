@@ -20,9 +20,12 @@
 //   A channel with no target.node lands on nodes[0].
 // - Node names: the glTF name when it is a non-empty string; otherwise (absent, "", or not a
 //   string) "nodes[<index in the nodes array>]". Duplicate names are kept, not made unique, and a
-//   real name that looks generated ("nodes_0") is left alone. Names over 1023 bytes are cut to
-//   1023 in the node tree but leave the channel's mNodeName empty; a name with a NUL byte does
-//   not match between the two either. Those two cases cannot be matched by name at all.
+//   real name that looks generated ("nodes_0") is left alone. A name with a NUL byte is kept
+//   whole (aiString has a length). Names over 1023 bytes are cut to 1023 in the node tree but
+//   leave the channel's mNodeName empty (length 0): such a channel matches no node by name.
+// - A .glb names nodes the same way; Assimp refuses a strided bufferView that ends right after
+//   its last element (it wants count * byteStride bytes, the spec (count - 1) * byteStride plus
+//   one element); this reader follows the spec.
 // - "Linear Scale" in InterpolationTest really uses a CUBICSPLINE sampler (a quirk of that
 //   sample file), so names are no guide to modes.
 //
@@ -38,6 +41,7 @@
 #include <cstdio>
 #include <cstring>
 #include <exception>
+#include <filesystem>
 #include <map>
 #include <utility>
 
@@ -53,7 +57,9 @@ using Bytes = std::vector<uint8_t>;
 constexpr uint64_t kMaxJsonInteger = uint64_t{1} << 53;
 // An accessor without a bufferView is all zeros and costs no bytes in the file; this caps what
 // such an accessor may make the reader allocate.
-constexpr uint64_t kMaxKeysWithoutBufferView = uint64_t{1} << 24;
+constexpr uint64_t kMaxKeysWithoutBufferView = uint64_t{1} << 20;
+// Larger files are not read: a GLB cannot be larger, and no glTF JSON is.
+constexpr uint64_t kMaxFileBytes = uint64_t{1} << 32;
 constexpr size_t kAssimpMaxNameBytes = 1023;  // aiString::MAXLEN - 1
 
 constexpr uint32_t kGlbMagic = 0x46546C67u;  // "glTF"
@@ -116,17 +122,37 @@ float decode_component(const uint8_t* p, uint64_t type) {
   }
 }
 
-bool read_whole_file(const std::string& path, Bytes* out) {
+// Reads the first `max_bytes` bytes of a regular file (no device, FIFO or folder, which could
+// block or never end) and sets *more when the file goes on past them. False with a reason.
+bool read_regular_file(const std::string& path, uint64_t max_bytes, Bytes* out, bool* more, std::string* why) {
+  out->clear();
+  *more = false;
+  std::error_code ec;
+  if (!std::filesystem::is_regular_file(path, ec)) {
+    const bool there = std::filesystem::exists(path, ec);
+    *why = "cannot read '" + path + "': " + (there ? "not a regular file" : "no such file");
+    return false;
+  }
   std::FILE* f = std::fopen(path.c_str(), "rb");
-  if (!f) return false;
+  if (!f) {
+    *why = "cannot read '" + path + "': cannot open it";
+    return false;
+  }
   uint8_t chunk[1 << 16];
   for (;;) {
-    const size_t n = std::fread(chunk, 1, sizeof chunk, f);
+    const uint64_t left = max_bytes - out->size();
+    if (left == 0) {
+      *more = std::fread(chunk, 1, 1, f) == 1;
+      break;
+    }
+    const size_t want = static_cast<size_t>(std::min<uint64_t>(left, sizeof chunk));
+    const size_t n = std::fread(chunk, 1, want, f);
     out->insert(out->end(), chunk, chunk + n);
-    if (n < sizeof chunk) break;
+    if (n < want) break;
   }
   const bool failed = std::ferror(f) != 0;
   std::fclose(f);
+  if (failed) *why = "cannot read '" + path + "': read error";
   return !failed;
 }
 
@@ -314,7 +340,7 @@ class Reader {
         fail(what + ": uri is not a string");
         return nullptr;
       }
-      if (!load_uri(uri->get_ref<const std::string&>(), what, &loaded.data)) return nullptr;
+      if (!load_uri(uri->get_ref<const std::string&>(), what, loaded.byte_length, &loaded.data)) return nullptr;
     }
     if (loaded.data.size() < loaded.byte_length) {
       fail(what + " declares " + std::to_string(loaded.byte_length) + " bytes but holds only " +
@@ -324,7 +350,8 @@ class Reader {
     return &buffers_.emplace(index, std::move(loaded)).first->second;
   }
 
-  bool load_uri(const std::string& uri, const std::string& what, Bytes* out) {
+  // Loads a buffer's uri into `out`; of an external file only the first `byte_length` bytes.
+  bool load_uri(const std::string& uri, const std::string& what, uint64_t byte_length, Bytes* out) {
     if (uri.size() >= 5 && std::equal(uri.begin(), uri.begin() + 5, "data:", [](char a, char b) {
           return (a >= 'A' && a <= 'Z' ? static_cast<char>(a - 'A' + 'a') : a) == b;
         })) {
@@ -343,7 +370,9 @@ class Reader {
     std::string relative;
     if (uri.empty() || !percent_decode(uri, &relative)) return fail(what + ": uri '" + uri + "' is not a valid path");
     const std::string file = relative[0] == '/' ? relative : folder_ + relative;
-    if (!read_whole_file(file, out)) return fail(what + ": cannot read '" + file + "'");
+    std::string why;
+    bool more = false;  // bytes past byteLength are never used
+    if (!read_regular_file(file, byte_length, out, &more, &why)) return fail(what + ": " + why);
     return true;
   }
 
@@ -620,8 +649,10 @@ bool split_glb(const Bytes& file, size_t* json_begin, size_t* json_size, Bytes* 
 
 bool read_modes(const std::string& path, std::vector<GltfAnimationModes>* out, std::string* error) {
   Bytes file;
-  if (!read_whole_file(path, &file)) {
-    *error = "cannot read '" + path + "'";
+  bool more = false;
+  if (!read_regular_file(path, kMaxFileBytes, &file, &more, error)) return false;
+  if (more) {
+    *error = "'" + path + "' is larger than " + std::to_string(kMaxFileBytes) + " bytes";
     return false;
   }
   size_t json_begin = 0, json_size = file.size();

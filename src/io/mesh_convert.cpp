@@ -34,7 +34,8 @@ void convert_meshes(ConvertContext* ctx) {
   const aiScene& scene = *ctx->scene;
   rig::Rig& r = ctx->rig;
   const int joints = r.skeleton.joint_count();
-  size_t skipped_faces = 0, bad_indices = 0, bad_weight_vertices = 0, null_bones = 0;
+  size_t skipped_faces = 0, bad_indices = 0, bad_weight_vertices = 0, null_bones = 0, rigid_meshes = 0;
+  std::string rigid_names;
   std::vector<size_t> bone_weight_count(static_cast<size_t>(joints), 0);
   std::vector<uint8_t> bone_listed(static_cast<size_t>(joints), 0);
 
@@ -114,8 +115,7 @@ void convert_meshes(ConvertContext* ctx) {
       // A mesh without bones moves rigidly with its node: bind every vertex to that joint.
       const uint32_t j = static_cast<uint32_t>(ctx->nodes[node].joint);
       for (unsigned v = 0; v < nv; ++v) builder.add(v, j, 1.0f);
-      ctx->warn("mesh.rigid", "mesh '" + mesh.name + "' has no bones: bound rigidly to its node '" +
-                                  r.skeleton.names[j] + "'");
+      if (rigid_meshes++ < 3) rigid_names += (rigid_meshes > 1 ? ", '" : "'") + mesh.name + "'";
     }
     size_t dropped = 0;
     mesh.authored = builder.build(nv, &dropped);
@@ -123,6 +123,9 @@ void convert_meshes(ConvertContext* ctx) {
     r.meshes.push_back(std::move(mesh));
   }
 
+  if (rigid_meshes > 0)
+    ctx->warn("mesh.rigid", std::to_string(rigid_meshes) + " meshes have no bones (" + rigid_names +
+                                (rigid_meshes > 3 ? ", ..." : "") + "): each is bound rigidly to the node that holds it");
   if (skipped_faces > 0)
     ctx->warn("mesh.non_triangle", std::to_string(skipped_faces) + " point or line primitives are not drawn");
   if (bad_indices > 0)

@@ -123,7 +123,7 @@ TEST_P(InspectReal, WeightsJsonCoversEveryVertexWithNormalisedComputedWeights) {
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(RealModels, InspectReal, ::testing::ValuesIn(test_models::skinned_models()),
+INSTANTIATE_TEST_SUITE_P(RealModels, InspectReal, ::testing::ValuesIn(test_models::named_models()),
                          [](const auto& p) { return test_models::label_of(p.param); });
 
 TEST(InspectInvalid, EveryFileAssimpRefusesExitsTwoWithOneLine) {

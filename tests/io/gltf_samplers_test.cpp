@@ -459,6 +459,29 @@ TEST(GltfSamplersNaming, UnnamedDuplicateAndOddNamesMatchAssimp) {
   expect_matches_assimp(path, modes);
 }
 
+// Assimp's aiString holds 1023 bytes: a longer name is cut to that in the node tree (and, in
+// Assimp 5.2.5, left empty in the channel, so such a channel cannot be matched by name).
+TEST(GltfSamplersNaming, LongNamesAreCutLikeAssimpsNodeTree) {
+  GltfBuilder b;
+  const std::string long_name(1500, 'L');
+  const int n = b.node({{"name", long_name}});
+  const int times = b.floats({0.0f, 1.0f}, "SCALAR", 1);
+  const int moves = b.floats({0, 0, 0, 1, 2, 3}, "VEC3", 3);
+  b.animation("long", {{n, "translation", times, moves, nullptr}});
+  const std::string path = temp_prefix() + "long.gltf";
+  write_file(path, b.json_data_uri());
+  std::vector<GltfAnimationModes> modes;
+  std::string error;
+  ASSERT_TRUE(read_gltf_sampler_modes(path, &modes, &error)) << error;
+  ASSERT_EQ(modes.at(0).channels.size(), 1u);
+  EXPECT_EQ(modes[0].channels[0].node_name, long_name.substr(0, 1023));
+  Assimp::Importer importer;
+  const aiScene* scene = importer.ReadFile(path, 0);
+  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
+  const aiString& tree_name = scene->mRootNode->mName;  // the only node becomes the root
+  EXPECT_EQ(std::string(tree_name.data, tree_name.length), modes[0].channels[0].node_name);
+}
+
 // A .glb with its BIN chunk, strided and offset accessors, and cubic-spline tangents to check.
 // `tight` ends the strided view right after its last element, as the glTF spec allows (Assimp
 // 5.2.5 refuses that: it wants count * byteStride bytes).
@@ -656,6 +679,8 @@ TEST(GltfSamplersBadInput, MissingBufferFile) {
   EXPECT_NE(error.find("no_such_file.bin"), std::string::npos) << error;
   expect_failure_of_json(cubic_file().json("http://example.com/a.bin"), "http.gltf");
   expect_failure_of_json(cubic_file().json(""), "no_uri.gltf");  // no uri outside a .glb
+  expect_failure_of_json(cubic_file().json("/dev/zero"), "device.gltf");  // never read: no regular file
+  expect_failure_of_json(cubic_file().json("."), "folder.gltf");
 }
 
 TEST(GltfSamplersBadInput, TruncatedGlb) {

@@ -21,6 +21,12 @@ std::vector<Model> skinned_models() {
   };
 }
 
+std::vector<Model> named_models() {
+  std::vector<Model> all = skinned_models();
+  all.push_back({"shared_interpolation_test", std::string(RIGSCOPE_SHARED_MODELS) + "/interpolation_test.gltf"});
+  return all;
+}
+
 bool available(const Model& model) { return std::filesystem::is_regular_file(model.path); }
 
 std::string label_of(const Model& model) { return model.label; }

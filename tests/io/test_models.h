@@ -18,6 +18,9 @@ std::vector<Model> skinned_models();
 // Prints the label in test output instead of the struct's bytes.
 inline void PrintTo(const Model& model, std::ostream* os) { *os << model.label; }
 
+// skinned_models() plus the unskinned, node-animated glTF InterpolationTest.
+std::vector<Model> named_models();
+
 // True when the file exists; tests skip with a message otherwise.
 bool available(const Model& model);
 
