@@ -4,6 +4,7 @@ add_library(rigscope_rig STATIC
   rig/demo_rig.cpp
   rig/diagnostics.cpp
   rig/mesh.cpp
+  rig/packed_weights.cpp
   rig/pose.cpp
   rig/rig.cpp
   rig/sampler.cpp
