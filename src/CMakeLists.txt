@@ -20,11 +20,13 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm PRIVATE rigscope_warnings)
 # src/io: the only code that includes Assimp.
 add_library(rigscope_io STATIC
   io/clip_convert.cpp
+  io/gltf_interpolation.cpp
+  io/gltf_samplers.cpp
   io/load.cpp
   io/mesh_convert.cpp
   io/scene_convert.cpp
   io/skeleton_convert.cpp)
-target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp rigscope_warnings)
+target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlohmann_json::nlohmann_json rigscope_warnings)
 
 # src/app: command line.
 add_library(rigscope_app STATIC

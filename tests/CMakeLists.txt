@@ -40,10 +40,12 @@ rigscope_test(io_tests
   SOURCES
     io/assimp_reference.cpp
     io/bind_skinning_test.cpp
+    io/gltf_interpolation_test.cpp
+    io/gltf_samplers_test.cpp
     io/load_test.cpp
     io/reference_pose_test.cpp
     io/test_models.cpp
-  LIBS rigscope_io assimp::assimp)
+  LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)
 
 rigscope_test(app_tests
   SOURCES

@@ -39,7 +39,11 @@ json to_json(const InspectReport& report) {
                      {"duration_ticks", c.duration_ticks},
                      {"ticks_per_second", c.ticks_per_second},
                      {"ticks_per_second_raw", c.ticks_per_second_raw},
-                     {"channels", c.channel_count()}});
+                     {"channels", c.channel_count()},
+                     {"tracks",
+                      {{"linear", c.track_count(rig::Interpolation::kLinear)},
+                       {"step", c.track_count(rig::Interpolation::kStep)},
+                       {"cubic_spline", c.track_count(rig::Interpolation::kCubicSpline)}}}});
   json schemes = json::object();
   for (const SchemeReport& sr : report.schemes) {
     json js = stats_json(sr.stats, s);

@@ -8,6 +8,7 @@
 #include <assimp/config.h>
 #include <assimp/scene.h>
 
+#include "io/gltf_interpolation.h"
 #include "io/scene_convert.h"
 
 namespace io {
@@ -46,6 +47,14 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       return result;
     }
     result = convert_scene(*scene, path);
+    if (result.ok() && detail::looks_like_gltf(path)) {
+      detail::restore_gltf_interpolation(path, &*result.rig);
+      const std::string problem = rig::validate(*result.rig);
+      if (!problem.empty()) {
+        result = LoadResult{};
+        result.error = "inconsistent data after restoring glTF interpolation: " + problem;
+      }
+    }
   } catch (const std::bad_alloc&) {
     result = LoadResult{};
     result.error = "out of memory while importing";

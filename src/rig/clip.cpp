@@ -10,6 +10,22 @@ int Clip::channel_count() const {
   return n;
 }
 
+int Clip::track_count(Interpolation mode) const {
+  int n = 0;
+  for (const JointChannels& j : joints)
+    for (const Track* t : {&j.translation, &j.rotation, &j.scale}) n += (t->count > 0 && t->interpolation == mode) ? 1 : 0;
+  return n;
+}
+
+const char* to_string(Interpolation mode) {
+  switch (mode) {
+    case Interpolation::kLinear: return "linear";
+    case Interpolation::kStep: return "step";
+    case Interpolation::kCubicSpline: return "cubic spline";
+  }
+  return "?";
+}
+
 double effective_ticks_per_second(double raw) { return (std::isfinite(raw) && raw > 0.0) ? raw : 25.0; }
 
 namespace {

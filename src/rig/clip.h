@@ -63,7 +63,12 @@ struct Clip {
 
   // Number of joints with at least one animated track.
   int channel_count() const;
+  // Number of tracks with keys that use `mode`.
+  int track_count(Interpolation mode) const;
 };
+
+// Returns "linear", "step" or "cubic spline".
+const char* to_string(Interpolation mode);
 
 // Returns the effective ticks per second for a raw value: the value itself when it is finite
 // and positive, else 25 (what Assimp's own viewer assumes).

@@ -24,31 +24,9 @@ using io::detail::read_gltf_sampler_modes;
 using Json = nlohmann::json;
 using Bytes = std::vector<uint8_t>;
 
-// The project root, from this file's path (tests/io/gltf_samplers_test.cpp), so that the models
-// are found whichever folder the test runs in; CMake's definitions win when given.
-std::string project_root() {
-  const std::string file = __FILE__;
-  const std::string tail = "tests/io/gltf_samplers_test.cpp";
-  if (file.size() >= tail.size() && file.compare(file.size() - tail.size(), tail.size(), tail) == 0)
-    return file.substr(0, file.size() - tail.size());
-  return "./";
-}
+std::string shared_models() { return RIGSCOPE_SHARED_MODELS; }
 
-std::string shared_models() {
-#ifdef RIGSCOPE_SHARED_MODELS
-  return RIGSCOPE_SHARED_MODELS;
-#else
-  return project_root() + "../shared/models";
-#endif
-}
-
-std::string assimp_models() {
-#ifdef RIGSCOPE_ASSIMP_MODELS
-  return RIGSCOPE_ASSIMP_MODELS;
-#else
-  return "/usr/share/assimp/models";
-#endif
-}
+std::string assimp_models() { return RIGSCOPE_ASSIMP_MODELS; }
 
 bool exists(const std::string& path) {
   std::ifstream f(path, std::ios::binary);

@@ -23,6 +23,9 @@ TEST(ClipValidate, AcceptsAWellFormedClip) {
   fixture::key_translation(&c, 1, {0.0f, 1.0f}, {glm::vec3(0), glm::vec3(1)});
   EXPECT_EQ(rig::validate(c, 2), "");
   EXPECT_EQ(c.channel_count(), 1);
+  EXPECT_EQ(c.track_count(rig::Interpolation::kLinear), 1);
+  EXPECT_EQ(c.track_count(rig::Interpolation::kStep), 0);
+  EXPECT_STREQ(rig::to_string(rig::Interpolation::kCubicSpline), "cubic spline");
 }
 
 TEST(ClipValidate, RejectsBadInput) {

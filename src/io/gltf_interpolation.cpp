@@ -1,0 +1,98 @@
+#include "io/gltf_interpolation.h"
+
+#include <algorithm>
+#include <cctype>
+#include <fstream>
+#include <unordered_map>
+
+#include "io/gltf_samplers.h"
+
+namespace io::detail {
+
+namespace {
+
+bool ends_with(std::string s, const std::string& suffix) {
+  std::transform(s.begin(), s.end(), s.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
+}
+
+// Copies a cubic-spline track's tangents into the clip's tangent arrays, sized on first use to
+// the clip's key arrays (zeros for tracks that are not cubic).
+template <class T>
+void put_tangents(const rig::Track& track, const std::vector<T>& in, const std::vector<T>& out, size_t key_count,
+                  std::vector<T>* clip_in, std::vector<T>* clip_out) {
+  if (clip_in->size() != key_count) clip_in->assign(key_count, T{});
+  if (clip_out->size() != key_count) clip_out->assign(key_count, T{});
+  std::copy(in.begin(), in.end(), clip_in->begin() + track.first);
+  std::copy(out.begin(), out.end(), clip_out->begin() + track.first);
+}
+
+}  // namespace
+
+bool looks_like_gltf(const std::string& path) {
+  if (ends_with(path, ".gltf") || ends_with(path, ".glb")) return true;
+  std::ifstream f(path, std::ios::binary);
+  char magic[4] = {0, 0, 0, 0};
+  f.read(magic, 4);
+  return f.gcount() == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
+}
+
+void restore_gltf_interpolation(const std::string& path, rig::Rig* r) {
+  std::vector<GltfAnimationModes> modes;
+  std::string error;
+  if (!read_gltf_sampler_modes(path, &modes, &error)) {
+    if (!r->clips.empty())
+      r->warnings.push_back({"gltf.modes", "cannot read the glTF interpolation modes (" + error +
+                                               "): every channel is shown as linear"});
+    return;
+  }
+  std::unordered_map<std::string, int> joint_by_name;  // load-time only
+  for (int j = r->skeleton.joint_count(); j-- > 0;) joint_by_name[r->skeleton.names[j]] = j;
+
+  size_t steps = 0, cubics = 0, mismatched = 0;
+  const size_t clips = std::min(modes.size(), r->clips.size());
+  for (size_t c = 0; c < clips; ++c) {
+    rig::Clip& clip = r->clips[c];
+    for (const GltfChannelMode& m : modes[c].channels) {
+      if (m.interpolation == rig::Interpolation::kLinear) continue;
+      auto it = joint_by_name.find(m.node_name);
+      if (it == joint_by_name.end()) {
+        ++mismatched;
+        continue;
+      }
+      rig::JointChannels& jc = clip.joints[static_cast<size_t>(it->second)];
+      rig::Track& track = m.path == 't' ? jc.translation : m.path == 'r' ? jc.rotation : jc.scale;
+      const bool cubic = m.interpolation == rig::Interpolation::kCubicSpline;
+      const size_t tangents = m.path == 'r' ? m.rotation_in_tangents.size() : m.in_tangents.size();
+      if (track.count != m.key_count || (cubic && tangents != m.key_count)) {
+        ++mismatched;
+        continue;
+      }
+      track.interpolation = m.interpolation;
+      if (!cubic) {
+        ++steps;
+        continue;
+      }
+      ++cubics;
+      if (m.path == 't') {
+        put_tangents(track, m.in_tangents, m.out_tangents, clip.translation_values.size(),
+                     &clip.translation_in_tangents, &clip.translation_out_tangents);
+      } else if (m.path == 'r') {
+        put_tangents(track, m.rotation_in_tangents, m.rotation_out_tangents, clip.rotation_values.size(),
+                     &clip.rotation_in_tangents, &clip.rotation_out_tangents);
+      } else {
+        put_tangents(track, m.in_tangents, m.out_tangents, clip.scale_values.size(), &clip.scale_in_tangents,
+                     &clip.scale_out_tangents);
+      }
+    }
+  }
+  if (steps + cubics > 0)
+    r->warnings.push_back({"clip.interpolation", std::to_string(steps) + " STEP and " + std::to_string(cubics) +
+                                                     " CUBICSPLINE channels restored from the glTF file "
+                                                     "(Assimp reports every channel as linear)"});
+  if (mismatched > 0)
+    r->warnings.push_back({"gltf.modes", std::to_string(mismatched) +
+                                             " STEP or CUBICSPLINE channels do not match the keys Assimp gave: shown as linear"});
+}
+
+}  // namespace io::detail

@@ -1,0 +1,22 @@
+#pragma once
+// Internal to src/io: restores the interpolation modes and cubic-spline tangents of a glTF
+// file's animations onto the clips Assimp produced (Assimp 5.2.5 reports every channel as
+// linear; see gltf_samplers.cpp for what it does exactly).
+
+#include <string>
+
+#include "rig/rig.h"
+
+namespace io::detail {
+
+// True when `path` starts with glTF's binary magic or ends in .gltf / .glb (any case).
+bool looks_like_gltf(const std::string& path);
+
+// Reads the sampler modes of the glTF file at `path` and applies them to `rig`'s clips (clip i
+// is the file's animation i). A channel whose key count differs from the track rigscope kept
+// (keys dropped or reordered on load) stays linear and is counted in a warning; a file whose
+// modes cannot be read leaves every clip linear with a warning ("gltf.modes"). Restored modes
+// are summarised in one "clip.interpolation" note.
+void restore_gltf_interpolation(const std::string& path, rig::Rig* rig);
+
+}  // namespace io::detail
