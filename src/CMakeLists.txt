@@ -20,6 +20,7 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm PRIVATE rigscope_warnings)
 # src/io: the only code that includes Assimp.
 add_library(rigscope_io STATIC
   io/clip_convert.cpp
+  io/gltf_bytes.cpp
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp
   io/load.cpp

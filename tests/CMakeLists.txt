@@ -40,6 +40,7 @@ rigscope_test(io_tests
   SOURCES
     io/assimp_reference.cpp
     io/bind_skinning_test.cpp
+    io/gltf_bytes_test.cpp
     io/gltf_interpolation_test.cpp
     io/gltf_samplers_test.cpp
     io/load_test.cpp

@@ -52,9 +52,9 @@ bool percent_decode(const std::string& in, std::string* out);
 // Splits the .glb `file` (whose magic the caller has checked) by its header's length: the first
 // chunk, which must be JSON, is file[*json_begin, *json_begin + *json_size), and the first BIN
 // chunk, when there is one, is copied to `bin` with *has_bin set; other chunks and bytes past the
-// header's length are ignored. Returns false with a sentence in *error when the file is under 20
-// bytes, not version 2, shorter than its header says, or a chunk does not fit; outputs are then
-// unspecified.
+// header's length are ignored. Returns false with a sentence in *error (outputs then unspecified)
+// when the file is under 20 bytes, not version 2, shorter than its header says, or has no JSON
+// first chunk or a chunk that does not fit.
 bool split_glb(const std::vector<uint8_t>& file, size_t* json_begin, size_t* json_size, std::vector<uint8_t>* bin,
                bool* has_bin, std::string* error);
 
