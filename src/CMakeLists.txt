@@ -29,14 +29,47 @@ add_library(rigscope_io STATIC
   io/skeleton_convert.cpp)
 target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlohmann_json::nlohmann_json rigscope_warnings)
 
+# src/render: OpenGL 3.3 drawing (knows rig/, never ImGui).
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+add_library(rigscope_render STATIC
+  render/flat_geometry.cpp
+  render/gl_program.cpp
+  render/gpu_buffers.cpp
+  render/gpu_mesh.cpp
+  render/offscreen.cpp
+  render/orbit_camera.cpp
+  render/scene_renderer.cpp
+  render/shader_source.cpp
+  render/vertex_colors.cpp)
+target_link_libraries(rigscope_render PUBLIC rigscope_rig glad PRIVATE PkgConfig::STB rigscope_warnings)
+target_compile_definitions(rigscope_render PRIVATE RIGSCOPE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
+
+# The shaders are read at run time from "shaders" next to the executable: keep a copy there.
+file(GLOB rigscope_shader_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+set(rigscope_shader_copies "")
+foreach(shader IN LISTS rigscope_shader_files)
+  get_filename_component(name ${shader} NAME)
+  add_custom_command(OUTPUT ${CMAKE_CURRENT_BINARY_DIR}/shaders/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy_if_different ${shader} ${CMAKE_CURRENT_BINARY_DIR}/shaders/${name}
+    DEPENDS ${shader} VERBATIM)
+  list(APPEND rigscope_shader_copies ${CMAKE_CURRENT_BINARY_DIR}/shaders/${name})
+endforeach()
+add_custom_target(rigscope_shaders ALL DEPENDS ${rigscope_shader_copies})
+
 # src/app: command line.
 add_library(rigscope_app STATIC
+  app/gl_context.cpp
   app/inspect_command.cpp
   app/inspect_report.cpp
+  app/render_command.cpp
   app/rig_json.cpp
+  app/rig_session.cpp
   app/rig_source.cpp
   app/weights_command.cpp)
-target_link_libraries(rigscope_app PUBLIC rigscope_io nlohmann_json::nlohmann_json PRIVATE rigscope_warnings)
+target_link_libraries(rigscope_app PUBLIC rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw
+  PRIVATE rigscope_warnings)
 
 add_executable(rigscope app/main.cpp)
 target_link_libraries(rigscope PRIVATE rigscope_app CLI11::CLI11 rigscope_warnings)
+add_dependencies(rigscope rigscope_shaders)

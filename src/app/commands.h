@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "render/vertex_colors.h"
 #include "rig/schemes.h"
 
 namespace app {
@@ -29,6 +30,28 @@ struct WeightsArgs {
 
 // `rigscope weights`: writes every vertex's weights under one scheme as JSON.
 int run_weights(const WeightsArgs& args);
+
+// Where the headless camera looks from.
+enum class CameraView : uint8_t { kThreeQuarter, kFront, kSide, kTop };
+
+struct RenderArgs {
+  std::string source;
+  std::string output;  // PNG path; written to a temporary file first and renamed into place
+  int width = 800, height = 600;
+  rig::Scheme scheme = rig::Scheme::kAuthored;
+  rig::Candidates candidates = rig::Candidates::kBones;
+  render::ViewMode view = render::ViewMode::kShaded;
+  std::string joint;          // selected joint by name ("" = none; heatmaps need one)
+  int animation_index = 0;    // clip to pose; ignored for a rig without clips unless set
+  bool animation_index_set = false;
+  float animation_time_s = 0.0f;
+  bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = true;
+  CameraView camera = CameraView::kThreeQuarter;
+};
+
+// `rigscope render`: draws one frame offscreen through the editor's renderer and writes a PNG,
+// then prints its path. Needs a display (xvfb-run works); without one it exits 2 with a reason.
+int run_render(const RenderArgs& args);
 
 // Prints "rigscope: cannot load 'SOURCE': REASON" to stderr and returns kExitBadInput.
 int report_load_failure(const std::string& source, const std::string& reason);

@@ -16,6 +16,27 @@ const std::map<std::string, rig::Scheme> kSchemeNames = {{"authored", rig::Schem
                                                          {"nearest", rig::Scheme::kNearest},
                                                          {"two-bone", rig::Scheme::kTwoBone}};
 
+const std::map<std::string, render::ViewMode> kViewNames = {{"shaded", render::ViewMode::kShaded},
+                                                             {"heatmap", render::ViewMode::kHeatmap},
+                                                             {"dominant", render::ViewMode::kDominant},
+                                                             {"influences", render::ViewMode::kInfluences},
+                                                             {"weight-sum", render::ViewMode::kWeightSum}};
+const std::map<std::string, app::CameraView> kCameraNames = {{"three-quarter", app::CameraView::kThreeQuarter},
+                                                             {"front", app::CameraView::kFront},
+                                                             {"side", app::CameraView::kSide},
+                                                             {"top", app::CameraView::kTop}};
+
+// Parses "W,H" with both in 1..16384.
+bool parse_resolution(const std::string& text, int* w, int* h) {
+  int a = 0, b = 0;
+  char extra = 0;
+  if (std::sscanf(text.c_str(), "%d,%d%c", &a, &b, &extra) != 2 || a < 1 || b < 1 || a > 16384 || b > 16384)
+    return false;
+  *w = a;
+  *h = b;
+  return true;
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -44,6 +65,36 @@ int main(int argc, char** argv) {
       ->default_str("bones");
   weights_cmd->add_option("--output,-o", weights.output, "JSON file to write")->required();
 
+  app::RenderArgs render;
+  render.source = app::kDefaultSource;
+  std::string resolution = "800,600";
+  CLI::App* render_cmd = cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
+  render_cmd->add_option("FILE", render.source, "Model file, or demo:arm / demo:mannequin")->capture_default_str();
+  render_cmd->add_option("--output,-o", render.output, "PNG file to write")->required();
+  render_cmd->add_option("--resolution", resolution, "Image size W,H in pixels")->capture_default_str();
+  render_cmd->add_option("--scheme", render.scheme, "Weighting scheme")
+      ->transform(CLI::CheckedTransformer(kSchemeNames, CLI::ignore_case))
+      ->default_str("authored");
+  render_cmd->add_option("--candidates", render.candidates, "Joints the computed schemes may bind to")
+      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
+      ->default_str("bones");
+  render_cmd->add_option("--view", render.view, "What the mesh colour shows")
+      ->transform(CLI::CheckedTransformer(kViewNames, CLI::ignore_case))
+      ->default_str("shaded");
+  render_cmd->add_option("--joint", render.joint, "Selected joint (by name): the heatmap's joint, highlighted bones");
+  render_cmd->add_option("--animation-index", render.animation_index, "Clip to pose (0-based)")->capture_default_str();
+  render_cmd->add_option("--animation-time", render.animation_time_s, "Time in the clip, seconds (clamped to the clip)")
+      ->capture_default_str();
+  render_cmd->add_flag("--bones", render.bones, "Draw bone gizmos");
+  render_cmd->add_flag("--xray", render.xray, "Draw bones over the mesh");
+  render_cmd->add_flag("--wireframe", render.wireframe, "Draw triangle edges over the mesh");
+  render_cmd->add_flag("--bind-pose", render.bind_pose, "Draw the bind pose instead of the clip");
+  render_cmd->add_flag("!--no-grid", render.grid, "Hide the ground grid");
+  render_cmd->add_flag("!--show-zero-weight", render.dark_zero, "Heatmap: paint zero-weight vertices blue, not dark");
+  render_cmd->add_option("--camera", render.camera, "Camera direction")
+      ->transform(CLI::CheckedTransformer(kCameraNames, CLI::ignore_case))
+      ->default_str("three-quarter");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -56,6 +107,14 @@ int main(int argc, char** argv) {
   }
 
   if (*weights_cmd) return app::run_weights(weights);
+  if (*render_cmd) {
+    if (!parse_resolution(resolution, &render.width, &render.height)) {
+      std::fprintf(stderr, "rigscope: --resolution takes W,H with each from 1 to 16384, not '%s'\n", resolution.c_str());
+      return app::kExitBadInput;
+    }
+    render.animation_index_set = render_cmd->count("--animation-index") > 0;
+    return app::run_render(render);
+  }
   // Without a subcommand rigscope inspects; the editor takes this place once it exists.
   return app::run_inspect(inspect);
 }

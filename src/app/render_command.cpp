@@ -1,0 +1,98 @@
+#include <cstdio>
+#include <iostream>
+
+#include "app/commands.h"
+#include "app/gl_context.h"
+#include "app/rig_session.h"
+#include "app/rig_source.h"
+#include "render/offscreen.h"
+#include "render/orbit_camera.h"
+#include "render/scene_renderer.h"
+#include "render/shader_source.h"
+
+namespace app {
+
+namespace {
+
+int fail(const std::string& message) {
+  std::fprintf(stderr, "rigscope: %s\n", message.c_str());
+  return kExitBadInput;
+}
+
+void place_camera(CameraView view, const render::Bounds& bounds, render::OrbitCamera* camera) {
+  switch (view) {
+    case CameraView::kFront: camera->view_front(); break;
+    case CameraView::kSide: camera->view_side(); break;
+    case CameraView::kTop: camera->view_top(); break;
+    case CameraView::kThreeQuarter: break;
+  }
+  camera->frame(bounds);
+}
+
+}  // namespace
+
+int run_render(const RenderArgs& args) {
+  io::LoadResult loaded = load_source(args.source);
+  if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
+  const rig::Rig& r = *loaded.rig;
+  int joint = -1;
+  if (!args.joint.empty()) {
+    joint = rig::find_joint(r.skeleton, args.joint);
+    if (joint < 0) return fail("no joint named '" + args.joint + "' in '" + args.source + "'");
+  }
+  if (args.animation_index_set && (args.animation_index < 0 || args.animation_index >= static_cast<int>(r.clips.size())))
+    return fail("animation index " + std::to_string(args.animation_index) + " is out of range: '" + args.source +
+                "' has " + std::to_string(r.clips.size()) + " clips");
+
+  const int clip_count = static_cast<int>(r.clips.size());
+  RigSession session;
+  session.set_scheme(args.scheme);
+  session.set_candidates(args.candidates);
+  session.set_view_mode(args.view);
+  session.set_dark_zero_weight(args.dark_zero);
+  session.reset(std::move(*loaded.rig));
+  session.set_selected_joint(joint);
+  session.set_clip(clip_count == 0 ? -1 : args.animation_index);
+  session.evaluate(args.animation_time_s, false, args.bind_pose);
+
+  GlContext context;
+  std::string error;
+  if (!context.create(64, 64, "rigscope render", false, &error)) return fail("cannot render: " + error);
+  const std::string shader_dir = render::find_shader_dir();
+  if (shader_dir.empty()) return fail("cannot find the shaders folder (set RIGSCOPE_SHADER_DIR)");
+  render::SceneRenderer renderer;
+  if (!renderer.init(shader_dir, &error)) return fail("shader error: " + error);
+  render::Offscreen target;
+  if (!target.create(args.width, args.height, &error)) return fail("cannot render: " + error);
+
+  const rig::Rig& rig = session.rig();
+  renderer.load(rig);
+  for (size_t m = 0; m < rig.meshes.size(); ++m) {
+    renderer.set_weights(m, session.packed()[m]);
+    renderer.set_colors(m, session.colors()[m]);
+  }
+  // Frame the bind-pose meshes together with the posed joints, so that a bent limb stays in view
+  // and every scheme and view of the same pose gets the same camera.
+  render::Bounds framed = renderer.bounds();
+  for (const glm::mat4& m : session.pose().model()) framed.add(glm::vec3(m[3]));
+  render::OrbitCamera camera;
+  place_camera(args.camera, framed, &camera);
+  render::DrawOptions options;
+  options.view = camera.view();
+  options.projection = camera.projection(static_cast<float>(args.width) / static_cast<float>(args.height));
+  options.light_dir = glm::normalize(camera.eye() - camera.target());
+  options.show_grid = args.grid;
+  options.show_bones = args.bones;
+  options.xray = args.xray;
+  options.wireframe = args.wireframe;
+  options.selected_joint = session.selected_joint();
+  target.bind();
+  renderer.draw(rig.skeleton, session.pose().skinning(), session.pose().model(), options);
+  std::vector<uint8_t> pixels;
+  target.read_rgba(&pixels);
+  if (!render::write_png(args.output, args.width, args.height, pixels, &error)) return fail(error);
+  std::cout << args.output << "\n";
+  return kExitOk;
+}
+
+}  // namespace app

@@ -1,0 +1,83 @@
+#include "app/rig_session.h"
+
+#include <chrono>
+
+namespace app {
+
+void RigSession::reset(rig::Rig r) {
+  rig_ = std::move(r);
+  loaded_ = true;
+  candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
+  if (color_options_.selected_joint >= rig_.skeleton.joint_count()) color_options_.selected_joint = -1;
+  clip_ = rig_.clips.empty() ? -1 : 0;
+  pose_.reset(rig_.skeleton, current_clip());
+  weights_.assign(rig_.meshes.size(), rig::VertexWeights{});
+  packed_.assign(rig_.meshes.size(), rig::PackedWeights{});
+  colors_.assign(rig_.meshes.size(), {});
+  recompute_weights();
+}
+
+double RigSession::set_scheme(rig::Scheme scheme) {
+  scheme_ = scheme;
+  if (loaded_) recompute_weights();
+  return last_compute_ms_;
+}
+
+double RigSession::set_candidates(rig::Candidates candidates) {
+  candidates_ = candidates;
+  if (loaded_) {
+    candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
+    recompute_weights();
+  }
+  return last_compute_ms_;
+}
+
+void RigSession::recompute_weights() {
+  const auto start = std::chrono::steady_clock::now();
+  for (size_t m = 0; m < rig_.meshes.size(); ++m)
+    weights_[m] = rig::compute_weights(scheme_, rig_.meshes[m], candidate_set_);
+  last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+  for (size_t m = 0; m < rig_.meshes.size(); ++m) rig::pack_weights(weights_[m], &packed_[m]);
+  ++weights_version_;
+  recolor();
+}
+
+void RigSession::recolor() {
+  for (size_t m = 0; m < rig_.meshes.size(); ++m) {
+    color_options_.material = glm::vec3(rig_.meshes[m].color);
+    render::vertex_colors(weights_[m], color_options_, &colors_[m]);
+  }
+  ++colors_version_;
+}
+
+void RigSession::set_view_mode(render::ViewMode mode) {
+  color_options_.mode = mode;
+  if (loaded_) recolor();
+}
+
+void RigSession::set_selected_joint(int joint) {
+  color_options_.selected_joint = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
+  if (loaded_) recolor();
+}
+
+void RigSession::set_dark_zero_weight(bool dark) {
+  color_options_.dark_zero_weight = dark;
+  if (loaded_) recolor();
+}
+
+void RigSession::set_clip(int clip) {
+  clip_ = (clip >= 0 && clip < static_cast<int>(rig_.clips.size())) ? clip : -1;
+  pose_.reset(rig_.skeleton, current_clip());
+}
+
+void RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
+  if (bind_pose) {
+    pose_.evaluate_bind(rig_.skeleton);
+  } else if (const rig::Clip* c = current_clip()) {
+    pose_.evaluate(rig_.skeleton, *c, time_s, loop);
+  } else {
+    pose_.evaluate_rest(rig_.skeleton);
+  }
+}
+
+}  // namespace app

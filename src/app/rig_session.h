@@ -1,0 +1,81 @@
+#pragma once
+// The loaded rig and everything derived from it for display: the weights of the chosen scheme,
+// their packed GPU form, per-vertex colours for the view mode, the pose, and the selection.
+// Shared by the editor and the headless renderer; no GL, so it is tested without a window.
+
+#include <cstdint>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/vertex_colors.h"
+#include "rig/packed_weights.h"
+#include "rig/pose.h"
+#include "rig/rig.h"
+#include "rig/schemes.h"
+
+namespace app {
+
+class RigSession {
+ public:
+  // Takes the rig, computes the current scheme's weights and colours and sizes every buffer.
+  // The only call that allocates for a given rig (and set_scheme / set_candidates, which
+  // recompute weights).
+  void reset(rig::Rig rig);
+  bool loaded() const { return loaded_; }
+  const rig::Rig& rig() const { return rig_; }
+
+  // Switches the weighting scheme and recomputes every mesh's weights, packed weights and
+  // colours at once. Returns the time the scheme's computation took in milliseconds.
+  double set_scheme(rig::Scheme scheme);
+  // Switches the candidate joints of the computed schemes (recomputes like set_scheme).
+  double set_candidates(rig::Candidates candidates);
+  rig::Scheme scheme() const { return scheme_; }
+  rig::Candidates candidates() const { return candidates_; }
+  double last_compute_ms() const { return last_compute_ms_; }
+
+  // View mode, selection and the heatmap's zero-weight toggle; each recolours the meshes.
+  void set_view_mode(render::ViewMode mode);
+  void set_selected_joint(int joint);  // -1 clears; out-of-range values clear too
+  void set_dark_zero_weight(bool dark);
+  render::ViewMode view_mode() const { return color_options_.mode; }
+  int selected_joint() const { return color_options_.selected_joint; }
+  bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
+
+  // Chooses the clip to play (-1 or out of range: none, the rest pose) and resets its cursor.
+  void set_clip(int clip);
+  int clip() const { return clip_; }
+  const rig::Clip* current_clip() const { return clip_ >= 0 ? &rig_.clips[static_cast<size_t>(clip_)] : nullptr; }
+  // Poses the rig: the bind pose, or the current clip at time_s (looped or clamped), or the rest
+  // pose when there is no clip. Allocates nothing.
+  void evaluate(float time_s, bool loop, bool bind_pose);
+  const rig::Pose& pose() const { return pose_; }
+
+  // Per mesh, under the current scheme.
+  const std::vector<rig::VertexWeights>& weights() const { return weights_; }
+  const std::vector<rig::PackedWeights>& packed() const { return packed_; }
+  const std::vector<std::vector<glm::u8vec4>>& colors() const { return colors_; }
+  // Bumped whenever weights or colours change, so a renderer knows when to upload.
+  uint64_t weights_version() const { return weights_version_; }
+  uint64_t colors_version() const { return colors_version_; }
+
+ private:
+  void recompute_weights();
+  void recolor();
+
+  rig::Rig rig_;
+  bool loaded_ = false;
+  rig::Scheme scheme_ = rig::Scheme::kAuthored;
+  rig::Candidates candidates_ = rig::Candidates::kBones;
+  rig::CandidateSet candidate_set_;
+  render::ColorOptions color_options_;
+  int clip_ = -1;
+  rig::Pose pose_;
+  std::vector<rig::VertexWeights> weights_;
+  std::vector<rig::PackedWeights> packed_;
+  std::vector<std::vector<glm::u8vec4>> colors_;
+  uint64_t weights_version_ = 0, colors_version_ = 0;
+  double last_compute_ms_ = 0.0;
+};
+
+}  // namespace app

@@ -1,0 +1,101 @@
+#include "render/flat_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace render {
+
+void build_grid(const glm::vec3& center, float half_extent, float step, std::vector<FlatVertex>* lines) {
+  lines->clear();
+  if (!(step > 0.0f) || !(half_extent > 0.0f)) return;
+  const int n = std::min(static_cast<int>(half_extent / step), 200);
+  const float cx = std::round(center.x / step) * step, cz = std::round(center.z / step) * step;
+  const float e = static_cast<float>(n) * step;
+  for (int i = -n; i <= n; ++i) {
+    const float o = static_cast<float>(i) * step;
+    const bool axis_x = std::fabs(cz + o) < 0.5f * step, axis_z = std::fabs(cx + o) < 0.5f * step;
+    const glm::u8vec4 cx_col = axis_x ? glm::u8vec4(150, 70, 70, 255) : glm::u8vec4(80, 80, 88, 255);
+    const glm::u8vec4 cz_col = axis_z ? glm::u8vec4(70, 70, 150, 255) : glm::u8vec4(80, 80, 88, 255);
+    lines->push_back({{cx - e, 0.0f, cz + o}, cx_col});
+    lines->push_back({{cx + e, 0.0f, cz + o}, cx_col});
+    lines->push_back({{cx + o, 0.0f, cz - e}, cz_col});
+    lines->push_back({{cx + o, 0.0f, cz + e}, cz_col});
+  }
+}
+
+JointRole joint_role(const rig::Skeleton& s, int joint, int selected) {
+  if (selected < 0 || selected >= s.joint_count()) return JointRole::kOther;
+  if (joint == selected) return JointRole::kSelected;
+  if (joint == s.parents[selected]) return JointRole::kParent;
+  if (s.parents[joint] == selected) return JointRole::kChild;
+  return JointRole::kOther;
+}
+
+glm::u8vec4 role_color(JointRole role) {
+  switch (role) {
+    case JointRole::kSelected: return {255, 140, 20, 255};
+    case JointRole::kParent: return {90, 170, 255, 255};
+    case JointRole::kChild: return {120, 230, 120, 255};
+    case JointRole::kOther: break;
+  }
+  return {215, 215, 225, 255};
+}
+
+namespace {
+
+glm::u8vec4 shade(glm::u8vec4 c, const glm::vec3& normal) {
+  static const glm::vec3 kLight = glm::normalize(glm::vec3(0.4f, 0.8f, 0.45f));
+  const float len = glm::length(normal);
+  const float k = 0.55f + 0.45f * (len > 0.0f ? std::fabs(glm::dot(normal / len, kLight)) : 1.0f);
+  return glm::u8vec4(static_cast<uint8_t>(c.r * k), static_cast<uint8_t>(c.g * k), static_cast<uint8_t>(c.b * k), c.a);
+}
+
+void triangle(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, glm::u8vec4 color,
+              std::vector<FlatVertex>* out) {
+  const glm::u8vec4 s = shade(color, glm::cross(b - a, c - a));
+  out->push_back({a, s});
+  out->push_back({b, s});
+  out->push_back({c, s});
+}
+
+// Octahedron between `head` and `tail` whose waist (at `waist` of the length) has half-width w.
+void octahedron(const glm::vec3& head, const glm::vec3& tail, float waist, float w, glm::u8vec4 color,
+                std::vector<FlatVertex>* out) {
+  const glm::vec3 axis = tail - head;
+  const glm::vec3 d = glm::normalize(axis);
+  const glm::vec3 helper = std::fabs(d.y) < 0.9f ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  const glm::vec3 u = glm::normalize(glm::cross(d, helper)) * w, v = glm::normalize(glm::cross(d, u)) * w;
+  const glm::vec3 mid = head + axis * waist;
+  const glm::vec3 ring[4] = {mid + u, mid + v, mid - u, mid - v};
+  for (int k = 0; k < 4; ++k) {
+    triangle(head, ring[(k + 1) % 4], ring[k], color, out);
+    triangle(tail, ring[k], ring[(k + 1) % 4], color, out);
+  }
+}
+
+}  // namespace
+
+void build_bones(const rig::Skeleton& s, const glm::mat4* model, int selected, float joint_size,
+                 std::vector<FlatVertex>* out) {
+  out->clear();
+  const int n = s.joint_count();
+  for (int j = 0; j < n; ++j) {
+    const int p = s.parents[j];
+    if (p < 0) continue;
+    const glm::vec3 head(model[p][3]), tail(model[j][3]);
+    const float length = glm::length(tail - head);
+    if (!(length > 1e-6f * joint_size) || !std::isfinite(length)) continue;
+    // The bone belongs to its head joint; the one leading into the selection is the parent's.
+    JointRole role = joint_role(s, p, selected);
+    if (j == selected) role = JointRole::kParent;
+    octahedron(head, tail, 0.1f, std::min(0.1f * length, 4.0f * joint_size), role_color(role), out);
+  }
+  const glm::vec3 up(0.0f, joint_size, 0.0f);
+  for (int j = 0; j < n; ++j) {
+    const glm::vec3 c(model[j][3]);
+    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) continue;
+    octahedron(c - up, c + up, 0.5f, joint_size, role_color(joint_role(s, j, selected)), out);
+  }
+}
+
+}  // namespace render

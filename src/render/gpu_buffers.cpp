@@ -1,0 +1,76 @@
+#include "render/gpu_buffers.h"
+
+#include <algorithm>
+#include <cstddef>
+
+#include <glad/gl.h>
+
+namespace render {
+
+JointTexture::~JointTexture() {
+  if (texture_) glDeleteTextures(1, &texture_);
+  if (buffer_) glDeleteBuffers(1, &buffer_);
+}
+
+void JointTexture::create(int joints) {
+  capacity_ = std::max(joints, 1);
+  if (!buffer_) glGenBuffers(1, &buffer_);
+  if (!texture_) glGenTextures(1, &texture_);
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
+  std::vector<glm::mat4> identity(static_cast<size_t>(capacity_), glm::mat4(1.0f));
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(identity.size() * sizeof(glm::mat4)), identity.data(),
+               GL_DYNAMIC_DRAW);
+  glBindTexture(GL_TEXTURE_BUFFER, texture_);
+  glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void JointTexture::upload(const glm::mat4* matrices, int count) {
+  count = std::min(count, capacity_);
+  if (!buffer_ || count <= 0) return;
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(glm::mat4)), matrices);
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void JointTexture::bind(int unit) const {
+  glActiveTexture(GL_TEXTURE0 + static_cast<GLenum>(unit));
+  glBindTexture(GL_TEXTURE_BUFFER, texture_);
+}
+
+FlatBuffer::~FlatBuffer() {
+  if (vbo_) glDeleteBuffers(1, &vbo_);
+  if (vao_) glDeleteVertexArrays(1, &vao_);
+}
+
+void FlatBuffer::upload(const std::vector<FlatVertex>& vertices) {
+  if (!vao_) {
+    glGenVertexArrays(1, &vao_);
+    glGenBuffers(1, &vbo_);
+    glBindVertexArray(vao_);
+    glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+    glEnableVertexAttribArray(0);
+    glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, sizeof(FlatVertex), nullptr);
+    glEnableVertexAttribArray(1);
+    glVertexAttribPointer(1, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(FlatVertex),
+                          reinterpret_cast<const void*>(offsetof(FlatVertex, color)));
+    glBindVertexArray(0);
+  }
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_);
+  if (vertices.size() > capacity_) {
+    capacity_ = std::max(vertices.size(), capacity_ * 2);
+    glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(capacity_ * sizeof(FlatVertex)), nullptr, GL_DYNAMIC_DRAW);
+  }
+  if (!vertices.empty())
+    glBufferSubData(GL_ARRAY_BUFFER, 0, static_cast<GLsizeiptr>(vertices.size() * sizeof(FlatVertex)), vertices.data());
+  count_ = vertices.size();
+}
+
+void FlatBuffer::draw(unsigned mode) const {
+  if (!vao_ || count_ == 0) return;
+  glBindVertexArray(vao_);
+  glDrawArrays(mode, 0, static_cast<GLsizei>(count_));
+  glBindVertexArray(0);
+}
+
+}  // namespace render

@@ -1,0 +1,50 @@
+#pragma once
+// Small GL resources of the renderer: the texture buffer of skinning matrices and a dynamic
+// vertex buffer of overlay geometry. Need a current GL 3.3 context.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/flat_geometry.h"
+
+namespace render {
+
+// Skinning matrices as a GL_RGBA32F texture buffer, four texels per joint: no fixed joint limit.
+class JointTexture {
+ public:
+  JointTexture() = default;
+  ~JointTexture();
+  JointTexture(const JointTexture&) = delete;
+  JointTexture& operator=(const JointTexture&) = delete;
+  // Sizes the buffer for `joints` matrices (at least one). Allocates; call per load.
+  void create(int joints);
+  // Uploads `count` matrices (at most the created size). No allocation.
+  void upload(const glm::mat4* matrices, int count);
+  // Binds the texture to texture unit `unit`.
+  void bind(int unit) const;
+
+ private:
+  unsigned buffer_ = 0, texture_ = 0;
+  int capacity_ = 0;
+};
+
+// A growable vertex buffer of FlatVertex for lines and triangles; it only reallocates when a
+// frame needs more vertices than any frame before.
+class FlatBuffer {
+ public:
+  FlatBuffer() = default;
+  ~FlatBuffer();
+  FlatBuffer(const FlatBuffer&) = delete;
+  FlatBuffer& operator=(const FlatBuffer&) = delete;
+  // Uploads `vertices` (creating the GL objects on first use).
+  void upload(const std::vector<FlatVertex>& vertices);
+  // Draws the uploaded vertices as GL_LINES or GL_TRIANGLES with the bound program.
+  void draw(unsigned mode) const;
+
+ private:
+  unsigned vao_ = 0, vbo_ = 0;
+  size_t capacity_ = 0, count_ = 0;
+};
+
+}  // namespace render

@@ -1,0 +1,40 @@
+#pragma once
+// One rig mesh on the GPU: bind-pose positions and normals, packed top-4 weights and a colour
+// per vertex, and triangle indices. Needs a current GL 3.3 context.
+
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rig/mesh.h"
+#include "rig/packed_weights.h"
+
+namespace render {
+
+class GpuMesh {
+ public:
+  GpuMesh() = default;
+  ~GpuMesh();
+  GpuMesh(const GpuMesh&) = delete;
+  GpuMesh& operator=(const GpuMesh&) = delete;
+  GpuMesh(GpuMesh&& other) noexcept;
+  GpuMesh& operator=(GpuMesh&& other) noexcept;
+
+  // Uploads the geometry of `mesh` and sizes the weight and colour buffers (weights zero, colours
+  // grey until set). Allocates GPU memory; call once per load.
+  void create(const rig::Mesh& mesh);
+  // Replaces the weights (one entry per vertex; fewer are ignored). No GPU allocation.
+  void set_weights(const rig::PackedWeights& weights);
+  // Replaces the colours (one RGBA8 per vertex). No GPU allocation.
+  void set_colors(const std::vector<glm::u8vec4>& colors);
+  // Draws the triangles with whatever program is bound.
+  void draw() const;
+
+ private:
+  void release();
+  unsigned vao_ = 0, positions_ = 0, normals_ = 0, joints_ = 0, weights_ = 0, colors_ = 0, indices_ = 0;
+  size_t vertex_count_ = 0;
+  int index_count_ = 0;
+};
+
+}  // namespace render

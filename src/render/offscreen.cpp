@@ -1,0 +1,93 @@
+#include "render/offscreen.h"
+
+#include <algorithm>
+#include <cstdio>
+#include <filesystem>
+
+#include <glad/gl.h>
+#include <stb/stb_image_write.h>
+
+namespace render {
+
+Offscreen::~Offscreen() { release(); }
+
+void Offscreen::release() {
+  if (fbo_) glDeleteFramebuffers(1, &fbo_);
+  if (color_) glDeleteRenderbuffers(1, &color_);
+  if (depth_) glDeleteRenderbuffers(1, &depth_);
+  fbo_ = color_ = depth_ = 0;
+}
+
+bool Offscreen::create(int width, int height, std::string* error) {
+  GLint max_size = 0;
+  glGetIntegerv(GL_MAX_RENDERBUFFER_SIZE, &max_size);
+  if (width <= 0 || height <= 0 || width > max_size || height > max_size) {
+    *error = "resolution " + std::to_string(width) + "x" + std::to_string(height) + " is outside 1.." +
+             std::to_string(max_size);
+    return false;
+  }
+  release();
+  glGenFramebuffers(1, &fbo_);
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glGenRenderbuffers(1, &color_);
+  glBindRenderbuffer(GL_RENDERBUFFER, color_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_RGBA8, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_COLOR_ATTACHMENT0, GL_RENDERBUFFER, color_);
+  glGenRenderbuffers(1, &depth_);
+  glBindRenderbuffer(GL_RENDERBUFFER, depth_);
+  glRenderbufferStorage(GL_RENDERBUFFER, GL_DEPTH_COMPONENT24, width, height);
+  glFramebufferRenderbuffer(GL_FRAMEBUFFER, GL_DEPTH_ATTACHMENT, GL_RENDERBUFFER, depth_);
+  const GLenum status = glCheckFramebufferStatus(GL_FRAMEBUFFER);
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  if (status != GL_FRAMEBUFFER_COMPLETE) {
+    release();
+    *error = "the offscreen framebuffer is incomplete";
+    return false;
+  }
+  width_ = width;
+  height_ = height;
+  return true;
+}
+
+void Offscreen::bind() const {
+  glBindFramebuffer(GL_FRAMEBUFFER, fbo_);
+  glViewport(0, 0, width_, height_);
+}
+
+void Offscreen::read_rgba(std::vector<uint8_t>* out) const {
+  const size_t row = static_cast<size_t>(width_) * 4;
+  out->resize(row * static_cast<size_t>(height_));
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  glPixelStorei(GL_PACK_ALIGNMENT, 1);
+  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out->data());
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  // GL's rows run bottom to top.
+  std::vector<uint8_t> tmp(row);
+  for (int y = 0; y < height_ / 2; ++y) {
+    uint8_t* a = out->data() + static_cast<size_t>(y) * row;
+    uint8_t* b = out->data() + static_cast<size_t>(height_ - 1 - y) * row;
+    std::copy(a, a + row, tmp.data());
+    std::copy(b, b + row, a);
+    std::copy(tmp.data(), tmp.data() + row, b);
+  }
+}
+
+bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string* error) {
+  const std::string tmp = path + ".tmp";
+  if (!stbi_write_png(tmp.c_str(), width, height, 4, rgba.data(), width * 4)) {
+    std::error_code ignored;
+    std::filesystem::remove(tmp, ignored);
+    *error = "cannot write '" + path + "'";
+    return false;
+  }
+  std::error_code ec;
+  std::filesystem::rename(tmp, path, ec);
+  if (ec) {
+    std::filesystem::remove(tmp, ec);
+    *error = "cannot rename into '" + path + "'";
+    return false;
+  }
+  return true;
+}
+
+}  // namespace render

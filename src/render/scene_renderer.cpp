@@ -1,0 +1,107 @@
+#include "render/scene_renderer.h"
+
+#include <cmath>
+
+#include <glad/gl.h>
+
+#include "render/orbit_camera.h"
+#include "rig/packed_weights.h"
+
+namespace render {
+
+bool SceneRenderer::init(const std::string& shader_dir, std::string* error) {
+  if (!mesh_program_.load(shader_dir, "skinned.vert", "skinned.frag", error)) return false;
+  if (!flat_program_.load(shader_dir, "flat.vert", "flat.frag", error)) return false;
+  u_mesh_vp_ = mesh_program_.uniform("u_view_projection");
+  u_skinning_ = mesh_program_.uniform("u_skinning");
+  u_skin_ = mesh_program_.uniform("u_skin");
+  u_light_ = mesh_program_.uniform("u_light_dir");
+  u_flat_ = mesh_program_.uniform("u_flat");
+  u_flat_color_ = mesh_program_.uniform("u_flat_color");
+  u_flat_vp_ = flat_program_.uniform("u_view_projection");
+  bounds_ = std::make_shared<Bounds>();
+  return true;
+}
+
+void SceneRenderer::load(const rig::Rig& rig) {
+  meshes_.clear();
+  meshes_.resize(rig.meshes.size());
+  *bounds_ = Bounds{};
+  rig::PackedWeights packed;
+  for (size_t m = 0; m < rig.meshes.size(); ++m) {
+    meshes_[m].create(rig.meshes[m]);
+    rig::pack_weights(rig.meshes[m].authored, &packed);
+    meshes_[m].set_weights(packed);
+    for (const glm::vec3& p : rig.meshes[m].positions) bounds_->add(p);
+  }
+  if (bounds_->empty()) {
+    const std::vector<glm::vec3> joints = rig::bind_joint_positions(rig.skeleton);
+    for (const glm::vec3& p : joints) bounds_->add(p);
+  }
+  joints_.create(rig.skeleton.joint_count());
+  joint_size_ = 0.012f * bounds_->radius();
+  // The grid lies under the model, one line per power-of-ten step.
+  const float r = bounds_->radius();
+  const float step = std::pow(10.0f, std::floor(std::log10(r)));
+  std::vector<FlatVertex> grid;
+  build_grid(bounds_->empty() ? glm::vec3(0.0f) : bounds_->center(), 2.0f * r, step * 0.5f, &grid);
+  grid_.upload(grid);
+  bone_vertices_.reserve(static_cast<size_t>(rig.skeleton.joint_count()) * 48);
+}
+
+void SceneRenderer::set_weights(size_t mesh, const rig::PackedWeights& weights) {
+  if (mesh < meshes_.size()) meshes_[mesh].set_weights(weights);
+}
+
+void SceneRenderer::set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors) {
+  if (mesh < meshes_.size()) meshes_[mesh].set_colors(colors);
+}
+
+void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning,
+                         const std::vector<glm::mat4>& model, const DrawOptions& o) {
+  const glm::mat4 vp = o.projection * o.view;
+  glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LEQUAL);
+  glDisable(GL_CULL_FACE);
+
+  if (o.show_grid) {
+    glUseProgram(flat_program_.id());
+    glUniformMatrix4fv(u_flat_vp_, 1, GL_FALSE, &vp[0][0]);
+    grid_.draw(GL_LINES);
+  }
+
+  joints_.upload(skinning.data(), static_cast<int>(skinning.size()));
+  glUseProgram(mesh_program_.id());
+  glUniformMatrix4fv(u_mesh_vp_, 1, GL_FALSE, &vp[0][0]);
+  joints_.bind(0);
+  glUniform1i(u_skinning_, 0);
+  glUniform1i(u_skin_, skinning.empty() ? 0 : 1);
+  glUniform3fv(u_light_, 1, &o.light_dir[0]);
+  glUniform1i(u_flat_, 0);
+  for (const GpuMesh& m : meshes_) m.draw();
+  if (o.wireframe) {
+    glUniform1i(u_flat_, 1);
+    glUniform4f(u_flat_color_, 0.05f, 0.05f, 0.05f, 1.0f);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
+    glEnable(GL_POLYGON_OFFSET_LINE);
+    glPolygonOffset(-1.0f, -1.0f);
+    for (const GpuMesh& m : meshes_) m.draw();
+    glDisable(GL_POLYGON_OFFSET_LINE);
+    glPolygonMode(GL_FRONT_AND_BACK, GL_FILL);
+  }
+
+  if (o.show_bones && skeleton.joint_count() > 0 && model.size() >= static_cast<size_t>(skeleton.joint_count())) {
+    build_bones(skeleton, model.data(), o.selected_joint, joint_size_, &bone_vertices_);
+    bones_.upload(bone_vertices_);
+    glUseProgram(flat_program_.id());
+    glUniformMatrix4fv(u_flat_vp_, 1, GL_FALSE, &vp[0][0]);
+    if (o.xray) glDisable(GL_DEPTH_TEST);
+    bones_.draw(GL_TRIANGLES);
+    glEnable(GL_DEPTH_TEST);
+  }
+  glUseProgram(0);
+}
+
+}  // namespace render

@@ -1,0 +1,62 @@
+#pragma once
+// Draws a rig: GPU-skinned meshes coloured by the view mode, a ground grid, and bone gizmos
+// (optionally through the mesh). Owns every GL resource it draws with, sized at load; a frame
+// allocates nothing. Needs a current GL 3.3 context.
+
+#include <memory>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "render/flat_geometry.h"
+#include "render/gl_program.h"
+#include "render/gpu_buffers.h"
+#include "render/gpu_mesh.h"
+#include "rig/rig.h"
+
+namespace render {
+
+// Per-frame settings of SceneRenderer::draw.
+struct DrawOptions {
+  glm::mat4 view{1.0f}, projection{1.0f};
+  glm::vec3 light_dir{0.0f, 0.0f, 1.0f};  // towards the light (a headlight: towards the eye)
+  glm::vec3 background{0.16f, 0.17f, 0.19f};
+  bool show_grid = true;
+  bool show_bones = false;
+  bool xray = false;       // bones drawn over the mesh instead of depth-tested
+  bool wireframe = false;  // triangle edges over the shaded mesh
+  int selected_joint = -1;
+};
+
+class SceneRenderer {
+ public:
+  // Compiles the programs from `shader_dir`. Returns false with "FILE:LINE: message" lines.
+  bool init(const std::string& shader_dir, std::string* error);
+  // Creates the GPU meshes and buffers for `rig` (its meshes' authored weights are uploaded
+  // until set_weights replaces them). Allocates; call per load.
+  void load(const rig::Rig& rig);
+  // Replaces one mesh's packed weights or colours (one entry per vertex).
+  void set_weights(size_t mesh, const rig::PackedWeights& weights);
+  void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
+  // Draws into the bound framebuffer (viewport set by the caller). `skinning` and `model` hold
+  // one matrix per joint of `skeleton`, from the same pose.
+  void draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning,
+            const std::vector<glm::mat4>& model, const DrawOptions& options);
+
+  // The bind-pose bounds of every mesh (or of the joints when there is no mesh).
+  const struct Bounds& bounds() const { return *bounds_; }
+
+ private:
+  Program mesh_program_, flat_program_;
+  int u_mesh_vp_ = -1, u_skinning_ = -1, u_skin_ = -1, u_light_ = -1, u_flat_ = -1, u_flat_color_ = -1;
+  int u_flat_vp_ = -1;
+  std::vector<GpuMesh> meshes_;
+  JointTexture joints_;
+  FlatBuffer grid_, bones_;
+  std::vector<FlatVertex> bone_vertices_;  // reused every frame
+  std::shared_ptr<struct Bounds> bounds_;
+  float joint_size_ = 0.01f;
+};
+
+}  // namespace render
