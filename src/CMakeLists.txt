@@ -33,6 +33,7 @@ target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlo
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(rigscope_render STATIC
+  render/bounds.cpp
   render/flat_geometry.cpp
   render/gl_program.cpp
   render/gpu_buffers.cpp
@@ -59,6 +60,7 @@ add_custom_target(rigscope_shaders ALL DEPENDS ${rigscope_shader_copies})
 
 # src/app: command line.
 add_library(rigscope_app STATIC
+  app/camera_view.cpp
   app/gl_context.cpp
   app/inspect_command.cpp
   app/inspect_report.cpp

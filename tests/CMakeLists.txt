@@ -59,3 +59,31 @@ add_dependencies(app_tests rigscope)
 # The counting operator new/delete replacement pairs malloc with free on purpose; GCC 12 cannot
 # see that the replaced operators are the ones in use.
 set_source_files_properties(rig/pose_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+
+# Render tests draw with the real executable under a virtual X server (Mesa llvmpipe). Each is
+# one line: rigscope_render_test(Suite.Test) runs that GoogleTest case under xvfb-run.
+find_program(RIGSCOPE_XVFB_RUN xvfb-run REQUIRED)
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
+add_executable(render_tests render/render_test.cpp)
+target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main
+  rigscope_warnings)
+target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
+  RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines")
+add_dependencies(render_tests rigscope)
+
+function(rigscope_render_test name)
+  string(REPLACE "/" "." test_name "render.${name}")
+  add_test(NAME ${test_name}
+    COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_tests> --gtest_filter=${name})
+  # One virtual X server at a time: xvfb-run -a races when two start together.
+  set_tests_properties(${test_name} PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
+endfunction()
+
+rigscope_render_test(RenderArm.HeatmapIsRedAtItsJointAndAbsentAtTheFarEnd)
+rigscope_render_test(RenderArm.NearestAndTwoBoneDifferNearJointsAndAgreeFarAway)
+rigscope_render_test(RenderArm.BonesShowThroughTheMeshWithXray)
+rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
+rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
+rigscope_render_test(Views/RenderBaseline.*)

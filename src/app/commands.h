@@ -4,6 +4,7 @@
 
 #include <string>
 
+#include "app/camera_view.h"
 #include "render/vertex_colors.h"
 #include "rig/schemes.h"
 
@@ -30,9 +31,6 @@ struct WeightsArgs {
 
 // `rigscope weights`: writes every vertex's weights under one scheme as JSON.
 int run_weights(const WeightsArgs& args);
-
-// Where the headless camera looks from.
-enum class CameraView : uint8_t { kThreeQuarter, kFront, kSide, kTop };
 
 struct RenderArgs {
   std::string source;

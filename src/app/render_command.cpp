@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/camera_view.h"
 #include "app/commands.h"
 #include "app/gl_context.h"
 #include "app/rig_session.h"
@@ -17,16 +18,6 @@ namespace {
 int fail(const std::string& message) {
   std::fprintf(stderr, "rigscope: %s\n", message.c_str());
   return kExitBadInput;
-}
-
-void place_camera(CameraView view, const render::Bounds& bounds, render::OrbitCamera* camera) {
-  switch (view) {
-    case CameraView::kFront: camera->view_front(); break;
-    case CameraView::kSide: camera->view_side(); break;
-    case CameraView::kTop: camera->view_top(); break;
-    case CameraView::kThreeQuarter: break;
-  }
-  camera->frame(bounds);
 }
 
 }  // namespace
@@ -71,12 +62,8 @@ int run_render(const RenderArgs& args) {
     renderer.set_weights(m, session.packed()[m]);
     renderer.set_colors(m, session.colors()[m]);
   }
-  // Frame the bind-pose meshes together with the posed joints, so that a bent limb stays in view
-  // and every scheme and view of the same pose gets the same camera.
-  render::Bounds framed = renderer.bounds();
-  for (const glm::mat4& m : session.pose().model()) framed.add(glm::vec3(m[3]));
   render::OrbitCamera camera;
-  place_camera(args.camera, framed, &camera);
+  frame_camera(renderer.bounds(), session.pose().model(), args.camera, &camera);
   render::DrawOptions options;
   options.view = camera.view();
   options.projection = camera.projection(static_cast<float>(args.width) / static_cast<float>(args.height));

@@ -7,18 +7,6 @@
 
 namespace render {
 
-void Bounds::add(const glm::vec3& p) {
-  if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-  min = glm::min(min, p);
-  max = glm::max(max, p);
-}
-
-float Bounds::radius() const {
-  if (empty()) return 1.0f;
-  const float r = 0.5f * glm::length(max - min);
-  return r > 0.0f ? r : 1.0f;
-}
-
 void OrbitCamera::frame(const Bounds& b) {
   target_ = b.empty() ? glm::vec3(0.0f) : b.center();
   distance_ = b.radius() / std::sin(0.5f * fov_y_) * 1.05f;

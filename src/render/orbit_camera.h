@@ -4,16 +4,9 @@
 
 #include <glm/glm.hpp>
 
-namespace render {
+#include "render/bounds.h"
 
-// Axis-aligned bounds in model units; empty while min > max.
-struct Bounds {
-  glm::vec3 min{1e30f}, max{-1e30f};
-  void add(const glm::vec3& p);
-  bool empty() const { return min.x > max.x; }
-  glm::vec3 center() const { return (min + max) * 0.5f; }
-  float radius() const;  // half the diagonal; 1 for empty bounds
-};
+namespace render {
 
 class OrbitCamera {
  public:

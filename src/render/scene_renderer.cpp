@@ -4,7 +4,6 @@
 
 #include <glad/gl.h>
 
-#include "render/orbit_camera.h"
 #include "rig/packed_weights.h"
 
 namespace render {
@@ -19,32 +18,26 @@ bool SceneRenderer::init(const std::string& shader_dir, std::string* error) {
   u_flat_ = mesh_program_.uniform("u_flat");
   u_flat_color_ = mesh_program_.uniform("u_flat_color");
   u_flat_vp_ = flat_program_.uniform("u_view_projection");
-  bounds_ = std::make_shared<Bounds>();
   return true;
 }
 
 void SceneRenderer::load(const rig::Rig& rig) {
   meshes_.clear();
   meshes_.resize(rig.meshes.size());
-  *bounds_ = Bounds{};
+  bounds_ = mesh_bounds(rig);
   rig::PackedWeights packed;
   for (size_t m = 0; m < rig.meshes.size(); ++m) {
     meshes_[m].create(rig.meshes[m]);
     rig::pack_weights(rig.meshes[m].authored, &packed);
     meshes_[m].set_weights(packed);
-    for (const glm::vec3& p : rig.meshes[m].positions) bounds_->add(p);
-  }
-  if (bounds_->empty()) {
-    const std::vector<glm::vec3> joints = rig::bind_joint_positions(rig.skeleton);
-    for (const glm::vec3& p : joints) bounds_->add(p);
   }
   joints_.create(rig.skeleton.joint_count());
-  joint_size_ = 0.012f * bounds_->radius();
+  joint_size_ = 0.012f * bounds_.radius();
   // The grid lies under the model, one line per power-of-ten step.
-  const float r = bounds_->radius();
+  const float r = bounds_.radius();
   const float step = std::pow(10.0f, std::floor(std::log10(r)));
   std::vector<FlatVertex> grid;
-  build_grid(bounds_->empty() ? glm::vec3(0.0f) : bounds_->center(), 2.0f * r, step * 0.5f, &grid);
+  build_grid(bounds_.empty() ? glm::vec3(0.0f) : bounds_.center(), 2.0f * r, step * 0.5f, &grid);
   grid_.upload(grid);
   bone_vertices_.reserve(static_cast<size_t>(rig.skeleton.joint_count()) * 48);
 }

@@ -3,12 +3,12 @@
 // (optionally through the mesh). Owns every GL resource it draws with, sized at load; a frame
 // allocates nothing. Needs a current GL 3.3 context.
 
-#include <memory>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "render/bounds.h"
 #include "render/flat_geometry.h"
 #include "render/gl_program.h"
 #include "render/gpu_buffers.h"
@@ -45,7 +45,7 @@ class SceneRenderer {
             const std::vector<glm::mat4>& model, const DrawOptions& options);
 
   // The bind-pose bounds of every mesh (or of the joints when there is no mesh).
-  const struct Bounds& bounds() const { return *bounds_; }
+  const Bounds& bounds() const { return bounds_; }
 
  private:
   Program mesh_program_, flat_program_;
@@ -55,7 +55,7 @@ class SceneRenderer {
   JointTexture joints_;
   FlatBuffer grid_, bones_;
   std::vector<FlatVertex> bone_vertices_;  // reused every frame
-  std::shared_ptr<struct Bounds> bounds_;
+  Bounds bounds_;
   float joint_size_ = 0.01f;
 };
 

@@ -1,0 +1,187 @@
+// Render tests: the real rigscope executable draws the demo arm offscreen (ctest runs this file
+// under xvfb-run, through rigscope_render_test in tests/CMakeLists.txt) and the PNGs are checked
+// by pixel facts and against baselines.
+
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <cmath>
+#include <cstdlib>
+#include <filesystem>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <gtest/gtest.h>
+#include <stb/stb_image.h>
+#include <stb/stb_image_write.h>
+
+#include "app/camera_view.h"
+#include "render/bounds.h"
+#include "rig/demo_rig.h"
+#include "rig/pose.h"
+
+namespace {
+
+struct Image {
+  int width = 0, height = 0;
+  std::vector<uint8_t> rgba;
+  glm::ivec3 at(int x, int y) const {
+    const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
+    return {rgba[i], rgba[i + 1], rgba[i + 2]};
+  }
+};
+
+constexpr int kWidth = 320, kHeight = 160;
+
+// Runs `rigscope render demo:arm ARGS` at kWidth x kHeight with the front camera and no grid.
+Image render_arm(const std::string& args, int width = kWidth, int height = kHeight) {
+  static int serial = 0;
+  const std::string out =
+      testing::TempDir() + "/rigscope_render_" + std::to_string(getpid()) + "_" + std::to_string(++serial) + ".png";
+  const std::string cmd = std::string("'") + RIGSCOPE_EXE + "' render demo:arm --output '" + out + "' --resolution " +
+                          std::to_string(width) + "," + std::to_string(height) + " " + args + " >/dev/null";
+  const int status = std::system(cmd.c_str());
+  Image img;
+  EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
+  int channels = 0;
+  uint8_t* data = stbi_load(out.c_str(), &img.width, &img.height, &channels, 4);
+  EXPECT_NE(data, nullptr) << "no PNG from: " << cmd;
+  if (data) {
+    img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
+    stbi_image_free(data);
+  }
+  std::filesystem::remove(out);
+  return img;
+}
+
+// Pixel position of a model-space point of the demo arm for the front camera at `time_s`
+// (or the bind pose), framed as rigscope render frames it.
+glm::ivec2 project_arm(const glm::vec3& p, float time_s, bool bind_pose, int width = kWidth, int height = kHeight) {
+  rig::Rig arm;
+  rig::make_demo_rig("arm", &arm);
+  rig::Pose pose;
+  pose.reset(arm.skeleton, &arm.clips[0]);
+  bind_pose ? pose.evaluate_bind(arm.skeleton) : pose.evaluate(arm.skeleton, arm.clips[0], time_s, false);
+  render::OrbitCamera camera;
+  app::frame_camera(render::mesh_bounds(arm), pose.model(), app::CameraView::kFront, &camera);
+  const glm::vec4 clip = camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() *
+                         glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * static_cast<float>(width)),
+          static_cast<int>((0.5f - ndc.y * 0.5f) * static_cast<float>(height))};
+}
+
+bool is_red(const glm::ivec3& c) { return c.r > 170 && c.g < 90 && c.b < 90; }
+bool is_dark(const glm::ivec3& c) { return c.r < 40 && c.g < 40 && c.b < 45; }
+
+// Counts the pixels in a (2r+1)^2 window around `center` that satisfy `pred`.
+template <class Pred>
+int count_around(const Image& img, glm::ivec2 center, int r, Pred pred) {
+  int n = 0;
+  for (int y = center.y - r; y <= center.y + r; ++y)
+    for (int x = center.x - r; x <= center.x + r; ++x)
+      if (x >= 0 && y >= 0 && x < img.width && y < img.height && pred(img.at(x, y))) ++n;
+  return n;
+}
+
+int differing_pixels(const Image& a, const Image& b, int threshold) {
+  int n = 0;
+  for (int y = 0; y < std::min(a.height, b.height); ++y)
+    for (int x = 0; x < std::min(a.width, b.width); ++x) {
+      const glm::ivec3 d = glm::abs(a.at(x, y) - b.at(x, y));
+      if (d.r + d.g + d.b > threshold) ++n;
+    }
+  return n;
+}
+
+const char* kFront = "--camera front --no-grid ";
+
+TEST(RenderArm, HeatmapIsRedAtItsJointAndAbsentAtTheFarEnd) {
+  const Image img = render_arm(std::string(kFront) + "--bind-pose --view heatmap --joint elbow");
+  ASSERT_EQ(img.width, kWidth);
+  // The elbow joint sits at x = 1 and owns the bone to x = 2; the authored weights are 1 in
+  // its middle and fall to 0 past the forearm joint.
+  EXPECT_GT(count_around(img, project_arm({1.5f, 0, 0}, 0, true), 4, is_red), 60);
+  EXPECT_EQ(count_around(img, project_arm({4.2f, 0, 0}, 0, true), 4, is_red), 0);
+  EXPECT_GT(count_around(img, project_arm({4.2f, 0, 0}, 0, true), 4, is_dark), 60);
+}
+
+TEST(RenderArm, NearestAndTwoBoneDifferNearJointsAndAgreeFarAway) {
+  const std::string common = std::string(kFront) + "--bind-pose --view heatmap --joint forearm ";
+  const Image nearest = render_arm(common + "--scheme nearest");
+  const Image two = render_arm(common + "--scheme two-bone");
+  // Nearest gives the forearm joint weight 1 up to halfway to its neighbours, two-bone blends
+  // with the neighbour: they differ between joints and agree where neither weighs the forearm.
+  const glm::ivec2 between = project_arm({1.7f, 0, 0}, 0, true), far = project_arm({4.2f, 0, 0}, 0, true);
+  EXPECT_GT(count_around(nearest, between, 3, is_red), 30);
+  EXPECT_EQ(count_around(two, between, 3, is_red), 0);
+  int far_diff = 0;
+  for (int dy = -3; dy <= 3; ++dy)
+    for (int dx = -3; dx <= 3; ++dx) {
+      const glm::ivec3 d = glm::abs(nearest.at(far.x + dx, far.y + dy) - two.at(far.x + dx, far.y + dy));
+      far_diff += d.r + d.g + d.b;
+    }
+  EXPECT_EQ(far_diff, 0);
+}
+
+TEST(RenderArm, BonesShowThroughTheMeshWithXray) {
+  // The selected joint's bone is orange; inside the tube it is hidden unless x-ray is on.
+  auto orange = [](const glm::ivec3& c) { return c.r > 110 && c.g > 40 && c.g < 170 && c.b < 30; };
+  const std::string args = std::string(kFront) + "--bind-pose --bones --joint elbow ";
+  const Image hidden = render_arm(args);
+  const Image xray = render_arm(args + "--xray");
+  const glm::ivec2 bone = project_arm({1.4f, 0, 0}, 0, true);
+  EXPECT_EQ(count_around(hidden, bone, 6, orange), 0);
+  EXPECT_GT(count_around(xray, bone, 6, orange), 10);
+}
+
+TEST(RenderArm, AnimatedFrameDiffersFromTheBindPose) {
+  const Image bind = render_arm(std::string(kFront) + "--bind-pose");
+  const Image posed = render_arm(std::string(kFront) + "--animation-time 0.5");
+  EXPECT_GT(differing_pixels(bind, posed, 30), kWidth * kHeight / 20);
+}
+
+TEST(RenderArm, SameRenderTwiceIsIdentical) {
+  const std::string args = "--animation-time 0.7 --bones --view dominant --scheme two-bone";
+  const Image a = render_arm(args);
+  const Image b = render_arm(args);
+  ASSERT_EQ(a.rgba.size(), b.rgba.size());
+  EXPECT_TRUE(a.rgba == b.rgba);
+}
+
+// One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at
+// most 1% of pixels off by more than 48 in sum. RIGSCOPE_UPDATE_BASELINES=1 writes them anew.
+class RenderBaseline : public ::testing::TestWithParam<const char*> {};
+
+TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
+  const std::string view = GetParam();
+  const Image img = render_arm("--animation-time 0.5 --bones --joint forearm --scheme two-bone --view " + view, 160, 120);
+  const std::string path = std::string(RIGSCOPE_BASELINE_DIR) + "/arm_" + view + ".png";
+  if (std::getenv("RIGSCOPE_UPDATE_BASELINES")) {
+    ASSERT_TRUE(stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4));
+    GTEST_SKIP() << "wrote " << path;
+  }
+  Image base;
+  int channels = 0;
+  uint8_t* data = stbi_load(path.c_str(), &base.width, &base.height, &channels, 4);
+  ASSERT_NE(data, nullptr) << "missing baseline " << path << " (RIGSCOPE_UPDATE_BASELINES=1 writes it)";
+  base.rgba.assign(data, data + static_cast<size_t>(base.width) * static_cast<size_t>(base.height) * 4);
+  stbi_image_free(data);
+  ASSERT_EQ(base.width, img.width);
+  ASSERT_EQ(base.height, img.height);
+  double total = 0.0;
+  for (size_t i = 0; i < img.rgba.size(); ++i) total += std::abs(int(img.rgba[i]) - int(base.rgba[i]));
+  EXPECT_LT(total / static_cast<double>(img.rgba.size()), 1.5);
+  EXPECT_LE(differing_pixels(img, base, 48), img.width * img.height / 100);
+}
+
+INSTANTIATE_TEST_SUITE_P(Views, RenderBaseline,
+                         ::testing::Values("shaded", "heatmap", "dominant", "influences", "weight-sum"),
+                         [](const auto& p) {
+                           std::string s = p.param;
+                           for (char& c : s) c = c == '-' ? '_' : c;
+                           return s;
+                         });
+
+}  // namespace
