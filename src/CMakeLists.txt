@@ -40,6 +40,7 @@ add_library(rigscope_render STATIC
   render/gpu_mesh.cpp
   render/offscreen.cpp
   render/orbit_camera.cpp
+  render/picking.cpp
   render/scene_renderer.cpp
   render/shader_source.cpp
   render/vertex_colors.cpp)
@@ -60,18 +61,34 @@ add_custom_target(rigscope_shaders ALL DEPENDS ${rigscope_shader_copies})
 
 # src/app: command line.
 add_library(rigscope_app STATIC
+  app/async_loader.cpp
   app/camera_view.cpp
+  app/editor_state.cpp
   app/gl_context.cpp
   app/inspect_command.cpp
   app/inspect_report.cpp
+  app/playback.cpp
   app/render_command.cpp
   app/rig_json.cpp
   app/rig_session.cpp
   app/rig_source.cpp
   app/weights_command.cpp)
-target_link_libraries(rigscope_app PUBLIC rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw
+target_link_libraries(rigscope_app PUBLIC rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)
 
-add_executable(rigscope app/main.cpp)
-target_link_libraries(rigscope PRIVATE rigscope_app CLI11::CLI11 rigscope_warnings)
+# src/ui: ImGui panels, one per file (knows rig/ and the editor state, never GL).
+add_library(rigscope_ui STATIC
+  ui/file_panel.cpp
+  ui/layout.cpp
+  ui/joint_inspector_panel.cpp
+  ui/scene_panel.cpp
+  ui/skeleton_panel.cpp
+  ui/timeline_panel.cpp
+  ui/vertex_inspector_panel.cpp
+  ui/view_panel.cpp
+  ui/weights_panel.cpp)
+target_link_libraries(rigscope_ui PUBLIC rigscope_app imgui_backends PRIVATE rigscope_warnings)
+
+add_executable(rigscope app/main.cpp app/editor.cpp)
+target_link_libraries(rigscope PRIVATE rigscope_ui CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)

@@ -6,6 +6,7 @@
 #include <CLI/CLI.hpp>
 
 #include "app/commands.h"
+#include "app/editor.h"
 #include "app/rig_source.h"
 
 namespace {
@@ -40,8 +41,23 @@ bool parse_resolution(const std::string& text, int* w, int* h) {
 }  // namespace
 
 int main(int argc, char** argv) {
-  CLI::App cli{"rigscope: inspect skeletal rigs, their animation and their skinning weights"};
+  CLI::App cli{"rigscope: inspect skeletal rigs, their animation and their skinning weights.\n"
+               "Without a subcommand it opens the editor on FILE (default demo:arm)."};
   cli.require_subcommand(0, 1);
+  app::EditorArgs editor;
+  editor.source = app::kDefaultSource;
+  cli.add_option("FILE", editor.source, "Model file to open in the editor, or demo:arm / demo:mannequin")
+      ->capture_default_str();
+  cli.add_option("--frames", editor.frames, "Editor: exit after N frames (0: run until closed)")->capture_default_str();
+  cli.add_option("--screenshot", editor.screenshot, "Editor, with --frames: save the last frame as a PNG");
+  cli.add_option("--joint", editor.joint, "Editor: select this joint at start");
+  cli.add_option("--scheme", editor.scheme, "Editor: weighting scheme at start")
+      ->check(CLI::IsMember({"authored", "nearest", "two-bone"}))
+      ->capture_default_str();
+  cli.add_option("--view", editor.view, "Editor: view mode at start")
+      ->check(CLI::IsMember({"shaded", "heatmap", "dominant", "influences", "weight-sum"}))
+      ->capture_default_str();
+  cli.add_flag("--play", editor.play, "Editor: start playing");
 
   app::InspectArgs inspect;
   inspect.source = app::kDefaultSource;
@@ -115,6 +131,6 @@ int main(int argc, char** argv) {
     render.animation_index_set = render_cmd->count("--animation-index") > 0;
     return app::run_render(render);
   }
-  // Without a subcommand rigscope inspects; the editor takes this place once it exists.
-  return app::run_inspect(inspect);
+  if (*inspect_cmd) return app::run_inspect(inspect);
+  return app::run_editor(editor);
 }

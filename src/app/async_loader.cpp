@@ -1,0 +1,31 @@
+#include "app/async_loader.h"
+
+#include "app/rig_source.h"
+
+namespace app {
+
+AsyncLoader::~AsyncLoader() {
+  if (future_.valid()) future_.wait();
+}
+
+bool AsyncLoader::start(const std::string& source) {
+  if (busy_) return false;
+  source_ = source;
+  busy_ = true;
+  started_ = std::chrono::steady_clock::now();
+  future_ = std::async(std::launch::async, [source] { return load_source(source); });
+  return true;
+}
+
+float AsyncLoader::elapsed_s() const {
+  if (!busy_) return 0.0f;
+  return std::chrono::duration<float>(std::chrono::steady_clock::now() - started_).count();
+}
+
+std::optional<io::LoadResult> AsyncLoader::poll() {
+  if (!busy_ || future_.wait_for(std::chrono::seconds(0)) != std::future_status::ready) return std::nullopt;
+  busy_ = false;
+  return future_.get();
+}
+
+}  // namespace app

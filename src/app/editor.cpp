@@ -1,0 +1,298 @@
+#include "app/editor.h"
+
+#include <cmath>
+#include <cstdio>
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <memory>
+
+#include <glad/gl.h>
+#include <GLFW/glfw3.h>
+#include <imgui.h>
+#include <imgui_impl_glfw.h>
+#include <imgui_impl_opengl3.h>
+
+#include "app/camera_view.h"
+#include "app/editor_state.h"
+#include "app/gl_context.h"
+#include "render/offscreen.h"
+#include "render/picking.h"
+#include "render/scene_renderer.h"
+#include "render/shader_source.h"
+#include "rig/skinning.h"
+#include "ui/panels.h"
+
+namespace app {
+
+namespace {
+
+// Mouse gesture state of the viewport.
+struct Mouse {
+  bool dragging = false;
+  bool moved = false;
+  int button = -1;
+  double x = 0, y = 0, down_x = 0, down_y = 0;
+};
+
+struct Editor {
+  EditorState state;
+  render::SceneRenderer renderer;
+  Mouse mouse;
+  uint64_t uploaded_weights = 0, uploaded_colors = 0;
+  std::string dropped;  // a path dropped on the window, loaded next frame
+  std::vector<glm::vec3> pick_scratch;
+};
+
+void on_drop(GLFWwindow* window, int count, const char** paths) {
+  auto* e = static_cast<Editor*>(glfwGetWindowUserPointer(window));
+  if (count > 0 && paths[0]) e->dropped = paths[0];
+}
+
+void on_scroll(GLFWwindow* window, double, double dy) {
+  auto* e = static_cast<Editor*>(glfwGetWindowUserPointer(window));
+  if (!ImGui::GetIO().WantCaptureMouse) e->state.camera.zoom(static_cast<float>(dy));
+}
+
+void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
+  EditorState& s = e.state;
+  if (!s.session.loaded()) return;
+  const rig::Rig& r = s.session.rig();
+  const glm::mat4 vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
+  if (s.show_bones) {
+    const int j = render::pick_joint(r.skeleton, s.session.pose().model().data(), vp, viewport, pixel, 8.0f);
+    if (j >= 0) {
+      select_joint(&s, j);
+      return;
+    }
+  }
+  // The nearest vertex of the current pose: skin on the CPU (on click only).
+  int best_mesh = -1, best_vertex = -1;
+  float best_depth = 2.0f;
+  for (size_t m = 0; m < r.meshes.size(); ++m) {
+    const rig::Mesh& mesh = r.meshes[m];
+    e.pick_scratch.resize(mesh.vertex_count());
+    rig::skin_linear_blend(s.session.pose().skinning().data(), r.skeleton.joint_count(), s.session.weights()[m],
+                           mesh.positions.data(), nullptr, mesh.vertex_count(), e.pick_scratch.data(), nullptr);
+    float depth = 0.0f;
+    const int v = render::pick_vertex(e.pick_scratch.data(), e.pick_scratch.size(), vp, viewport, pixel, 10.0f, &depth);
+    if (v >= 0 && depth < best_depth) {
+      best_depth = depth;
+      best_mesh = static_cast<int>(m);
+      best_vertex = v;
+    }
+  }
+  if (best_mesh >= 0) pick_vertex(&s, best_mesh, best_vertex);
+}
+
+void handle_input(Editor& e, GLFWwindow* window, const glm::vec2& viewport) {
+  EditorState& s = e.state;
+  const ImGuiIO& io = ImGui::GetIO();
+  double x, y;
+  glfwGetCursorPos(window, &x, &y);
+  Mouse& m = e.mouse;
+  const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
+  for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE}) {
+    const bool down = glfwGetMouseButton(window, button) == GLFW_PRESS;
+    if (down && !m.dragging && !io.WantCaptureMouse) {
+      m = Mouse{true, false, button, x, y, x, y};
+    } else if (!down && m.dragging && m.button == button) {
+      if (!m.moved && button == GLFW_MOUSE_BUTTON_LEFT) pick(e, glm::vec2(x, y), viewport);
+      m.dragging = false;
+    }
+  }
+  if (m.dragging) {
+    const float dx = static_cast<float>(x - m.x), dy = static_cast<float>(y - m.y);
+    if (std::fabs(x - m.down_x) + std::fabs(y - m.down_y) > 3.0) m.moved = true;
+    if (m.moved) {
+      if (m.button == GLFW_MOUSE_BUTTON_MIDDLE || shift) {
+        s.camera.pan(dx, dy, viewport.y);
+      } else {
+        s.camera.orbit(dx, dy);
+      }
+    }
+    m.x = x;
+    m.y = y;
+  }
+  if (io.WantCaptureKeyboard) return;
+  // ImGui 1.86 indexes keys by the backend's codes, here GLFW's.
+  auto pressed = [](int a, int b) { return ImGui::IsKeyPressed(a, false) || (b >= 0 && ImGui::IsKeyPressed(b, false)); };
+  if (pressed(GLFW_KEY_SPACE, -1)) s.playback.toggle();
+  if (pressed(GLFW_KEY_F, -1)) s.frame_requested = true;
+  if (pressed(GLFW_KEY_1, GLFW_KEY_KP_1)) s.camera.view_front();
+  if (pressed(GLFW_KEY_3, GLFW_KEY_KP_3)) s.camera.view_side();
+  if (pressed(GLFW_KEY_7, GLFW_KEY_KP_7)) s.camera.view_top();
+  const rig::Clip* c = s.session.current_clip();
+  if (c && pressed(GLFW_KEY_HOME, -1)) s.playback.set_time(0.0f, c->duration_s);
+  if (c && pressed(GLFW_KEY_END, -1)) s.playback.set_time(c->duration_s, c->duration_s);
+}
+
+// Where ImGui keeps its layout: $XDG_CONFIG_HOME/rigscope (or ~/.config/rigscope).
+std::string settings_path() {
+  std::string base;
+  if (const char* xdg = std::getenv("XDG_CONFIG_HOME"); xdg && *xdg) {
+    base = xdg;
+  } else if (const char* home = std::getenv("HOME"); home && *home) {
+    base = std::string(home) + "/.config";
+  } else {
+    return {};
+  }
+  std::error_code ec;
+  std::filesystem::create_directories(base + "/rigscope", ec);
+  return ec ? std::string() : base + "/rigscope/imgui.ini";
+}
+
+// The command line's initial selection, scheme and view, applied once the first model is in.
+void apply_initial_state(const EditorArgs& args, EditorState* s) {
+  rig::Scheme scheme;
+  if (rig::parse_scheme(args.scheme, &scheme) && scheme != rig::Scheme::kAuthored) switch_scheme(s, scheme);
+  render::ViewMode mode;
+  if (render::parse_view_mode(args.view, &mode)) s->session.set_view_mode(mode);
+  if (!args.joint.empty()) select_joint(s, rig::find_joint(s->session.rig().skeleton, args.joint));
+  s->playback.set_playing(args.play);
+}
+
+}  // namespace
+
+int run_editor(const EditorArgs& args) {
+  GlContext context;
+  std::string error;
+  if (!context.create(args.width, args.height, "rigscope", true, &error)) {
+    std::fprintf(stderr, "rigscope: cannot open the editor: %s\n", error.c_str());
+    return 2;
+  }
+  GLFWwindow* window = context.window();
+  glfwSwapInterval(1);
+  auto editor = std::make_unique<Editor>();
+  Editor& e = *editor;
+  glfwSetWindowUserPointer(window, &e);
+  glfwSetDropCallback(window, on_drop);
+
+  const std::string shader_dir = render::find_shader_dir();
+  if (shader_dir.empty() || !e.renderer.init(shader_dir, &error)) {
+    std::fprintf(stderr, "rigscope: %s\n",
+                 shader_dir.empty() ? "cannot find the shaders folder (set RIGSCOPE_SHADER_DIR)" : error.c_str());
+    return 2;
+  }
+
+  IMGUI_CHECKVERSION();
+  ImGui::CreateContext();
+  static std::string ini;  // ImGui keeps the pointer
+  ini = args.frames > 0 ? std::string() : settings_path();
+  ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+  ImGui::StyleColorsDark();
+  glfwSetScrollCallback(window, on_scroll);  // before the backend, which chains to it
+  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  ImGui_ImplOpenGL3_Init("#version 330");
+
+  EditorState& s = e.state;
+  s.loader.start(args.source);
+  bool first_load_failed = false;
+  bool initial_applied = false;
+  double last = glfwGetTime();
+  int frame = 0;
+  while (!glfwWindowShouldClose(window)) {
+    glfwPollEvents();
+    if (!e.dropped.empty()) {
+      if (!s.loader.start(e.dropped)) s.status = "a model is still loading; drop it again when it has finished";
+      e.dropped.clear();
+    }
+    if (std::optional<io::LoadResult> done = s.loader.poll()) {
+      const bool ok = done->ok();
+      if (!ok && !s.session.loaded()) first_load_failed = true;
+      apply_load_result(&s, std::move(*done), s.loader.source());
+      if (ok) {
+        e.renderer.load(s.session.rig());
+        e.uploaded_weights = e.uploaded_colors = 0;
+        if (!initial_applied) {
+          initial_applied = true;
+          apply_initial_state(args, &s);
+        }
+      }
+    }
+    const double now = glfwGetTime();
+    const float dt = static_cast<float>(now - last);
+    last = now;
+
+    int fb_w = 0, fb_h = 0;
+    glfwGetFramebufferSize(window, &fb_w, &fb_h);
+    const glm::vec2 viewport(std::max(fb_w, 1), std::max(fb_h, 1));
+
+    ImGui_ImplOpenGL3_NewFrame();
+    ImGui_ImplGlfw_NewFrame();
+    ImGui::NewFrame();
+    handle_input(e, window, viewport);
+
+    if (s.session.loaded()) {
+      const rig::Clip* clip = s.session.current_clip();
+      s.playback.update(dt, clip ? clip->duration_s : 0.0f);
+      s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose);
+      if (s.frame_requested) {
+        frame_camera(e.renderer.bounds(), s.session.pose().model(), CameraView::kThreeQuarter, &s.camera);
+        s.frame_requested = false;
+      }
+      if (e.uploaded_weights != s.session.weights_version()) {
+        for (size_t m = 0; m < s.session.packed().size(); ++m) e.renderer.set_weights(m, s.session.packed()[m]);
+        e.uploaded_weights = s.session.weights_version();
+      }
+      if (e.uploaded_colors != s.session.colors_version()) {
+        for (size_t m = 0; m < s.session.colors().size(); ++m) e.renderer.set_colors(m, s.session.colors()[m]);
+        e.uploaded_colors = s.session.colors_version();
+      }
+    }
+
+    ui::draw_scene_panel(s);
+    ui::draw_file_panel(s);
+    ui::draw_view_panel(s);
+    ui::draw_weights_panel(s);
+    ui::draw_skeleton_panel(s);
+    ui::draw_timeline_panel(s);
+    ui::draw_joint_inspector_panel(s);
+    ui::draw_vertex_inspector_panel(s);
+    ImGui::Render();
+
+    glBindFramebuffer(GL_FRAMEBUFFER, 0);
+    glViewport(0, 0, fb_w, fb_h);
+    render::DrawOptions options;
+    options.view = s.camera.view();
+    options.projection = s.camera.projection(viewport.x / viewport.y);
+    options.light_dir = glm::normalize(s.camera.eye() - s.camera.target());
+    options.show_grid = s.show_grid;
+    options.show_bones = s.show_bones;
+    options.xray = s.xray;
+    options.wireframe = s.wireframe;
+    options.selected_joint = s.session.selected_joint();
+    if (s.session.loaded()) {
+      e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
+    } else {
+      glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
+      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    }
+    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    ++frame;
+    const bool last_frame = args.frames > 0 && frame >= args.frames && !s.loader.busy();
+    if (last_frame && !args.screenshot.empty()) {
+      std::vector<uint8_t> pixels(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 4);
+      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      glReadBuffer(GL_BACK);
+      glReadPixels(0, 0, fb_w, fb_h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
+      std::vector<uint8_t> flipped(pixels.size());
+      const size_t row = static_cast<size_t>(fb_w) * 4;
+      for (int y = 0; y < fb_h; ++y)
+        std::copy(pixels.begin() + static_cast<long>(y * row), pixels.begin() + static_cast<long>((y + 1) * row),
+                  flipped.begin() + static_cast<long>((fb_h - 1 - y) * row));
+      if (!render::write_png(args.screenshot, fb_w, fb_h, flipped, &error)) {
+        std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+        return 2;
+      }
+    }
+    glfwSwapBuffers(window);
+    if (last_frame) break;
+  }
+  ImGui_ImplOpenGL3_Shutdown();
+  ImGui_ImplGlfw_Shutdown();
+  ImGui::DestroyContext();
+  return (args.frames > 0 && first_load_failed) ? 2 : 0;
+}
+
+}  // namespace app

@@ -1,0 +1,119 @@
+#include "app/editor_state.h"
+
+#include <algorithm>
+#include <cstdio>
+
+#include "rig/sampler.h"
+
+namespace app {
+
+void apply_load_result(EditorState* s, io::LoadResult result, const std::string& source) {
+  if (!result.ok()) {
+    s->error = "cannot load '" + source + "': " + result.error;
+    s->status = "kept the current model";
+    return;
+  }
+  s->session.reset(std::move(*result.rig));
+  s->session.set_selected_joint(-1);
+  s->report = make_inspect_report(s->session.rig(), s->session.candidates());
+  s->playback = Playback{};
+  s->picked = PickedVertex{};
+  s->curves_joint = s->curves_clip = -2;
+  s->frame_requested = true;
+  const rig::Skeleton& sk = s->session.rig().skeleton;
+  s->joint_depth.assign(static_cast<size_t>(sk.joint_count()), 0);
+  for (int j = 0; j < sk.joint_count(); ++j) s->joint_depth[j] = sk.parents[j] < 0 ? 0 : s->joint_depth[sk.parents[j]] + 1;
+  s->error.clear();
+  s->status = "loaded '" + source + "'";
+}
+
+void select_joint(EditorState* s, int joint) { s->session.set_selected_joint(joint); }
+
+void switch_scheme(EditorState* s, rig::Scheme scheme) {
+  const double ms = s->session.set_scheme(scheme);
+  char buf[96];
+  std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme), ms);
+  s->status = buf;
+  if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
+}
+
+void pick_vertex(EditorState* s, int mesh, int vertex) {
+  const rig::Rig& r = s->session.rig();
+  s->picked = PickedVertex{};
+  if (mesh < 0 || mesh >= static_cast<int>(r.meshes.size())) return;
+  const rig::Mesh& m = r.meshes[static_cast<size_t>(mesh)];
+  if (vertex < 0 || vertex >= static_cast<int>(m.vertex_count())) return;
+  s->picked.mesh = mesh;
+  s->picked.vertex = vertex;
+  s->picked.bind_position = m.positions[static_cast<size_t>(vertex)];
+  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, s->session.candidates());
+  const std::vector<glm::vec3> one{s->picked.bind_position};
+  const std::vector<glm::vec3> joint_positions = rig::bind_joint_positions(r.skeleton);
+  for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+    rig::VertexWeights single;
+    const rig::VertexWeights* w = &single;
+    size_t v = 0;
+    if (scheme == rig::Scheme::kAuthored) {
+      w = &m.authored;
+      v = static_cast<size_t>(vertex);
+    } else {
+      single = scheme == rig::Scheme::kNearest ? rig::compute_nearest(one, candidates)
+                                               : rig::compute_two_bone(one, candidates);
+    }
+    const int k = static_cast<int>(scheme);
+    for (const rig::Influence* i = w->begin(v); i != w->end(v); ++i) {
+      auto row = std::find_if(s->picked.rows.begin(), s->picked.rows.end(),
+                              [&](const PickedVertex::Row& x) { return x.joint == i->joint; });
+      if (row == s->picked.rows.end()) {
+        PickedVertex::Row fresh;
+        fresh.joint = i->joint;
+        fresh.distance = i->joint < joint_positions.size()
+                             ? glm::length(joint_positions[i->joint] - s->picked.bind_position)
+                             : 0.0f;
+        s->picked.rows.push_back(fresh);
+        row = s->picked.rows.end() - 1;
+      }
+      row->weight[k] += i->weight;
+      row->has[k] = true;
+    }
+  }
+  std::sort(s->picked.rows.begin(), s->picked.rows.end(),
+            [](const PickedVertex::Row& a, const PickedVertex::Row& b) { return a.distance < b.distance; });
+}
+
+void refresh_curves(EditorState* s) {
+  const int joint = s->session.selected_joint(), clip = s->session.clip();
+  if (joint == s->curves_joint && clip == s->curves_clip) return;
+  s->curves_joint = joint;
+  s->curves_clip = clip;
+  const int n = EditorState::kCurveSamples;
+  s->curves.assign(static_cast<size_t>(9 * n), 0.0f);
+  const rig::Clip* c = s->session.current_clip();
+  if (!c || joint < 0) return;
+  for (int i = 0; i < n; ++i) {
+    const float t = c->duration_s * static_cast<float>(i) / static_cast<float>(n - 1);
+    const rig::JointProbe p = rig::probe_joint(*c, s->session.rig().skeleton, joint, t);
+    const glm::vec3 euler = glm::degrees(glm::eulerAngles(p.local.rotation));
+    const glm::vec3 values[3] = {p.local.translation, euler, p.local.scale};
+    for (int ch = 0; ch < 3; ++ch)
+      for (int k = 0; k < 3; ++k) s->curves[static_cast<size_t>((ch * 3 + k) * n + i)] = values[ch][k];
+  }
+}
+
+void selected_key_times(const EditorState& s, std::vector<float>* out) {
+  out->clear();
+  const rig::Clip* c = s.session.current_clip();
+  const int joint = s.session.selected_joint();
+  if (!c || joint < 0) return;
+  const rig::JointChannels& j = c->joints[static_cast<size_t>(joint)];
+  auto add = [&](const rig::Track& t, const std::vector<float>& times) {
+    for (uint32_t k = 0; k < t.count; ++k) out->push_back(times[t.first + k]);
+  };
+  add(j.translation, c->translation_times_s);
+  add(j.rotation, c->rotation_times_s);
+  add(j.scale, c->scale_times_s);
+  std::sort(out->begin(), out->end());
+  out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+}  // namespace app

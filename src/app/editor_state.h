@@ -1,0 +1,87 @@
+#pragma once
+// Everything the editor's panels read and change: the rig session, playback, display toggles,
+// selection, load status and messages. Panels never own data; the editor loop owns this.
+
+#include <string>
+#include <vector>
+
+#include "app/async_loader.h"
+#include "app/inspect_report.h"
+#include "app/playback.h"
+#include "app/rig_session.h"
+#include "render/orbit_camera.h"
+
+namespace app {
+
+// The vertex the user picked, with its weights under every scheme (computed on click): one row
+// per joint that any scheme gives it, with the joint's bind-pose distance in model units.
+struct PickedVertex {
+  struct Row {
+    uint32_t joint = 0;
+    float weight[3] = {0, 0, 0};      // indexed by rig::Scheme
+    bool has[3] = {false, false, false};
+    float distance = 0.0f;
+  };
+  int mesh = -1;
+  int vertex = -1;
+  glm::vec3 bind_position{0.0f};
+  std::vector<Row> rows;
+};
+
+struct EditorState {
+  RigSession session;
+  InspectReport report;         // statistics of all three schemes for the Weights panel
+  Playback playback;
+  render::OrbitCamera camera;
+
+  // Display toggles.
+  bool show_bones = true;
+  bool xray = false;
+  bool wireframe = false;
+  bool show_grid = true;
+  bool bind_pose = false;
+
+  PickedVertex picked;
+  std::string skeleton_filter;
+
+  // Loading and messages.
+  AsyncLoader loader;
+  std::string status;       // the last event, shown in the Scene panel
+  std::string error;        // the last failure (load, shader, ...), shown until the next success
+  std::string open_path;    // the file panel's path field
+  std::string browse_dir;   // folder shown by the file panel
+  std::string browse_listed;  // the folder `browse_entries` was read from
+  std::vector<std::pair<std::string, bool>> browse_entries;  // name, is a folder
+  std::vector<float> key_times;  // the selected joint's key times, refilled each frame (storage reused)
+  std::vector<int> joint_depth;  // depth of each joint in the tree, set on load
+  bool frame_requested = true;
+
+  // Per-joint channel curves of the selected joint over the clip, for the inspector plots:
+  // 3 channels x 3 components x kCurveSamples values, refreshed when selection or clip changes.
+  static constexpr int kCurveSamples = 128;
+  std::vector<float> curves;
+  int curves_joint = -2, curves_clip = -2;
+};
+
+// Applies a finished load: on success the new rig replaces the old (selection, playback and
+// picking reset, camera reframed, scheme statistics recomputed); on failure the old rig stays
+// and `error` says why. Allocates; called once per load.
+void apply_load_result(EditorState* state, io::LoadResult result, const std::string& source);
+
+// Selects a joint (-1 clears) everywhere at once: heatmap, gizmos, inspector, skeleton tree.
+void select_joint(EditorState* state, int joint);
+
+// Switches the scheme and records how long the recomputation took in `status`.
+void switch_scheme(EditorState* state, rig::Scheme scheme);
+
+// Picks vertex `vertex` of mesh `mesh` and computes its weights under the three schemes.
+void pick_vertex(EditorState* state, int mesh, int vertex);
+
+// Refreshes `curves` for the selected joint and current clip if either changed.
+void refresh_curves(EditorState* state);
+
+// The key times (seconds) of the selected joint in the current clip, sorted and unique, into
+// `out` (cleared; storage reused).
+void selected_key_times(const EditorState& state, std::vector<float>* out);
+
+}  // namespace app

@@ -1,0 +1,27 @@
+#pragma once
+// Picking joints and vertices under the mouse: pure maths over projected positions, no GL.
+// Pixels count from the top-left corner of a viewport of `viewport` pixels.
+
+#include <cstddef>
+
+#include <glm/glm.hpp>
+
+#include "rig/skeleton.h"
+
+namespace render {
+
+// Projects a model-space point to pixels; returns false when it is behind the camera.
+bool project_to_pixels(const glm::mat4& view_projection, const glm::vec2& viewport, const glm::vec3& p,
+                       glm::vec2* pixel, float* depth);
+
+// The joint whose marker or bone (drawn from a joint to each child, belonging to the joint it
+// starts at) passes nearest to `pixel`, within `max_px`; markers win ties. Returns -1 for none.
+int pick_joint(const rig::Skeleton& skeleton, const glm::mat4* model, const glm::mat4& view_projection,
+               const glm::vec2& viewport, const glm::vec2& pixel, float max_px);
+
+// Of the `count` posed positions projecting within `max_px` of `pixel`, the one nearest the
+// camera (smallest depth); -1 when none does. Occlusion by other triangles is not tested.
+int pick_vertex(const glm::vec3* positions, size_t count, const glm::mat4& view_projection, const glm::vec2& viewport,
+                const glm::vec2& pixel, float max_px, float* depth_out = nullptr);
+
+}  // namespace render

@@ -1,0 +1,75 @@
+#include <algorithm>
+#include <filesystem>
+
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/editor_state.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+
+namespace ui {
+
+namespace {
+
+bool is_model_file(const std::filesystem::path& p) {
+  static const char* kExtensions[] = {".dae", ".fbx", ".gltf", ".glb", ".x", ".md5mesh", ".iqm", ".smd",
+                                      ".obj", ".3ds", ".blend", ".bvh", ".ms3d", ".b3d", ".ogex", ".ply"};
+  std::string ext = p.extension().string();
+  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  return std::find(std::begin(kExtensions), std::end(kExtensions), ext) != std::end(kExtensions);
+}
+
+void start_load(app::EditorState& s, const std::string& path) {
+  if (!s.loader.start(path)) s.status = "a model is still loading; try again when it has finished";
+}
+
+}  // namespace
+
+void draw_file_panel(app::EditorState& s) {
+  place_next(Slot::kFiles);
+  ImGui::Begin("Open");
+  ImGui::SetNextItemWidth(-60.0f);
+  const bool enter = ImGui::InputText("##path", &s.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  ImGui::SameLine();
+  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) start_load(s, s.open_path);
+  if (ImGui::Button("demo:arm")) start_load(s, "demo:arm");
+  ImGui::SameLine();
+  if (ImGui::Button("demo:mannequin")) start_load(s, "demo:mannequin");
+
+  // The folder listing is read when the folder changes, not every frame.
+  std::vector<std::pair<std::string, bool>>& entries = s.browse_entries;
+  if (s.browse_dir.empty()) s.browse_dir = std::filesystem::current_path().string();
+  if (s.browse_listed != s.browse_dir) {
+    s.browse_listed = s.browse_dir;
+    entries.clear();
+    std::error_code ec;
+    for (const auto& e : std::filesystem::directory_iterator(s.browse_dir, ec)) {
+      const bool dir = e.is_directory(ec);
+      if (dir || is_model_file(e.path())) entries.emplace_back(e.path().filename().string(), dir);
+    }
+    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
+      return a.second != b.second ? a.second : a.first < b.first;
+    });
+  }
+  ImGui::TextWrapped("%s", s.browse_dir.c_str());
+  ImGui::BeginChild("entries", ImVec2(0, 0), true);
+  if (ImGui::Selectable("..")) s.browse_dir = std::filesystem::path(s.browse_dir).parent_path().string();
+  for (const auto& [name, dir] : entries) {
+    const std::string label = dir ? name + "/" : name;
+    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
+        (dir || ImGui::IsMouseDoubleClicked(0))) {
+      const std::string full = (std::filesystem::path(s.browse_dir) / name).string();
+      if (dir) {
+        s.browse_dir = full;
+      } else {
+        s.open_path = full;
+        start_load(s, full);
+      }
+    }
+  }
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+}  // namespace ui

@@ -1,0 +1,57 @@
+#include <imgui.h>
+
+#include "app/editor_state.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+
+namespace ui {
+
+void draw_scene_panel(app::EditorState& s) {
+  place_next(Slot::kScene);
+  ImGui::Begin("Scene");
+  if (s.loader.busy()) {
+    static const char kSpinner[] = "|/-\\";
+    const int frame = static_cast<int>(s.loader.elapsed_s() * 8.0f) % 4;
+    ImGui::Text("%c loading %s (%.1f s)", kSpinner[frame], s.loader.source().c_str(), s.loader.elapsed_s());
+  }
+  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.35f, 1.0f), "%s", s.error.c_str());
+  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  if (!s.session.loaded()) {
+    ImGui::TextDisabled("No model loaded.");
+    ImGui::End();
+    return;
+  }
+  const rig::Rig& r = s.session.rig();
+  ImGui::Separator();
+  ImGui::TextWrapped("%s", r.source.c_str());
+  int bones = 0;
+  for (int j = 0; j < r.skeleton.joint_count(); ++j) bones += r.skeleton.is_bone(j) ? 1 : 0;
+  ImGui::Text("%zu meshes, %zu vertices, %zu triangles", r.meshes.size(), r.vertex_count(), r.triangle_count());
+  ImGui::Text("%d joints (%d bones), %zu clips", r.skeleton.joint_count(), bones, r.clips.size());
+  if (r.meshes.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No mesh: only the skeleton is drawn.");
+  if (r.skeleton.joint_count() == 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No skeleton: nothing to weight.");
+  if (r.clips.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No animation: the rest pose is shown.");
+  if (ImGui::TreeNode("Meshes")) {
+    for (const rig::Mesh& m : r.meshes)
+      ImGui::BulletText("%s: %zu vertices, %zu triangles", m.name.c_str(), m.vertex_count(), m.triangle_count());
+    ImGui::TreePop();
+  }
+  if (ImGui::TreeNode("Clips")) {
+    for (const rig::Clip& c : r.clips)
+      ImGui::BulletText("%s: %.3f s, %.6g ticks at %.6g/s (file: %.6g), %d channels",
+                        c.name.empty() ? "(unnamed)" : c.name.c_str(), c.duration_s, c.duration_ticks,
+                        c.ticks_per_second, c.ticks_per_second_raw, c.channel_count());
+    ImGui::TreePop();
+  }
+  const std::string header = "Warnings (" + std::to_string(r.warnings.size()) + ")###warnings";
+  if (ImGui::CollapsingHeader(header.c_str(), r.warnings.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
+    for (const rig::Diagnostic& d : r.warnings) {
+      ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "[%s]", d.code.c_str());
+      ImGui::SameLine();
+      ImGui::TextWrapped("%s", d.message.c_str());
+    }
+  }
+  ImGui::End();
+}
+
+}  // namespace ui

@@ -1,0 +1,55 @@
+#include <imgui.h>
+#include <imgui_stdlib.h>
+
+#include "app/editor_state.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+
+namespace ui {
+
+void draw_skeleton_panel(app::EditorState& s) {
+  place_next(Slot::kSkeleton);
+  ImGui::Begin("Skeleton");
+  if (!s.session.loaded()) {
+    ImGui::End();
+    return;
+  }
+  const rig::Skeleton& sk = s.session.rig().skeleton;
+  ImGui::SetNextItemWidth(-1.0f);
+  ImGui::InputTextWithHint("##filter", "filter joints by name", &s.skeleton_filter);
+  const int selected = s.session.selected_joint();
+  ImGui::BeginChild("tree");
+  if (!s.skeleton_filter.empty()) {
+    for (int j = 0; j < sk.joint_count(); ++j) {
+      if (sk.names[j].find(s.skeleton_filter) == std::string::npos) continue;
+      ImGui::PushID(j);
+      if (ImGui::Selectable(sk.names[j].c_str(), j == selected)) app::select_joint(&s, j);
+      ImGui::PopID();
+    }
+  } else {
+    // Parent-before-child order with depths: walk it once, pushing a tree level per open node.
+    int open_levels = 0;
+    for (int j = 0; j < sk.joint_count(); ++j) {
+      const int depth = s.joint_depth[j];
+      if (depth > open_levels) continue;  // inside a closed node
+      while (open_levels > depth) {
+        ImGui::TreePop();
+        --open_levels;
+      }
+      const bool leaf = j + 1 >= sk.joint_count() || s.joint_depth[j + 1] <= depth;
+      ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth |
+                                 ImGuiTreeNodeFlags_DefaultOpen;
+      if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
+      if (j == selected) flags |= ImGuiTreeNodeFlags_Selected;
+      const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<intptr_t>(j)), flags, "%s%s",
+                                          sk.names[j].c_str(), sk.is_bone(j) ? "" : "  (no weights)");
+      if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) app::select_joint(&s, j);
+      if (open && !leaf) ++open_levels;
+    }
+    while (open_levels-- > 0) ImGui::TreePop();
+  }
+  ImGui::EndChild();
+  ImGui::End();
+}
+
+}  // namespace ui

@@ -1,0 +1,86 @@
+#include <algorithm>
+#include <cmath>
+
+#include <imgui.h>
+
+#include "app/editor_state.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+
+namespace ui {
+
+void draw_timeline_panel(app::EditorState& s) {
+  place_next(Slot::kTimeline);
+  ImGui::Begin("Timeline");
+  if (!s.session.loaded() || s.session.rig().clips.empty()) {
+    ImGui::TextDisabled("No animation in this file: the rest pose is shown.");
+    ImGui::End();
+    return;
+  }
+  const rig::Rig& r = s.session.rig();
+  int clip = s.session.clip();
+  const rig::Clip* c = s.session.current_clip();
+  const std::string preview = c ? (c->name.empty() ? "(unnamed)" : c->name) : "(none)";
+  if (ImGui::BeginCombo("clip", preview.c_str())) {
+    for (int i = 0; i < static_cast<int>(r.clips.size()); ++i) {
+      ImGui::PushID(i);
+      const std::string& name = r.clips[static_cast<size_t>(i)].name;
+      if (ImGui::Selectable(name.empty() ? "(unnamed)" : name.c_str(), i == clip)) {
+        s.session.set_clip(i);
+        s.playback.set_time(0.0f, r.clips[static_cast<size_t>(i)].duration_s);
+      }
+      ImGui::PopID();
+    }
+    ImGui::EndCombo();
+  }
+  c = s.session.current_clip();
+  if (!c) {
+    ImGui::End();
+    return;
+  }
+  const float duration = c->duration_s;
+  app::Playback& p = s.playback;
+  if (ImGui::Button("|<")) p.set_time(0.0f, duration);
+  ImGui::SameLine();
+  app::selected_key_times(s, &s.key_times);
+  const float now = p.time_s();
+  if (ImGui::Button("< key")) {
+    auto it = std::lower_bound(s.key_times.begin(), s.key_times.end(), now - 1e-5f);
+    if (it != s.key_times.begin()) p.set_time(*(it - 1), duration);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(p.playing() ? "pause" : "play")) p.toggle();
+  ImGui::SameLine();
+  if (ImGui::Button("key >")) {
+    auto it = std::upper_bound(s.key_times.begin(), s.key_times.end(), now + 1e-5f);
+    if (it != s.key_times.end()) p.set_time(*it, duration);
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">|")) p.set_time(duration, duration);
+  ImGui::SameLine();
+  bool loop = p.loop();
+  if (ImGui::Checkbox("loop", &loop)) p.set_loop(loop);
+  ImGui::SameLine();
+  float speed = p.speed();
+  ImGui::SetNextItemWidth(120.0f);
+  if (ImGui::SliderFloat("speed", &speed, -2.0f, 2.0f, "%.2fx")) p.set_speed(speed);
+
+  float t = p.time_s();
+  ImGui::SetNextItemWidth(-1.0f);
+  if (ImGui::SliderFloat("##time", &t, 0.0f, std::max(duration, 1e-6f), "%.3f s")) p.set_time(t, duration);
+  // The selected joint's keys as ticks on the scrub bar.
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  ImDrawList* draw = ImGui::GetWindowDrawList();
+  if (duration > 0.0f) {
+    for (float k : s.key_times) {
+      const float x = lo.x + (hi.x - lo.x) * std::clamp(k / duration, 0.0f, 1.0f);
+      draw->AddLine(ImVec2(x, hi.y - 5.0f), ImVec2(x, hi.y), IM_COL32(255, 200, 60, 255));
+    }
+  }
+  const double ticks = static_cast<double>(p.time_s()) * c->ticks_per_second;
+  ImGui::Text("%.3f / %.3f s   tick %.1f / %.6g   %zu keys on the selected joint", p.time_s(), duration, ticks,
+              c->duration_ticks, s.key_times.size());
+  ImGui::End();
+}
+
+}  // namespace ui

@@ -1,0 +1,48 @@
+#include <imgui.h>
+
+#include "app/editor_state.h"
+#include "ui/layout.h"
+#include "ui/panels.h"
+
+namespace ui {
+
+void draw_vertex_inspector_panel(app::EditorState& s) {
+  place_next(Slot::kVertex);
+  ImGui::Begin("Vertex");
+  const app::PickedVertex& v = s.picked;
+  if (!s.session.loaded() || v.mesh < 0) {
+    ImGui::TextDisabled("Click the mesh to pick the nearest vertex of the current pose.");
+    ImGui::End();
+    return;
+  }
+  const rig::Rig& r = s.session.rig();
+  ImGui::Text("mesh '%s', vertex %d, bind position (%.4f, %.4f, %.4f)",
+              r.meshes[static_cast<size_t>(v.mesh)].name.c_str(), v.vertex, v.bind_position.x, v.bind_position.y,
+              v.bind_position.z);
+  if (ImGui::BeginTable("weights", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+    for (const char* h : {"joint", "authored", "nearest", "two-bone", "distance"}) ImGui::TableSetupColumn(h);
+    ImGui::TableHeadersRow();
+    for (const app::PickedVertex::Row& row : v.rows) {
+      ImGui::TableNextRow();
+      ImGui::TableNextColumn();
+      const int j = static_cast<int>(row.joint);
+      if (ImGui::Selectable(r.skeleton.names[row.joint].c_str(), j == s.session.selected_joint(),
+                            ImGuiSelectableFlags_SpanAllColumns))
+        app::select_joint(&s, j);
+      for (int k = 0; k < 3; ++k) {
+        ImGui::TableNextColumn();
+        if (row.has[k]) {
+          ImGui::Text("%.4f", row.weight[k]);
+        } else {
+          ImGui::TextDisabled("-");
+        }
+      }
+      ImGui::TableNextColumn();
+      ImGui::Text("%.4f", row.distance);
+    }
+    ImGui::EndTable();
+  }
+  ImGui::End();
+}
+
+}  // namespace ui
