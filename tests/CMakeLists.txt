@@ -51,8 +51,11 @@ rigscope_test(io_tests
 rigscope_test(app_tests
   SOURCES
     app/cli_test.cpp
+    app/editor_state_test.cpp
     app/inspect_report_test.cpp
+    app/playback_test.cpp
     io/test_models.cpp
+    render/render_unit_test.cpp
   LIBS rigscope_app assimp::assimp)
 add_dependencies(app_tests rigscope)
 
@@ -87,3 +90,28 @@ rigscope_render_test(RenderArm.BonesShowThroughTheMeshWithXray)
 rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
 rigscope_render_test(Views/RenderBaseline.*)
+rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
+
+# The editor opens every real model for a few frames and exits 0 (one line per model).
+function(rigscope_editor_smoke name file)
+  add_test(NAME editor.${name}
+    COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:rigscope> ${file} --frames=5)
+  set_tests_properties(editor.${name} PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb
+    ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")
+endfunction()
+
+rigscope_editor_smoke(demo_arm demo:arm)
+rigscope_editor_smoke(demo_mannequin demo:mannequin)
+rigscope_editor_smoke(X_Testwuson ${RIGSCOPE_ASSIMP_MODELS}/X/Testwuson.X)
+rigscope_editor_smoke(X_BCN_Epileptic ${RIGSCOPE_ASSIMP_MODELS}/X/BCN_Epileptic.X)
+rigscope_editor_smoke(X_anim_test ${RIGSCOPE_ASSIMP_MODELS}/X/anim_test.x)
+rigscope_editor_smoke(FBX_animation_with_skeleton ${RIGSCOPE_ASSIMP_MODELS}/FBX/animation_with_skeleton.fbx)
+rigscope_editor_smoke(FBX_huesitos ${RIGSCOPE_ASSIMP_MODELS}/FBX/huesitos.fbx)
+rigscope_editor_smoke(glTF2_simple_skin ${RIGSCOPE_ASSIMP_MODELS}/glTF2/simple_skin/simple_skin.gltf)
+rigscope_editor_smoke(MD5_SimpleCube ${RIGSCOPE_ASSIMP_MODELS}/MD5/SimpleCube.md5mesh)
+rigscope_editor_smoke(SMD_WusonSMD ${RIGSCOPE_ASSIMP_MODELS}/SMD/WusonSMD.smd)
+if(EXISTS ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf)
+  rigscope_editor_smoke(shared_cesium_man ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf)
+  rigscope_editor_smoke(shared_rigged_simple ${RIGSCOPE_SHARED_MODELS}/rigged_simple.gltf)
+  rigscope_editor_smoke(shared_interpolation_test ${RIGSCOPE_SHARED_MODELS}/interpolation_test.gltf)
+endif()

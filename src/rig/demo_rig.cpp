@@ -196,9 +196,38 @@ void make_mannequin(Rig* r) {
   r->clips.push_back(std::move(c));
 }
 
+void make_tentacle(Rig* r) {
+  // A long chain: more joints than any fixed-size uniform array of matrices would hold.
+  constexpr int kJoints = 300;
+  constexpr float kSpacing = 0.05f;
+  Skeleton& s = r->skeleton;
+  for (int j = 0; j < kJoints; ++j)
+    add_joint(&s, "segment_" + std::to_string(j), j - 1, glm::vec3(j == 0 ? 0.0f : kSpacing, 0.0f, 0.0f));
+  finish_skeleton(&s);
+  Mesh mesh;
+  mesh.name = "tentacle";
+  mesh.color = glm::vec4(0.6f, 0.45f, 0.7f, 1.0f);
+  mesh.has_color = true;
+  WeightsBuilder weights;
+  const float length = kSpacing * static_cast<float>(kJoints - 1);
+  add_tube(&mesh, &weights, glm::vec3(0), glm::vec3(length, 0, 0), 0.2f, 2 * (kJoints - 1), 10, [=](float along) {
+    const float x = along * static_cast<float>(kJoints - 1);
+    const int j = std::min(static_cast<int>(std::floor(x)), kJoints - 2);
+    const float f = x - static_cast<float>(j);
+    return std::vector<Influence>{{static_cast<uint32_t>(j), 1.0f - f}, {static_cast<uint32_t>(j + 1), f}};
+  });
+  mesh.authored = weights.build(mesh.positions.size());
+  r->meshes.push_back(std::move(mesh));
+  Clip c = make_clip("curl", 2.0f, s.joint_count());
+  const float pi = glm::pi<float>();
+  for (int j = 1; j < kJoints; ++j)
+    key_rotation(&c, j, glm::vec3(0, 0, 1), 2.0f, [=](float t) { return 0.018f * std::sin(pi * t * 0.5f); });
+  r->clips.push_back(std::move(c));
+}
+
 }  // namespace
 
-std::vector<std::string> demo_rig_names() { return {"arm", "mannequin"}; }
+std::vector<std::string> demo_rig_names() { return {"arm", "mannequin", "tentacle"}; }
 
 bool make_demo_rig(const std::string& name, Rig* out) {
   Rig r;
@@ -207,6 +236,8 @@ bool make_demo_rig(const std::string& name, Rig* out) {
     make_arm(&r);
   } else if (name == "mannequin") {
     make_mannequin(&r);
+  } else if (name == "tentacle") {
+    make_tentacle(&r);
   } else {
     return false;
   }

@@ -9,7 +9,7 @@
 
 namespace rig {
 
-// Returns the names make_demo_rig accepts: "arm" and "mannequin".
+// Returns the names make_demo_rig accepts: "arm", "mannequin" and "tentacle".
 std::vector<std::string> demo_rig_names();
 
 // Builds a demo rig into `out` (source "demo:NAME") and returns true, or returns false for an
@@ -18,6 +18,9 @@ std::vector<std::string> demo_rig_names();
 //   smooth authored weights and a 2 s bend-and-twist clip keyed at 30 fps.
 // - "mannequin": a 16-joint figure about 1.8 units tall (+Y up) built from tubes, with a 1 s
 //   walk cycle keyed at 30 fps.
+// - "tentacle": a 300-joint chain 15 units long along +X (a tube blended between neighbouring
+//   joints) that curls through about 300 degrees over a 2 s clip; it checks that nothing caps
+//   the joint count.
 bool make_demo_rig(const std::string& name, Rig* out);
 
 }  // namespace rig

@@ -20,6 +20,7 @@
 #include "render/bounds.h"
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
+#include "rig/skinning.h"
 
 namespace {
 
@@ -34,12 +35,12 @@ struct Image {
 
 constexpr int kWidth = 320, kHeight = 160;
 
-// Runs `rigscope render demo:arm ARGS` at kWidth x kHeight with the front camera and no grid.
-Image render_arm(const std::string& args, int width = kWidth, int height = kHeight) {
+// Runs `rigscope render SOURCE ARGS` at width x height.
+Image render_source(const std::string& source, const std::string& args, int width, int height) {
   static int serial = 0;
   const std::string out =
       testing::TempDir() + "/rigscope_render_" + std::to_string(getpid()) + "_" + std::to_string(++serial) + ".png";
-  const std::string cmd = std::string("'") + RIGSCOPE_EXE + "' render demo:arm --output '" + out + "' --resolution " +
+  const std::string cmd = std::string("'") + RIGSCOPE_EXE + "' render " + source + " --output '" + out + "' --resolution " +
                           std::to_string(width) + "," + std::to_string(height) + " " + args + " >/dev/null";
   const int status = std::system(cmd.c_str());
   Image img;
@@ -55,6 +56,22 @@ Image render_arm(const std::string& args, int width = kWidth, int height = kHeig
   return img;
 }
 
+Image render_arm(const std::string& args, int width = kWidth, int height = kHeight) {
+  return render_source("demo:arm", args, width, height);
+}
+
+// Pixel position of model-space point `p` for the front camera framed as rigscope render frames
+// `rig` in `pose`.
+glm::ivec2 project(const rig::Rig& rig, const rig::Pose& pose, const glm::vec3& p, int width, int height) {
+  render::OrbitCamera camera;
+  app::frame_camera(render::mesh_bounds(rig), pose.model(), app::CameraView::kFront, &camera);
+  const glm::vec4 clip = camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() *
+                         glm::vec4(p, 1.0f);
+  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
+  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * static_cast<float>(width)),
+          static_cast<int>((0.5f - ndc.y * 0.5f) * static_cast<float>(height))};
+}
+
 // Pixel position of a model-space point of the demo arm for the front camera at `time_s`
 // (or the bind pose), framed as rigscope render frames it.
 glm::ivec2 project_arm(const glm::vec3& p, float time_s, bool bind_pose, int width = kWidth, int height = kHeight) {
@@ -63,13 +80,7 @@ glm::ivec2 project_arm(const glm::vec3& p, float time_s, bool bind_pose, int wid
   rig::Pose pose;
   pose.reset(arm.skeleton, &arm.clips[0]);
   bind_pose ? pose.evaluate_bind(arm.skeleton) : pose.evaluate(arm.skeleton, arm.clips[0], time_s, false);
-  render::OrbitCamera camera;
-  app::frame_camera(render::mesh_bounds(arm), pose.model(), app::CameraView::kFront, &camera);
-  const glm::vec4 clip = camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() *
-                         glm::vec4(p, 1.0f);
-  const glm::vec2 ndc = glm::vec2(clip) / clip.w;
-  return {static_cast<int>((ndc.x * 0.5f + 0.5f) * static_cast<float>(width)),
-          static_cast<int>((0.5f - ndc.y * 0.5f) * static_cast<float>(height))};
+  return project(arm, pose, p, width, height);
 }
 
 bool is_red(const glm::ivec3& c) { return c.r > 170 && c.g < 90 && c.b < 90; }
@@ -148,6 +159,30 @@ TEST(RenderArm, SameRenderTwiceIsIdentical) {
   const Image b = render_arm(args);
   ASSERT_EQ(a.rgba.size(), b.rgba.size());
   EXPECT_TRUE(a.rgba == b.rgba);
+}
+
+// 300 joints: the GPU must skin the tip (joint 299) where the CPU reference puts it.
+TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
+  rig::Rig r;
+  ASSERT_TRUE(rig::make_demo_rig("tentacle", &r));
+  ASSERT_EQ(r.skeleton.joint_count(), 300);
+  rig::Pose pose;
+  pose.reset(r.skeleton, &r.clips[0]);
+  pose.evaluate(r.skeleton, r.clips[0], 1.0f, false);
+  const rig::Mesh& m = r.meshes[0];
+  std::vector<glm::vec3> skinned(m.vertex_count());
+  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), m.authored, m.positions.data(), nullptr,
+                         m.vertex_count(), skinned.data(), nullptr);
+  const int size = 320;
+  const Image img = render_source("demo:tentacle", "--camera front --no-grid --animation-time 1", size, size);
+  const glm::ivec3 background = img.at(2, 2);
+  auto is_mesh = [&](const glm::ivec3& c) { return glm::length(glm::vec3(c - background)) > 40.0f; };
+  // Near the tip: the centre of the third ring from the end, bound to joints 298 and 299.
+  glm::vec3 tip(0.0f);
+  for (size_t v = m.vertex_count() - 30; v < m.vertex_count() - 20; ++v) tip += skinned[v] / 10.0f;
+  EXPECT_GE(count_around(img, project(r, pose, tip, size, size), 1, is_mesh), 8);
+  // Where the tip would be if joints past 255 were not skinned (left at the bind pose): empty.
+  EXPECT_EQ(count_around(img, project(r, pose, glm::vec3(14.95f, 0, 0), size, size), 2, is_mesh), 0);
 }
 
 // One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at

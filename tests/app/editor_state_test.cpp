@@ -1,0 +1,103 @@
+// The editor's state logic without a window: loading, selection, scheme switching, picking and
+// the inspector's derived data.
+
+#include "app/editor_state.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include <gtest/gtest.h>
+
+#include "app/rig_source.h"
+
+namespace {
+
+void load(app::EditorState* s, const std::string& source) {
+  app::apply_load_result(s, app::load_source(source), source);
+}
+
+TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  ASSERT_TRUE(s.session.loaded());
+  EXPECT_TRUE(s.error.empty());
+  EXPECT_EQ(s.report.schemes.size(), 3u);
+  EXPECT_EQ(s.joint_depth, (std::vector<int>{0, 1, 2, 3, 4}));
+  app::select_joint(&s, 2);
+  app::apply_load_result(&s, app::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
+  EXPECT_EQ(s.session.rig().source, "demo:arm");
+  EXPECT_EQ(s.session.selected_joint(), 2);
+  EXPECT_NE(s.error.find("no such file"), std::string::npos);
+  app::apply_load_result(&s, app::load_source("demo:mannequin"), "demo:mannequin");
+  EXPECT_EQ(s.session.rig().source, "demo:mannequin");
+  EXPECT_EQ(s.session.selected_joint(), -1);
+  EXPECT_TRUE(s.error.empty());
+}
+
+TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  s.session.set_view_mode(render::ViewMode::kHeatmap);
+  app::select_joint(&s, 1);
+  const uint64_t weights = s.session.weights_version(), colors = s.session.colors_version();
+  const std::vector<glm::u8vec4> authored_colors = s.session.colors()[0];
+  app::switch_scheme(&s, rig::Scheme::kNearest);
+  EXPECT_EQ(s.session.scheme(), rig::Scheme::kNearest);
+  EXPECT_GT(s.session.weights_version(), weights);
+  EXPECT_GT(s.session.colors_version(), colors);
+  EXPECT_NE(s.session.colors()[0], authored_colors);  // the heatmap followed the switch
+  EXPECT_NE(s.status.find("nearest weights computed in"), std::string::npos);
+  for (const rig::PackedWeights& p : s.session.packed()) EXPECT_EQ(p.weights[0].y, 0.0f);  // one influence
+}
+
+TEST(EditorState, SelectionIsOneValueForEveryPanel) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  app::select_joint(&s, 3);
+  EXPECT_EQ(s.session.selected_joint(), 3);
+  app::select_joint(&s, 99);  // out of range clears
+  EXPECT_EQ(s.session.selected_joint(), -1);
+}
+
+TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  // A vertex on the ring nearest x = 1.7: between the elbow (1) and the forearm (2).
+  const rig::Mesh& m = s.session.rig().meshes[0];
+  int vertex = 0;
+  for (size_t v = 0; v < m.vertex_count(); ++v)
+    if (std::abs(m.positions[v].x - 1.7f) < std::abs(m.positions[static_cast<size_t>(vertex)].x - 1.7f))
+      vertex = static_cast<int>(v);
+  app::pick_vertex(&s, 0, vertex);
+  ASSERT_EQ(s.picked.vertex, vertex);
+  ASSERT_GE(s.picked.rows.size(), 2u);
+  float sums[3] = {0, 0, 0};
+  for (const auto& row : s.picked.rows)
+    for (int k = 0; k < 3; ++k) sums[k] += row.weight[k];
+  for (float sum : sums) EXPECT_NEAR(sum, 1.0f, 1e-5f);
+  EXPECT_LE(s.picked.rows[0].distance, s.picked.rows[1].distance);  // nearest joint first
+  EXPECT_EQ(s.picked.rows[0].joint, 2u);
+  EXPECT_TRUE(s.picked.rows[0].has[static_cast<int>(rig::Scheme::kNearest)]);
+  app::pick_vertex(&s, 5, 0);  // a mesh that does not exist clears the pick
+  EXPECT_EQ(s.picked.mesh, -1);
+}
+
+TEST(EditorState, KeyTimesAndCurvesFollowTheSelection) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  app::selected_key_times(s, &s.key_times);
+  EXPECT_TRUE(s.key_times.empty());
+  app::select_joint(&s, 1);
+  app::selected_key_times(s, &s.key_times);
+  EXPECT_EQ(s.key_times.size(), 61u);  // 2 s at 30 keys per second
+  app::refresh_curves(&s);
+  ASSERT_EQ(s.curves.size(), static_cast<size_t>(9 * app::EditorState::kCurveSamples));
+  // The elbow bends about Z: its rotation curve varies, its translation does not.
+  const int n = app::EditorState::kCurveSamples;
+  const auto [zmin, zmax] = std::minmax_element(s.curves.begin() + 5 * n, s.curves.begin() + 6 * n);
+  EXPECT_GT(*zmax - *zmin, 30.0f);
+  const auto [xmin, xmax] = std::minmax_element(s.curves.begin(), s.curves.begin() + n);
+  EXPECT_NEAR(*xmax - *xmin, 0.0f, 1e-6f);
+}
+
+}  // namespace

@@ -1,0 +1,140 @@
+// The render layer's pure parts, without a GL context: colours, overlay geometry, picking,
+// camera framing and shader log formatting.
+
+#include <gtest/gtest.h>
+
+#include "render/bounds.h"
+#include "render/flat_geometry.h"
+#include "render/orbit_camera.h"
+#include "render/picking.h"
+#include "render/shader_source.h"
+#include "render/vertex_colors.h"
+#include "rig/demo_rig.h"
+#include "rig/pose.h"
+
+namespace {
+
+TEST(VertexColors, HeatmapRampAndZeroWeight) {
+  EXPECT_EQ(render::heat_color(0.0f), glm::vec3(0, 0, 1));
+  EXPECT_EQ(render::heat_color(1.0f), glm::vec3(1, 0, 0));
+  EXPECT_EQ(render::heat_color(0.5f), glm::vec3(0, 1, 0));
+  EXPECT_EQ(render::heat_color(std::nanf("")), glm::vec3(0, 0, 1));
+  rig::WeightsBuilder b;
+  b.add(0, 1, 1.0f);
+  b.add(1, 0, 1.0f);
+  const rig::VertexWeights w = b.build(2);
+  render::ColorOptions o;
+  o.mode = render::ViewMode::kHeatmap;
+  o.selected_joint = 1;
+  std::vector<glm::u8vec4> c;
+  render::vertex_colors(w, o, &c);
+  EXPECT_EQ(c[0], glm::u8vec4(255, 0, 0, 255));
+  EXPECT_LT(c[1].r + c[1].g + c[1].b, 100);  // dark: no weight on joint 1
+  o.dark_zero_weight = false;
+  render::vertex_colors(w, o, &c);
+  EXPECT_EQ(c[1], glm::u8vec4(0, 0, 255, 255));
+}
+
+TEST(VertexColors, EveryModeHasANameAndColoursEveryVertex) {
+  rig::WeightsBuilder b;
+  for (uint32_t j = 0; j < 5; ++j) b.add(0, j, 0.2f);
+  b.add(1, 0, 0.5f);
+  const rig::VertexWeights w = b.build(3);
+  for (int m = 0; m <= static_cast<int>(render::ViewMode::kWeightSum); ++m) {
+    render::ViewMode parsed;
+    ASSERT_TRUE(render::parse_view_mode(render::to_string(static_cast<render::ViewMode>(m)), &parsed));
+    render::ColorOptions o;
+    o.mode = parsed;
+    std::vector<glm::u8vec4> c;
+    render::vertex_colors(w, o, &c);
+    EXPECT_EQ(c.size(), 3u);
+  }
+  render::ColorOptions o;
+  o.mode = render::ViewMode::kInfluences;
+  std::vector<glm::u8vec4> c;
+  render::vertex_colors(w, o, &c);
+  EXPECT_EQ(c[0], glm::u8vec4(255, 26, 230, 255));  // more than 4: magenta
+  o.mode = render::ViewMode::kWeightSum;
+  render::vertex_colors(w, o, &c);
+  EXPECT_EQ(c[0], glm::u8vec4(255, 255, 255, 255));  // sums to 1
+  EXPECT_EQ(c[1], glm::u8vec4(255, 26, 26, 255));    // sums to 0.5
+}
+
+TEST(FlatGeometry, BonesAndMarkersForEveryJoint) {
+  rig::Rig arm;
+  rig::make_demo_rig("arm", &arm);
+  rig::Pose pose;
+  pose.reset(arm.skeleton, nullptr);
+  std::vector<render::FlatVertex> tris;
+  render::build_bones(arm.skeleton, pose.model().data(), 1, 0.05f, &tris);
+  EXPECT_EQ(tris.size(), static_cast<size_t>((4 + 5) * 8 * 3));  // 4 bones and 5 markers, 8 triangles each
+  EXPECT_EQ(render::joint_role(arm.skeleton, 1, 1), render::JointRole::kSelected);
+  EXPECT_EQ(render::joint_role(arm.skeleton, 0, 1), render::JointRole::kParent);
+  EXPECT_EQ(render::joint_role(arm.skeleton, 2, 1), render::JointRole::kChild);
+  EXPECT_EQ(render::joint_role(arm.skeleton, 3, 1), render::JointRole::kOther);
+  std::vector<render::FlatVertex> lines;
+  render::build_grid(glm::vec3(0), 10.0f, 1.0f, &lines);
+  EXPECT_EQ(lines.size(), 21u * 4u);
+  render::build_grid(glm::vec3(0), 10.0f, 0.0f, &lines);
+  EXPECT_TRUE(lines.empty());
+}
+
+TEST(Picking, JointsAndVerticesUnderTheCursor) {
+  rig::Rig arm;
+  rig::make_demo_rig("arm", &arm);
+  rig::Pose pose;
+  pose.reset(arm.skeleton, nullptr);
+  render::OrbitCamera cam;
+  cam.view_front();
+  cam.frame(render::mesh_bounds(arm));
+  const glm::vec2 viewport(400, 200);
+  const glm::mat4 vp = cam.projection(2.0f) * cam.view();
+  glm::vec2 px;
+  float depth;
+  ASSERT_TRUE(render::project_to_pixels(vp, viewport, glm::vec3(2, 0, 0), &px, &depth));
+  EXPECT_EQ(render::pick_joint(arm.skeleton, pose.model().data(), vp, viewport, px + glm::vec2(2, 1), 8.0f), 2);
+  ASSERT_TRUE(render::project_to_pixels(vp, viewport, glm::vec3(2.5f, 0, 0), &px, &depth));
+  EXPECT_EQ(render::pick_joint(arm.skeleton, pose.model().data(), vp, viewport, px, 8.0f), 2);  // its bone
+  EXPECT_EQ(render::pick_joint(arm.skeleton, pose.model().data(), vp, viewport, glm::vec2(5, 5), 8.0f), -1);
+  const rig::Mesh& m = arm.meshes[0];
+  ASSERT_TRUE(render::project_to_pixels(vp, viewport, m.positions[100], &px, &depth));
+  const int v = render::pick_vertex(m.positions.data(), m.vertex_count(), vp, viewport, px, 3.0f);
+  ASSERT_GE(v, 0);
+  EXPECT_LT(glm::length(m.positions[static_cast<size_t>(v)] - m.positions[100]), 0.3f);
+  EXPECT_EQ(render::pick_vertex(m.positions.data(), m.vertex_count(), vp, viewport, glm::vec2(1, 1), 3.0f), -1);
+}
+
+TEST(OrbitCamera, FramingKeepsTheBoundsInView) {
+  render::Bounds b;
+  b.add({-1, -2, -3});
+  b.add({5, 2, 1});
+  b.add({std::nanf(""), 0, 0});  // ignored
+  render::OrbitCamera cam;
+  cam.frame(b);
+  EXPECT_EQ(cam.target(), b.center());
+  const glm::mat4 vp = cam.projection(1.0f) * cam.view();
+  for (const glm::vec3& corner : {b.min, b.max}) {
+    const glm::vec4 c = vp * glm::vec4(corner, 1.0f);
+    EXPECT_LE(std::fabs(c.x / c.w), 1.0f);
+    EXPECT_LE(std::fabs(c.y / c.w), 1.0f);
+  }
+  render::Bounds empty;
+  EXPECT_TRUE(empty.empty());
+  EXPECT_EQ(empty.radius(), 1.0f);
+  cam.zoom(1000.0f);
+  EXPECT_GT(cam.distance(), 0.0f);
+}
+
+TEST(ShaderSource, LogLinesNameFileAndLine) {
+  EXPECT_EQ(render::format_shader_log("shaders/a.vert", "0:12(5): error: `x' undeclared\n"),
+            "shaders/a.vert:12: error: `x' undeclared\n");
+  EXPECT_EQ(render::format_shader_log("shaders/a.frag", "0(7) : error C0000: syntax error"),
+            "shaders/a.frag:7: error C0000: syntax error\n");
+  EXPECT_EQ(render::format_shader_log("f", "something else"), "f: something else\n");
+  std::string text, error;
+  EXPECT_FALSE(render::read_text_file("/nonexistent/x.vert", &text, &error));
+  EXPECT_NE(error.find("cannot open"), std::string::npos);
+  EXPECT_FALSE(render::find_shader_dir().empty());
+}
+
+}  // namespace
