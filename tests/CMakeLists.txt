@@ -73,7 +73,8 @@ target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main
   rigscope_warnings)
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
-  RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines")
+  RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
+  RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -90,6 +91,7 @@ rigscope_render_test(RenderArm.BonesShowThroughTheMeshWithXray)
 rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
 rigscope_render_test(Views/RenderBaseline.*)
+rigscope_render_test(RenderErrors.ABrokenShaderNamesFileAndLineAndExitsTwo)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 
 # The editor opens every real model for a few frames and exits 0 (one line per model).

@@ -1,22 +1,27 @@
 #pragma once
-// Where the headless renderer (and the editor's standard views) put the camera.
+// Where the headless renderer and the editor put the camera.
 
 #include <cstdint>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "render/bounds.h"
 #include "render/orbit_camera.h"
+#include "rig/pose.h"
+#include "rig/rig.h"
 
 namespace app {
 
 // Camera directions: three-quarter (default), front (looking along -Z), side (along -X), top.
 enum class CameraView : uint8_t { kThreeQuarter, kFront, kSide, kTop };
 
-// Points `camera` along `view` and frames the bind-pose mesh bounds together with the posed joint
-// positions (`model`: one matrix per joint), so that a bent limb stays in view and every scheme
-// and view mode of the same pose gets the same camera.
-void frame_camera(const render::Bounds& mesh_bounds, const std::vector<glm::mat4>& model, CameraView view,
-                  render::OrbitCamera* camera);
+// What framing covers: the bind-pose meshes, the posed joints, and the meshes posed with their
+// authored weights (so the frame does not depend on the weighting scheme shown). `scratch` is
+// reused between calls.
+render::Bounds framing_bounds(const rig::Rig& rig, const rig::Pose& pose, std::vector<glm::vec3>* scratch);
+
+// Points `camera` along `view` and frames `bounds` for a viewport of `aspect` (width / height).
+void frame_camera(const render::Bounds& bounds, CameraView view, float aspect, render::OrbitCamera* camera);
 
 }  // namespace app

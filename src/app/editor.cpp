@@ -21,6 +21,7 @@
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
 #include "rig/skinning.h"
+#include "ui/layout.h"
 #include "ui/panels.h"
 
 namespace app {
@@ -85,16 +86,20 @@ void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
   if (best_mesh >= 0) pick_vertex(&s, best_mesh, best_vertex);
 }
 
-void handle_input(Editor& e, GLFWwindow* window, const glm::vec2& viewport) {
+// `area` is the 3D view's rectangle in window pixels; mouse positions are taken relative to it.
+void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
   EditorState& s = e.state;
   const ImGuiIO& io = ImGui::GetIO();
-  double x, y;
-  glfwGetCursorPos(window, &x, &y);
+  const glm::vec2 viewport(area.width, area.height);
+  double wx, wy;
+  glfwGetCursorPos(window, &wx, &wy);
+  const bool inside = area.contains(static_cast<float>(wx), static_cast<float>(wy));
+  const double x = wx - area.x, y = wy - area.y;
   Mouse& m = e.mouse;
   const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
   for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE}) {
     const bool down = glfwGetMouseButton(window, button) == GLFW_PRESS;
-    if (down && !m.dragging && !io.WantCaptureMouse) {
+    if (down && !m.dragging && !io.WantCaptureMouse && inside) {
       m = Mouse{true, false, button, x, y, x, y};
     } else if (!down && m.dragging && m.button == button) {
       if (!m.moved && button == GLFW_MOUSE_BUTTON_LEFT) pick(e, glm::vec2(x, y), viewport);
@@ -113,6 +118,13 @@ void handle_input(Editor& e, GLFWwindow* window, const glm::vec2& viewport) {
     }
     m.x = x;
     m.y = y;
+  }
+  // Joint names on hover.
+  if (!io.WantCaptureMouse && inside && !m.dragging && s.show_bones && s.session.loaded()) {
+    const glm::mat4 vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
+    const int j = render::pick_joint(s.session.rig().skeleton, s.session.pose().model().data(), vp, viewport,
+                                     glm::vec2(x, y), 8.0f);
+    if (j >= 0) ImGui::SetTooltip("%s", s.session.rig().skeleton.names[static_cast<size_t>(j)].c_str());
   }
   if (io.WantCaptureKeyboard) return;
   // ImGui 1.86 indexes keys by the backend's codes, here GLFW's.
@@ -214,21 +226,27 @@ int run_editor(const EditorArgs& args) {
     const float dt = static_cast<float>(now - last);
     last = now;
 
-    int fb_w = 0, fb_h = 0;
+    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
-    const glm::vec2 viewport(std::max(fb_w, 1), std::max(fb_h, 1));
+    glfwGetWindowSize(window, &win_w, &win_h);
+    const ui::Rect area = ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
+    const glm::vec2 viewport(area.width, area.height);
+    // Window to framebuffer pixels (they differ on high-density displays).
+    const float sx = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
+    const float sy = static_cast<float>(fb_h) / static_cast<float>(std::max(win_h, 1));
 
     ImGui_ImplOpenGL3_NewFrame();
     ImGui_ImplGlfw_NewFrame();
     ImGui::NewFrame();
-    handle_input(e, window, viewport);
+    handle_input(e, window, area);
 
     if (s.session.loaded()) {
       const rig::Clip* clip = s.session.current_clip();
       s.playback.update(dt, clip ? clip->duration_s : 0.0f);
       s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose);
       if (s.frame_requested) {
-        frame_camera(e.renderer.bounds(), s.session.pose().model(), CameraView::kThreeQuarter, &s.camera);
+        // Keep the current direction: F reframes from wherever the user looks.
+        s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), &e.pick_scratch), viewport.x / viewport.y);
         s.frame_requested = false;
       }
       if (e.uploaded_weights != s.session.weights_version()) {
@@ -253,6 +271,13 @@ int run_editor(const EditorArgs& args) {
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w, fb_h);
+    glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    const int vx = static_cast<int>(area.x * sx), vw = static_cast<int>(area.width * sx);
+    const int vh = static_cast<int>(area.height * sy), vy = fb_h - static_cast<int>(area.y * sy) - vh;
+    glViewport(vx, vy, vw, vh);
+    glEnable(GL_SCISSOR_TEST);
+    glScissor(vx, vy, vw, vh);
     render::DrawOptions options;
     options.view = s.camera.view();
     options.projection = s.camera.projection(viewport.x / viewport.y);
@@ -268,6 +293,8 @@ int run_editor(const EditorArgs& args) {
       glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
       glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
     }
+    glDisable(GL_SCISSOR_TEST);
+    glViewport(0, 0, fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
     ++frame;
     const bool last_frame = args.frames > 0 && frame >= args.frames && !s.loader.busy();

@@ -63,7 +63,9 @@ int run_render(const RenderArgs& args) {
     renderer.set_colors(m, session.colors()[m]);
   }
   render::OrbitCamera camera;
-  frame_camera(renderer.bounds(), session.pose().model(), args.camera, &camera);
+  std::vector<glm::vec3> scratch;
+  frame_camera(framing_bounds(rig, session.pose(), &scratch), args.camera,
+               static_cast<float>(args.width) / static_cast<float>(args.height), &camera);
   render::DrawOptions options;
   options.view = camera.view();
   options.projection = camera.projection(static_cast<float>(args.width) / static_cast<float>(args.height));

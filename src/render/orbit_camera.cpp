@@ -7,9 +7,11 @@
 
 namespace render {
 
-void OrbitCamera::frame(const Bounds& b) {
+void OrbitCamera::frame(const Bounds& b, float aspect) {
   target_ = b.empty() ? glm::vec3(0.0f) : b.center();
-  distance_ = b.radius() / std::sin(0.5f * fov_y_) * 1.05f;
+  const float half_y = 0.5f * fov_y_;
+  const float half_x = std::atan(std::tan(half_y) * (aspect > 0.0f ? aspect : 1.0f));
+  distance_ = b.radius() / std::sin(std::min(half_x, half_y)) * 1.05f;
 }
 
 void OrbitCamera::orbit(float dx, float dy) {

@@ -10,9 +10,10 @@ namespace render {
 
 class OrbitCamera {
  public:
-  // Looks at `bounds` from the current direction, far enough that the bounding sphere fits the
-  // vertical field of view; empty bounds frame the unit sphere at the origin.
-  void frame(const Bounds& bounds);
+  // Looks at `bounds` from the current direction, far enough that the bounding sphere fits both
+  // fields of view of a viewport of `aspect` (width / height); empty bounds frame the unit sphere
+  // at the origin.
+  void frame(const Bounds& bounds, float aspect = 1.0f);
   // Standard views: front looks along -Z (from +Z), side along -X, top straight down.
   void view_front() { yaw_ = 0.0f, pitch_ = 0.0f; }
   void view_side() { yaw_ = 1.5707964f, pitch_ = 0.0f; }

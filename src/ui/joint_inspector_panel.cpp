@@ -1,3 +1,6 @@
+#include <cstdio>
+#include <string>
+
 #include <imgui.h>
 
 #include "app/editor_state.h"
@@ -9,32 +12,35 @@ namespace ui {
 
 namespace {
 
-void channel_row(const char* name, const rig::ChannelProbe& p, bool rotation) {
+std::string vec_text(const glm::vec4& v, bool rotation) {
+  char buf[96];
+  if (rotation) {
+    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w);
+  } else {
+    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
+  }
+  return buf;
+}
+
+// One row of the probe table: a property of the T, R and S channels side by side.
+template <class Fn>
+void probe_row(const char* label, const rig::JointProbe& p, Fn cell) {
   ImGui::TableNextRow();
   ImGui::TableNextColumn();
-  ImGui::TextUnformatted(name);
-  ImGui::TableNextColumn();
-  ImGui::TextUnformatted(rig::to_string(p.method));
-  ImGui::TableNextColumn();
-  if (p.key_before >= 0) {
-    ImGui::Text("#%d %.3fs", p.key_before, p.time_before_s);
+  ImGui::TextUnformatted(label);
+  const rig::ChannelProbe* channels[3] = {&p.translation, &p.rotation, &p.scale};
+  for (int k = 0; k < 3; ++k) {
     ImGui::TableNextColumn();
-    ImGui::Text("#%d %.3fs", p.key_after, p.time_after_s);
-  } else {
-    ImGui::TextDisabled("-");
-    ImGui::TableNextColumn();
-    ImGui::TextDisabled("-");
+    const std::string text = cell(*channels[k], k == 1);
+    ImGui::TextUnformatted(text.c_str());
   }
-  ImGui::TableNextColumn();
-  ImGui::Text("%.3f / %.3f", p.factor_raw, p.factor);
-  ImGui::TableNextColumn();
-  ImGui::TextUnformatted(rotation ? (p.negated ? "yes" : "no") : "");
-  ImGui::TableNextColumn();
-  if (rotation) {
-    ImGui::Text("(%.3f, %.3f, %.3f, %.3f)", p.result.x, p.result.y, p.result.z, p.result.w);
-  } else {
-    ImGui::Text("(%.3f, %.3f, %.3f)", p.result.x, p.result.y, p.result.z);
-  }
+}
+
+std::string key_text(int index, float time_s) {
+  if (index < 0) return "-";
+  char buf[48];
+  std::snprintf(buf, sizeof buf, "#%d at %.4f s", index, time_s);
+  return buf;
 }
 
 void matrix(const char* label, const glm::mat4& m) {
@@ -66,13 +72,24 @@ void draw_joint_inspector_panel(app::EditorState& s) {
     const rig::JointChannels& ch = c->joints[static_cast<size_t>(j)];
     ImGui::Text("interpolation T/R/S: %s / %s / %s", interp[static_cast<int>(ch.translation.interpolation)],
                 interp[static_cast<int>(ch.rotation.interpolation)], interp[static_cast<int>(ch.scale.interpolation)]);
-    if (ImGui::BeginTable("probe", 7, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingFixedFit)) {
-      for (const char* h : {"ch", "method", "key before", "key after", "factor raw/used", "neg", "value"})
-        ImGui::TableSetupColumn(h);
+    const ImVec2 table_size(0.0f, ImGui::GetTextLineHeightWithSpacing() * 10.5f);
+    if (ImGui::BeginTable("probe", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollX,
+                          table_size)) {
+      for (const char* h : {"", "translation", "rotation (x, y, z, w)", "scale"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
-      channel_row("T", probe.translation, false);
-      channel_row("R", probe.rotation, true);
-      channel_row("S", probe.scale, false);
+      using CP = const rig::ChannelProbe&;
+      probe_row("method", probe, [](CP pr, bool) { return std::string(rig::to_string(pr.method)); });
+      probe_row("key before", probe, [](CP pr, bool) { return key_text(pr.key_before, pr.time_before_s); });
+      probe_row("value before", probe, [](CP pr, bool rot) { return pr.key_before < 0 ? "-" : vec_text(pr.value_before, rot); });
+      probe_row("key after", probe, [](CP pr, bool) { return key_text(pr.key_after, pr.time_after_s); });
+      probe_row("value after", probe, [](CP pr, bool rot) { return pr.key_after < 0 ? "-" : vec_text(pr.value_after, rot); });
+      probe_row("factor raw / used", probe, [](CP pr, bool) {
+        char buf[48];
+        std::snprintf(buf, sizeof buf, "%.4f / %.4f", pr.factor_raw, pr.factor);
+        return std::string(buf);
+      });
+      probe_row("negated", probe, [](CP pr, bool rot) { return std::string(rot ? (pr.negated ? "yes" : "no") : ""); });
+      probe_row("result", probe, [](CP pr, bool rot) { return vec_text(pr.result, rot); });
       ImGui::EndTable();
     }
     app::refresh_curves(&s);

@@ -172,6 +172,21 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
   }
 }
 
+TEST(Cli, RenderRefusesBadArgumentsAndAMissingDisplayWithOneLine) {
+  const std::string out = testing::TempDir() + "/rigscope_never.png";
+  for (const std::string& args :
+       {"render demo:arm --output " + out + " --joint nope", "render demo:arm --output " + out + " --animation-index 3",
+        "render demo:arm --output " + out + " --resolution 0,10", "render demo:arm --output " + out + " --view x"}) {
+    const Outcome r = rigscope(args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+  }
+  const Outcome r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + quote(RIGSCOPE_EXE) + " render demo:arm --output " + out);
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
+  EXPECT_FALSE(std::filesystem::exists(out));
+}
+
 TEST(Cli, MissingFileAndUnknownDemo) {
   Outcome r = rigscope("inspect /nonexistent/rig.fbx");
   EXPECT_EQ(r.exit_code, 2);

@@ -8,6 +8,8 @@
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
+#include <fstream>
+#include <iterator>
 #include <string>
 #include <vector>
 
@@ -64,7 +66,9 @@ Image render_arm(const std::string& args, int width = kWidth, int height = kHeig
 // `rig` in `pose`.
 glm::ivec2 project(const rig::Rig& rig, const rig::Pose& pose, const glm::vec3& p, int width, int height) {
   render::OrbitCamera camera;
-  app::frame_camera(render::mesh_bounds(rig), pose.model(), app::CameraView::kFront, &camera);
+  std::vector<glm::vec3> scratch;
+  app::frame_camera(app::framing_bounds(rig, pose, &scratch), app::CameraView::kFront,
+                    static_cast<float>(width) / static_cast<float>(height), &camera);
   const glm::vec4 clip = camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() *
                          glm::vec4(p, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
@@ -159,6 +163,29 @@ TEST(RenderArm, SameRenderTwiceIsIdentical) {
   const Image b = render_arm(args);
   ASSERT_EQ(a.rgba.size(), b.rgba.size());
   EXPECT_TRUE(a.rgba == b.rgba);
+}
+
+TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
+  const std::string dir = testing::TempDir() + "/rigscope_bad_shaders_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"skinned.vert", "skinned.frag", "flat.vert", "flat.frag"})
+    std::filesystem::copy_file(std::string(RIGSCOPE_SHADER_SOURCE_DIR) + "/" + f, dir + "/" + f,
+                               std::filesystem::copy_options::overwrite_existing);
+  {
+    std::ofstream broken(dir + "/skinned.frag", std::ios::trunc);
+    broken << "#version 330 core\nout vec4 frag_color;\nvoid main() {\n  frag_color = undeclared_thing;\n}\n";
+  }
+  const std::string err = testing::TempDir() + "/rigscope_bad_shaders.err";
+  const std::string cmd = "RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' render demo:arm --output '" + dir +
+                          "/x.png' >/dev/null 2>'" + err + "'";
+  const int status = std::system(cmd.c_str());
+  ASSERT_TRUE(WIFEXITED(status));
+  EXPECT_EQ(WEXITSTATUS(status), 2);
+  std::ifstream in(err);
+  const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  EXPECT_NE(message.find("shaders/skinned.frag:4: "), std::string::npos) << message;
+  EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+  std::filesystem::remove_all(dir);
 }
 
 // 300 joints: the GPU must skin the tip (joint 299) where the CPU reference puts it.
