@@ -109,4 +109,13 @@ float model_size(const aiScene& scene) {
   return hi.x >= lo.x ? (hi - lo).Length() : 1.0f;
 }
 
+std::string open_pair(const std::string& path, ModelPair* pair) {
+  pair->scene = import(&pair->importer, path);
+  if (!pair->scene) return std::string("Assimp refuses it: ") + pair->importer.GetErrorString();
+  pair->loaded = io::load_rig(path);
+  if (!pair->loaded.ok()) return "rigscope refuses it: " + pair->loaded.error;
+  pair->size = model_size(*pair->scene);
+  return {};
+}
+
 }  // namespace reference

@@ -10,6 +10,11 @@
 #include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 
+#include <gtest/gtest.h>
+
+#include "io/load.h"
+#include "io/test_models.h"
+
 namespace reference {
 
 // Imports `path` with the settings rigscope uses (no post-processing, Collada names, FBX pivots
@@ -25,5 +30,27 @@ aiMatrix4x4 mesh_node_global(const aiScene& scene, unsigned mesh);
 
 // Diagonal of the bounding box of every mesh's vertices in model space.
 float model_size(const aiScene& scene);
+
+// A real model read twice: by Assimp directly (the reference) and by rigscope.
+struct ModelPair {
+  Assimp::Importer importer;
+  const aiScene* scene = nullptr;
+  io::LoadResult loaded;
+  float size = 1.0f;  // model_size(*scene)
+};
+
+// Reads `path` both ways into `pair`; returns an empty string, or why either read failed.
+std::string open_pair(const std::string& path, ModelPair* pair);
+
+// A test over every real model: SetUp skips when the file is absent and fails when either
+// reader refuses it; the test body reads pair_.
+class RealModelTest : public ::testing::TestWithParam<test_models::Model> {
+ protected:
+  void SetUp() override {
+    if (!test_models::available(GetParam())) GTEST_SKIP() << GetParam().path << " is not installed";
+    ASSERT_EQ(open_pair(GetParam().path, &pair_), "");
+  }
+  ModelPair pair_;
+};
 
 }  // namespace reference

@@ -12,22 +12,17 @@
 
 namespace {
 
-class BindSkinning : public ::testing::TestWithParam<test_models::Model> {};
+class BindSkinning : public reference::RealModelTest {};
 
 float distance(const glm::vec3& a, const aiVector3D& b) {
   return std::sqrt((a.x - b.x) * (a.x - b.x) + (a.y - b.y) * (a.y - b.y) + (a.z - b.z) * (a.z - b.z));
 }
 
 TEST_P(BindSkinning, AuthoredWeightsReproduceTheFilesVertices) {
-  const test_models::Model& model = GetParam();
-  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
-  Assimp::Importer importer;
-  const aiScene* scene = reference::import(&importer, model.path);
-  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
-  const io::LoadResult loaded = io::load_rig(model.path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  const rig::Rig& r = *loaded.rig;
-  const float tolerance = 1e-4f * reference::model_size(*scene);
+  const reference::ModelPair& pair = pair_;
+  const aiScene* scene = pair.scene;
+  const rig::Rig& r = *pair.loaded.rig;
+  const float tolerance = 1e-4f * pair.size;
   ASSERT_EQ(r.meshes.size(), scene->mNumMeshes);
 
   // The bind pose, rebuilt from its local transforms so that the whole chain is exercised.
@@ -63,16 +58,10 @@ TEST_P(BindSkinning, AuthoredWeightsReproduceTheFilesVertices) {
 // node transform against the node tree, not against themselves. Where the loader warns that
 // the rest pose differs, the rest pose must indeed move the mesh.
 TEST_P(BindSkinning, RestPoseMovesVerticesExactlyWhenTheLoaderSaysItDiffers) {
-  const test_models::Model& model = GetParam();
-  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
-  const io::LoadResult loaded = io::load_rig(model.path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  const rig::Rig& r = *loaded.rig;
+  const reference::ModelPair& pair = pair_;
+  const rig::Rig& r = *pair.loaded.rig;
   const bool warned = rig::count_code(r.warnings, "pose.rest_differs") > 0;
-  Assimp::Importer importer;
-  const aiScene* scene = reference::import(&importer, model.path);
-  ASSERT_NE(scene, nullptr);
-  const float tolerance = 1e-4f * reference::model_size(*scene);
+  const float tolerance = 1e-4f * pair.size;
   rig::Pose pose;
   pose.reset(r.skeleton, nullptr);
   float worst = 0.0f;

@@ -1,5 +1,7 @@
 #include "io/gltf_bytes.h"
 
+#include "io/base64_encode.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstring>
@@ -29,21 +31,7 @@ Bytes bytes_of(const std::string& s) { return Bytes(s.begin(), s.end()); }
 // decode_base64 on a whole string; the decoded bytes go to *out.
 bool base64(const std::string& s, Bytes* out) { return decode_base64(s.data(), s.size(), out); }
 
-std::string encode_base64(const Bytes& b, bool pad) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string s;
-  for (size_t i = 0; i < b.size(); i += 3) {
-    const uint32_t n = (uint32_t{b[i]} << 16) | (i + 1 < b.size() ? uint32_t{b[i + 1]} << 8 : 0u) |
-                       (i + 2 < b.size() ? uint32_t{b[i + 2]} : 0u);
-    s += digits[(n >> 18) & 63];
-    s += digits[(n >> 12) & 63];
-    if (i + 1 < b.size()) s += digits[(n >> 6) & 63];
-    else if (pad) s += '=';
-    if (i + 2 < b.size()) s += digits[n & 63];
-    else if (pad) s += '=';
-  }
-  return s;
-}
+std::string encode_base64(const Bytes& b, bool pad) { return test_base64::encode(b, pad); }
 
 TEST(GltfBytesBase64, Rfc4648Vectors) {
   const std::pair<const char*, const char*> vectors[] = {

@@ -1,5 +1,7 @@
 #include "io/gltf_samplers.h"
 
+#include "io/base64_encode.h"
+
 #include <cmath>
 #include <cstdint>
 #include <cstdio>
@@ -48,19 +50,7 @@ void write_file(const std::string& path, const std::string& bytes) {
   ASSERT_TRUE(f.good()) << "cannot write " << path;
 }
 
-std::string base64(const Bytes& b) {
-  static const char* digits = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string s;
-  for (size_t i = 0; i < b.size(); i += 3) {
-    const uint32_t n = (uint32_t{b[i]} << 16) | (i + 1 < b.size() ? uint32_t{b[i + 1]} << 8 : 0u) |
-                       (i + 2 < b.size() ? uint32_t{b[i + 2]} : 0u);
-    s += digits[(n >> 18) & 63];
-    s += digits[(n >> 12) & 63];
-    s += i + 1 < b.size() ? digits[(n >> 6) & 63] : '=';
-    s += i + 2 < b.size() ? digits[n & 63] : '=';
-  }
-  return s;
-}
+std::string base64(const Bytes& b) { return test_base64::encode(b); }
 
 void put_u32(Bytes* b, uint32_t v) {
   for (int i = 0; i < 4; ++i) b->push_back(static_cast<uint8_t>(v >> (8 * i)));

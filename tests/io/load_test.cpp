@@ -19,17 +19,12 @@
 
 namespace {
 
-class LoadReal : public ::testing::TestWithParam<test_models::Model> {};
+class LoadReal : public reference::RealModelTest {};
 
 TEST_P(LoadReal, KeepsEveryMeshClipAndWeightAssimpReports) {
-  const test_models::Model& model = GetParam();
-  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
-  Assimp::Importer importer;
-  const aiScene* scene = reference::import(&importer, model.path);
-  ASSERT_NE(scene, nullptr);
-  const io::LoadResult loaded = io::load_rig(model.path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  const rig::Rig& r = *loaded.rig;
+  const reference::ModelPair& pair = pair_;
+  const aiScene* scene = pair.scene;
+  const rig::Rig& r = *pair.loaded.rig;
   EXPECT_EQ(rig::validate(r), "");
 
   ASSERT_EQ(r.meshes.size(), scene->mNumMeshes);

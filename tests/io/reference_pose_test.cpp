@@ -12,7 +12,7 @@
 
 namespace {
 
-class ReferencePose : public ::testing::TestWithParam<test_models::Model> {};
+class ReferencePose : public reference::RealModelTest {};
 
 // Largest distance between the images of the joint origin and of three points that the reference
 // transform puts `size` away from it along the joint's axes (a joint under a 100x scale would
@@ -35,15 +35,10 @@ float frame_difference(const glm::mat4& ours, const aiMatrix4x4& ref, float size
 }
 
 TEST_P(ReferencePose, JointFramesMatchAssimpsNodeTreeThroughEveryClip) {
-  const test_models::Model& model = GetParam();
-  if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
-  Assimp::Importer importer;
-  const aiScene* scene = reference::import(&importer, model.path);
-  ASSERT_NE(scene, nullptr) << importer.GetErrorString();
-  const io::LoadResult loaded = io::load_rig(model.path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  const rig::Rig& r = *loaded.rig;
-  const float size = reference::model_size(*scene);
+  const reference::ModelPair& pair = pair_;
+  const aiScene* scene = pair.scene;
+  const rig::Rig& r = *pair.loaded.rig;
+  const float size = pair.size;
   const float tolerance = 1e-4f * size;
   ASSERT_EQ(r.clips.size(), scene->mNumAnimations);
 
