@@ -14,6 +14,7 @@ endif()
 
 option(RIGSCOPE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(RIGSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
+option(RIGSCOPE_BUILD_BENCH "Build the Google Benchmark suite" ON)
 
 # Warnings for the project's own code only (third_party targets keep upstream's defaults).
 add_library(rigscope_warnings INTERFACE)
@@ -36,4 +37,7 @@ add_subdirectory(src)
 if(RIGSCOPE_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+if(RIGSCOPE_BUILD_BENCH)
+  add_subdirectory(bench)
 endif()

@@ -8,6 +8,7 @@ add_library(rigscope_rig STATIC
   rig/pose.cpp
   rig/rig.cpp
   rig/sampler.cpp
+  rig/synthetic_rig.cpp
   rig/schemes.cpp
   rig/skeleton.cpp
   rig/skinning.cpp

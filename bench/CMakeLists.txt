@@ -1,0 +1,22 @@
+# Benchmarks (Google Benchmark). Every speed figure is a ratio against a baseline run in the same
+# process; see docs/PERFORMANCE.md for the commands and the table.
+find_package(benchmark REQUIRED)
+
+add_executable(rigscope_bench
+  baselines/seed_weights.cpp
+  baselines/tutorial_animator.cpp
+  bench_load.cpp
+  bench_pose.cpp
+  bench_rigs.cpp
+  bench_skinning.cpp
+  bench_weights.cpp)
+target_include_directories(rigscope_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_libraries(rigscope_bench PRIVATE rigscope_io assimp::assimp benchmark::benchmark
+  benchmark::benchmark_main rigscope_warnings)
+get_filename_component(bench_shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
+target_compile_definitions(rigscope_bench PRIVATE RIGSCOPE_SHARED_MODELS="${bench_shared_models}")
+
+# The suite in a short smoke mode: every case once, small sizes only (no timing is asserted).
+add_test(NAME bench.smoke COMMAND rigscope_bench --benchmark_min_time=0.001
+  "--benchmark_filter=(/10000/|/20$|/65$|/1$|/4$|BM_Load)")
+set_tests_properties(bench.smoke PROPERTIES TIMEOUT 300)

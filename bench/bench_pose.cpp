@@ -1,0 +1,74 @@
+// (b) Pose evaluation per frame (sampling + local-to-model + skinning matrices), forward playback
+// at 60 fps and random scrubbing, against a tutorial-style animator.
+
+#include <benchmark/benchmark.h>
+
+#include "baselines/tutorial_animator.h"
+#include "bench_rigs.h"
+#include "rig/pose.h"
+
+namespace {
+
+void args(benchmark::internal::Benchmark* b) {
+  for (long j : {20L, 65L, 256L, 1024L}) b->Arg(j);
+}
+
+// Times visited by the two modes: 60 fps steps, or a fixed pseudo-random sequence.
+float next_time(bool scrub, uint32_t* state, float t, float duration) {
+  if (!scrub) {
+    t += 1.0f / 60.0f;
+    return t >= duration ? t - duration : t;
+  }
+  *state = *state * 1664525u + 1013904223u;
+  return duration * static_cast<float>(*state >> 8) / 16777216.0f;
+}
+
+void set_counters(benchmark::State& state, int joints) {
+  state.counters["per_joint"] =
+      benchmark::Counter(static_cast<double>(state.iterations()) * joints, benchmark::Counter::kIsRate |
+                                                                               benchmark::Counter::kInvert);
+}
+
+void run_pose(benchmark::State& state, bool scrub) {
+  const int joints = static_cast<int>(state.range(0));
+  const rig::Rig& r = bench::synthetic(2000, joints);
+  const rig::Clip& clip = r.clips[0];
+  rig::Pose pose;
+  pose.reset(r.skeleton, &clip);
+  float t = 0.0f;
+  uint32_t seed = 7;
+  for (auto _ : state) {
+    t = next_time(scrub, &seed, t, clip.duration_s);
+    pose.evaluate(r.skeleton, clip, t, true);
+    benchmark::DoNotOptimize(pose.skinning().data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, joints);
+}
+
+void run_tutorial(benchmark::State& state, bool scrub) {
+  const int joints = static_cast<int>(state.range(0));
+  const rig::Rig& r = bench::synthetic(2000, joints);
+  baseline::TutorialAnimator animator(r);
+  float t = 0.0f;
+  uint32_t seed = 7;
+  for (auto _ : state) {
+    t = next_time(scrub, &seed, t, r.clips[0].duration_s);
+    animator.update(t);
+    benchmark::DoNotOptimize(animator.final_matrices().data());
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, joints);
+}
+
+void BM_PoseForward(benchmark::State& s) { run_pose(s, false); }
+void BM_PoseScrub(benchmark::State& s) { run_pose(s, true); }
+void BM_TutorialForward(benchmark::State& s) { run_tutorial(s, false); }
+void BM_TutorialScrub(benchmark::State& s) { run_tutorial(s, true); }
+
+BENCHMARK(BM_PoseForward)->Apply(args);
+BENCHMARK(BM_PoseScrub)->Apply(args);
+BENCHMARK(BM_TutorialForward)->Apply(args);
+BENCHMARK(BM_TutorialScrub)->Apply(args);
+
+}  // namespace
