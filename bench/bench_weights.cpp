@@ -4,6 +4,7 @@
 
 #include "baselines/seed_weights.h"
 #include "bench_rigs.h"
+#include "rig/nearest_joints.h"
 #include "rig/schemes.h"
 
 namespace {
@@ -14,10 +15,16 @@ void args(benchmark::internal::Benchmark* b) {
   b->Unit(benchmark::kMillisecond)->UseRealTime();
 }
 
+// A live switch: the editor recomputes into the weights and scratch it already holds.
 void run_scheme(benchmark::State& state, rig::Scheme scheme) {
   const rig::Rig& r = bench::synthetic(static_cast<size_t>(state.range(0)), static_cast<int>(state.range(1)));
   const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, rig::Candidates::kBones);
-  for (auto _ : state) benchmark::DoNotOptimize(rig::compute_weights(scheme, r.meshes[0], candidates));
+  rig::SchemeScratch scratch;
+  rig::VertexWeights weights;
+  for (auto _ : state) {
+    rig::compute_weights(scheme, r.meshes[0], candidates, &scratch, &weights);
+    benchmark::DoNotOptimize(weights.influences.data());
+  }
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(r.meshes[0].vertex_count()));
 }
 
@@ -28,11 +35,24 @@ void run_seed(benchmark::State& state, bool two_bone) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(r.meshes[0].vertex_count()));
 }
 
+// The search alone (two nearest candidates per vertex), without building the weights.
+void BM_SearchTwo(benchmark::State& state) {
+  const rig::Rig& r = bench::synthetic(static_cast<size_t>(state.range(0)), static_cast<int>(state.range(1)));
+  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, rig::Candidates::kBones);
+  std::vector<rig::NearestPair> pairs(r.meshes[0].vertex_count());
+  for (auto _ : state) {
+    rig::nearest_two(r.meshes[0].positions.data(), pairs.size(), candidates.positions, pairs.data());
+    benchmark::DoNotOptimize(pairs.data());
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pairs.size()));
+}
+
 void BM_Nearest(benchmark::State& s) { run_scheme(s, rig::Scheme::kNearest); }
 void BM_TwoBone(benchmark::State& s) { run_scheme(s, rig::Scheme::kTwoBone); }
 void BM_SeedNearest(benchmark::State& s) { run_seed(s, false); }
 void BM_SeedTwoBone(benchmark::State& s) { run_seed(s, true); }
 
+BENCHMARK(BM_SearchTwo)->Apply(args);
 BENCHMARK(BM_Nearest)->Apply(args);
 BENCHMARK(BM_TwoBone)->Apply(args);
 BENCHMARK(BM_SeedNearest)->Apply(args);

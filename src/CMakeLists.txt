@@ -4,7 +4,9 @@ add_library(rigscope_rig STATIC
   rig/demo_rig.cpp
   rig/diagnostics.cpp
   rig/mesh.cpp
+  rig/nearest_joints.cpp
   rig/packed_weights.cpp
+  rig/parallel_for.cpp
   rig/pose.cpp
   rig/rig.cpp
   rig/sampler.cpp
@@ -16,7 +18,7 @@ add_library(rigscope_rig STATIC
   rig/weight_stats.cpp
   rig/weights.cpp)
 target_include_directories(rigscope_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rigscope_rig PUBLIC glm::glm PRIVATE rigscope_warnings)
+target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigscope_warnings)
 
 # src/io: the only code that includes Assimp.
 add_library(rigscope_io STATIC
@@ -93,3 +95,7 @@ target_link_libraries(rigscope_ui PUBLIC rigscope_app imgui_backends PRIVATE rig
 add_executable(rigscope app/main.cpp app/editor.cpp)
 target_link_libraries(rigscope PRIVATE rigscope_ui CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)
+
+# The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
+# the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
+set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)

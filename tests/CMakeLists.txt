@@ -24,6 +24,7 @@ rigscope_test(rig_tests
   SOURCES
     rig/clip_test.cpp
     rig/demo_rig_test.cpp
+    rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
     rig/pose_alloc_test.cpp
     rig/pose_test.cpp

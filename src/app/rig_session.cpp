@@ -35,7 +35,7 @@ double RigSession::set_candidates(rig::Candidates candidates) {
 void RigSession::recompute_weights() {
   const auto start = std::chrono::steady_clock::now();
   for (size_t m = 0; m < rig_.meshes.size(); ++m)
-    weights_[m] = rig::compute_weights(scheme_, rig_.meshes[m], candidate_set_);
+    rig::compute_weights(scheme_, rig_.meshes[m], candidate_set_, &scratch_, &weights_[m]);
   last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   for (size_t m = 0; m < rig_.meshes.size(); ++m) rig::pack_weights(weights_[m], &packed_[m]);
   ++weights_version_;

@@ -71,6 +71,7 @@ class RigSession {
   render::ColorOptions color_options_;
   int clip_ = -1;
   rig::Pose pose_;
+  rig::SchemeScratch scratch_;
   std::vector<rig::VertexWeights> weights_;
   std::vector<rig::PackedWeights> packed_;
   std::vector<std::vector<glm::u8vec4>> colors_;

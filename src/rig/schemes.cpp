@@ -1,5 +1,8 @@
 #include "rig/schemes.h"
 
+#include "rig/nearest_joints.h"
+#include "rig/parallel_for.h"
+
 #include <cmath>
 #include <limits>
 
@@ -46,73 +49,140 @@ CandidateSet make_candidates(const Skeleton& skeleton, Candidates which) {
 
 namespace {
 
-float distance_squared(const glm::vec3& a, const glm::vec3& b) {
-  const glm::vec3 d = a - b;
-  return glm::dot(d, d);
+void empty_into(size_t n, VertexWeights* w) {
+  w->offsets.assign(n + 1, 0);
+  w->influences.clear();
+}
+
+// Search and fill in one pass per thread, while the results are in cache.
+void nearest_into(const glm::vec3* positions, std::vector<NearestPair>& pairs, const CandidateSet& c,
+                  VertexWeights* w) {
+  const size_t n = pairs.size();
+  w->offsets.resize(n + 1);
+  w->influences.resize(n);
+  w->offsets[0] = 0;
+  parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
+    nearest_one_serial(positions + begin, end - begin, c.positions, pairs.data() + begin);
+    for (size_t v = begin; v < end; ++v) {
+      w->influences[v] = {c.joints[pairs[v].first], 1.0f};
+      w->offsets[v + 1] = static_cast<uint32_t>(v + 1);
+    }
+  });
+}
+
+// Finds each vertex's two nearest candidates and turns them into inverse-distance shares: search,
+// shares and counts in one pass per thread, a prefix sum, then the fill on every core.
+void two_bone_into(const glm::vec3* positions, std::vector<NearestPair>& pairs, const CandidateSet& c,
+                   VertexWeights* w) {
+  const size_t n = pairs.size();
+  w->offsets.resize(n + 1);
+  w->offsets[0] = 0;
+  const bool single = c.joints.size() == 1;
+  // d1, d2 become the weights w1, w2 (w2 = 0 when the vertex keeps one influence).
+  parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
+    nearest_two_serial(positions + begin, end - begin, c.positions, pairs.data() + begin);
+    for (size_t v = begin; v < end; ++v) {
+      NearestPair& q = pairs[v];
+      if (single || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
+        q.d1 = 1.0f;
+        q.d2 = 0.0f;
+      } else {
+        const float a = std::sqrt(q.d1), b = std::sqrt(q.d2);
+        const float sum = a + b;
+        q.d1 = sum > 0.0f ? b / sum : 0.5f;
+        q.d2 = 1.0f - q.d1;
+      }
+      w->offsets[v + 1] = q.d2 > 0.0f ? 2u : 1u;
+    }
+  });
+  for (size_t v = 0; v < n; ++v) w->offsets[v + 1] += w->offsets[v];
+  w->influences.resize(w->offsets[n]);
+  parallel_for(n, 8192, [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) {
+      const NearestPair& q = pairs[v];
+      Influence* out = w->influences.data() + w->offsets[v];
+      out[0] = {c.joints[q.first], q.d1};
+      if (q.d2 > 0.0f) out[1] = {c.joints[q.second], q.d2};
+    }
+  });
 }
 
 }  // namespace
 
 VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
   VertexWeights w;
-  const size_t n = positions.size();
-  w.offsets.resize(n + 1);
-  w.offsets[0] = 0;
   if (c.joints.empty()) {
-    for (size_t v = 0; v < n; ++v) w.offsets[v + 1] = 0;
+    empty_into(positions.size(), &w);
     return w;
   }
-  w.influences.resize(n);
-  for (size_t v = 0; v < n; ++v) {
-    float best = std::numeric_limits<float>::infinity();
-    size_t best_i = 0;
-    for (size_t i = 0; i < c.positions.size(); ++i) {
-      const float d = distance_squared(positions[v], c.positions[i]);
-      if (d < best) {
-        best = d;
-        best_i = i;
-      }
-    }
-    w.influences[v] = {c.joints[best_i], 1.0f};
-    w.offsets[v + 1] = static_cast<uint32_t>(v + 1);
-  }
+  std::vector<NearestPair> pairs(positions.size());
+  nearest_into(positions.data(), pairs, c, &w);
   return w;
 }
 
 VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
   VertexWeights w;
-  const size_t n = positions.size();
-  w.offsets.assign(n + 1, 0);
+  if (c.joints.empty()) {
+    empty_into(positions.size(), &w);
+    return w;
+  }
+  std::vector<NearestPair> pairs(positions.size());
+  two_bone_into(positions.data(), pairs, c, &w);
+  return w;
+}
+
+// The references build the weights in the plainest way, independently of the fast path's passes.
+VertexWeights reference_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  VertexWeights w;
+  w.offsets.assign(positions.size() + 1, 0);
   if (c.joints.empty()) return w;
-  w.influences.reserve(c.joints.size() > 1 ? 2 * n : n);
-  for (size_t v = 0; v < n; ++v) {
-    float d1 = std::numeric_limits<float>::infinity(), d2 = d1;
-    size_t i1 = 0, i2 = 0;
-    for (size_t i = 0; i < c.positions.size(); ++i) {
-      const float d = distance_squared(positions[v], c.positions[i]);
-      if (d < d1) {
-        d2 = d1;
-        i2 = i1;
-        d1 = d;
-        i1 = i;
-      } else if (d < d2) {
-        d2 = d;
-        i2 = i;
-      }
-    }
-    if (c.joints.size() == 1 || !std::isfinite(d1) || !std::isfinite(d2)) {
-      w.influences.push_back({c.joints[i1], 1.0f});
+  std::vector<NearestPair> pairs(positions.size());
+  nearest_two_reference(positions.data(), positions.size(), c.positions, pairs.data());
+  for (size_t v = 0; v < pairs.size(); ++v) {
+    w.influences.push_back({c.joints[pairs[v].first], 1.0f});
+    w.offsets[v + 1] = static_cast<uint32_t>(w.influences.size());
+  }
+  return w;
+}
+
+VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  VertexWeights w;
+  w.offsets.assign(positions.size() + 1, 0);
+  if (c.joints.empty()) return w;
+  std::vector<NearestPair> pairs(positions.size());
+  nearest_two_reference(positions.data(), positions.size(), c.positions, pairs.data());
+  for (size_t v = 0; v < pairs.size(); ++v) {
+    const NearestPair& q = pairs[v];
+    if (c.joints.size() == 1 || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
+      w.influences.push_back({c.joints[q.first], 1.0f});
     } else {
-      const float a = std::sqrt(d1), b = std::sqrt(d2);
-      const float sum = a + b;
-      const float w1 = sum > 0.0f ? b / sum : 0.5f;
-      const float w2 = 1.0f - w1;
-      w.influences.push_back({c.joints[i1], w1});
-      if (w2 > 0.0f) w.influences.push_back({c.joints[i2], w2});
+      const float a = std::sqrt(q.d1), b = std::sqrt(q.d2);
+      const float w1 = a + b > 0.0f ? b / (a + b) : 0.5f;
+      w.influences.push_back({c.joints[q.first], w1});
+      if (1.0f - w1 > 0.0f) w.influences.push_back({c.joints[q.second], 1.0f - w1});
     }
     w.offsets[v + 1] = static_cast<uint32_t>(w.influences.size());
   }
   return w;
+}
+
+void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& c, SchemeScratch* scratch,
+                     VertexWeights* out) {
+  const size_t n = mesh.positions.size();
+  if (scheme == Scheme::kAuthored) {
+    *out = mesh.authored;
+    return;
+  }
+  if (c.joints.empty()) {
+    empty_into(n, out);
+    return;
+  }
+  scratch->pairs.resize(n);
+  if (scheme == Scheme::kNearest) {
+    nearest_into(mesh.positions.data(), scratch->pairs, c, out);
+  } else {
+    two_bone_into(mesh.positions.data(), scratch->pairs, c, out);
+  }
 }
 
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates) {

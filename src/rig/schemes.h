@@ -10,6 +10,7 @@
 #include <glm/glm.hpp>
 
 #include "rig/mesh.h"
+#include "rig/nearest_joints.h"
 #include "rig/skeleton.h"
 #include "rig/weights.h"
 
@@ -43,7 +44,8 @@ struct CandidateSet {
 CandidateSet make_candidates(const Skeleton& skeleton, Candidates which);
 
 // Nearest: every vertex gets weight 1 on the candidate joint nearest to it; ties go to the lower
-// joint index. With no candidate, every vertex gets no influence.
+// joint index. With no candidate, every vertex gets no influence. Runs on every core with AVX2
+// where available (see nearest_joints.h).
 VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
 
 // Two-bone: the two nearest candidates j1, j2 at distances d1 <= d2 get
@@ -52,8 +54,24 @@ VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const Can
 // of weight 0 are dropped, so a vertex has one or two influences, always summing to 1.
 VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
 
+// compute_nearest and compute_two_bone through the plain one-thread scalar search: the reference
+// their SIMD, multi-threaded path is tested against (same joints, same weights).
+VertexWeights reference_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
+VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
+
 // Returns the weights of `mesh` under `scheme`: a copy of the authored weights, or the computed
-// ones over `candidates`. The editor calls this again whenever the user switches.
+// ones over `candidates`.
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates);
+
+// Working memory of the computed schemes, kept between calls so that switching allocates nothing
+// once the buffers have grown to the mesh.
+struct SchemeScratch {
+  std::vector<NearestPair> pairs;
+};
+
+// compute_weights into caller-owned storage: `out`'s and `scratch`'s vectors are reused, so a
+// live switch on a loaded mesh neither allocates nor faults in fresh pages. Same results.
+void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
+                     VertexWeights* out);
 
 }  // namespace rig
