@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <iterator>
 #include <unordered_map>
 
 #include "io/gltf_samplers.h"
@@ -27,6 +28,17 @@ void put_tangents(const rig::Track& track, const std::vector<T>& in, const std::
   std::copy(out.begin(), out.end(), clip_out->begin() + track.first);
 }
 
+// True when the file's text names a STEP or CUBICSPLINE sampler: the quoted JSON strings
+// "STEP" / "CUBICSPLINE" (a base64 buffer holds no quote, and a .glb's binary chunk rarely
+// holds these twelve bytes; a false match only costs the full read). Files without them are all
+// linear, which Assimp already got right, so their JSON is not parsed a second time.
+bool mentions_non_linear_sampler(const std::string& path) {
+  std::ifstream f(path, std::ios::binary);
+  if (!f) return true;  // let the reader report why
+  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  return text.find("\"STEP\"") != std::string::npos || text.find("\"CUBICSPLINE\"") != std::string::npos;
+}
+
 }  // namespace
 
 bool looks_like_gltf(const std::string& path) {
@@ -38,6 +50,7 @@ bool looks_like_gltf(const std::string& path) {
 }
 
 void restore_gltf_interpolation(const std::string& path, rig::Rig* r) {
+  if (r->clips.empty() || !mentions_non_linear_sampler(path)) return;
   std::vector<GltfAnimationModes> modes;
   std::string error;
   if (!read_gltf_sampler_modes(path, &modes, &error)) {

@@ -16,7 +16,8 @@ bool looks_like_gltf(const std::string& path);
 // is the file's animation i). A channel whose key count differs from the track rigscope kept
 // (keys dropped or reordered on load) stays linear and is counted in a warning; a file whose
 // modes cannot be read leaves every clip linear with a warning ("gltf.modes"). Restored modes
-// are summarised in one "clip.interpolation" note.
+// are summarised in one "clip.interpolation" note. A file that names no STEP or CUBICSPLINE
+// sampler, or a rig without clips, is left alone without parsing the file again.
 void restore_gltf_interpolation(const std::string& path, rig::Rig* rig);
 
 }  // namespace io::detail

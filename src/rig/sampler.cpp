@@ -63,10 +63,39 @@ namespace {
 glm::vec4 as_vec4(const glm::vec3& v) { return glm::vec4(v, 0.0f); }
 glm::vec4 as_vec4(const glm::quat& q) { return glm::vec4(q.x, q.y, q.z, q.w); }
 
+// Slerp without trigonometry for keys less than 1 radian apart and t in [0,1]: the weights
+// sin((1-t)θ)/sin θ and sin(tθ)/sin θ as polynomials in x = cos θ (D. Eberly, "A Fast and
+// Accurate Algorithm for Computing SLERP", 2011, degree 8). Within 1e-6 of the exact weights up
+// to θ = 1 (tested), about the float rounding of the exact formula; wider arcs use the exact one.
+constexpr float kFastSlerpMinDot = 0.5403023f;  // cos(1 rad)
+
+glm::quat slerp_fast(const glm::quat& a, const glm::quat& b_in, float t, bool* negated) {
+  float x = glm::dot(a, b_in);
+  const bool neg = x < 0.0f;
+  const glm::quat b = neg ? -b_in : b_in;
+  if (negated) *negated = neg;
+  x = neg ? -x : x;
+  if (x < kFastSlerpMinDot || !(t >= 0.0f && t <= 1.0f)) return slerp_shortest(a, b_in, t, nullptr);
+  static constexpr float kMu = 1.85298109240830f;
+  static constexpr float kU[8] = {1.0f / 3, 1.0f / 10, 1.0f / 21, 1.0f / 36, 1.0f / 55, 1.0f / 78, 1.0f / 105,
+                                  kMu / 136};
+  static constexpr float kV[8] = {1.0f / 3, 2.0f / 5, 3.0f / 7, 4.0f / 9, 5.0f / 11, 6.0f / 13, 7.0f / 15,
+                                  kMu * 8 / 17};
+  const float xm1 = x - 1.0f, d = 1.0f - t, t2 = t * t, d2 = d * d;
+  float bt = 1.0f, bd = 1.0f;
+  for (int i = 7; i >= 0; --i) {
+    bt = 1.0f + (kU[i] * t2 - kV[i]) * xm1 * bt;
+    bd = 1.0f + (kU[i] * d2 - kV[i]) * xm1 * bd;
+  }
+  const glm::quat r = a * (d * bd) + b * (t * bt);
+  const float len2 = glm::dot(r, r);
+  return len2 > 0.0f ? r * (1.0f / std::sqrt(len2)) : a;
+}
+
 // Value-type policy: linear blend for vectors, shortest-arc slerp for quaternions.
 glm::vec3 blend(const glm::vec3& a, const glm::vec3& b, float t, bool*) { return a + (b - a) * t; }
 glm::quat blend(const glm::quat& a, const glm::quat& b, float t, bool* negated) {
-  return slerp_shortest(a, b, t, negated);
+  return slerp_fast(a, b, t, negated);
 }
 glm::vec3 finish(const glm::vec3& v) { return v; }
 glm::quat finish(const glm::quat& q) {

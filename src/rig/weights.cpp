@@ -22,9 +22,17 @@ VertexWeights WeightsBuilder::build(size_t vertex_count, size_t* dropped) const 
   std::vector<uint32_t> fill(w.offsets.begin(), w.offsets.end() - 1);
   for (const Entry& e : entries_)
     if (e.vertex < vertex_count) w.influences[fill[e.vertex]++] = e.influence;
+  // Insertion sort per vertex: lists are a handful long, and std::stable_sort would allocate a
+  // buffer for every vertex. Stable, so equal weights keep the order the file gave them.
   for (size_t v = 0; v < vertex_count; ++v) {
-    std::stable_sort(w.influences.begin() + w.offsets[v], w.influences.begin() + w.offsets[v + 1],
-                     [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    Influence* first = w.influences.data() + w.offsets[v];
+    Influence* last = w.influences.data() + w.offsets[v + 1];
+    for (Influence* i = first + (first != last ? 1 : 0); i < last; ++i) {
+      const Influence x = *i;
+      Influence* j = i;
+      for (; j > first && (j - 1)->weight < x.weight; --j) *j = *(j - 1);
+      *j = x;
+    }
   }
   return w;
 }

@@ -56,6 +56,23 @@ TEST(Slerp, NearlyEqualKeysStayFinite) {
   EXPECT_TRUE(same_rotation(r, a, 1e-5f));
 }
 
+// The sampler's trigonometry-free slerp (keys under 1 rad apart) against the exact formula.
+TEST(Slerp, SampledRotationsMatchExactSlerpWithinAMillionth) {
+  rig::Skeleton s = fixture::chain(1);
+  // The fast path covers quaternions up to 1 rad apart, rotations up to 2 rad.
+  for (float angle : {0.0f, 1e-4f, 0.01f, 0.2f, 0.6f, 0.99f, 1.3f, 1.9f, 1.99f, 2.5f, 3.1f}) {
+    rig::Clip c = fixture::empty_clip(1, 1.0f);
+    const glm::quat a = glm::angleAxis(0.3f, glm::normalize(glm::vec3(1, 2, 3)));
+    const glm::quat b = glm::angleAxis(angle, glm::normalize(glm::vec3(-2, 1, 0.5f))) * a;
+    fixture::key_rotation(&c, 0, {0.0f, 1.0f}, {a, b});
+    for (int i = 0; i <= 64; ++i) {
+      const float t = static_cast<float>(i) / 64.0f;
+      const glm::quat sampled = rig::probe_joint(c, s, 0, t).local.rotation;
+      EXPECT_TRUE(same_rotation(sampled, rig::slerp_shortest(a, b, t), 1e-6f)) << "angle " << angle << " t " << t;
+    }
+  }
+}
+
 TEST_F(LinearTrack, FactorAtAndBetweenKeys) {
   rig::JointProbe p = rig::probe_joint(clip, skeleton, 0, 2.0f);
   EXPECT_EQ(p.translation.method, rig::SampleMethod::kLinear);
