@@ -99,3 +99,4 @@ add_dependencies(rigscope rigscope_shaders)
 # The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
 # the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
 set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(rig/skinning.cpp PROPERTIES COMPILE_OPTIONS -O3)

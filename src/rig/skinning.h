@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "rig/packed_weights.h"
 #include "rig/weights.h"
 
 namespace rig {
@@ -19,5 +20,12 @@ namespace rig {
 void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexWeights& weights,
                        const glm::vec3* positions, const glm::vec3* normals, size_t count,
                        glm::vec3* out_positions, glm::vec3* out_normals);
+
+// Linear blend skinning from the packed top-4 weights (rig::pack_weights), the form the GPU uses:
+// no variable-length lists, so the loop is branch-free and vectorises. Weights must sum to 1 or
+// be all 0 (pack_weights gives that); an all-zero vertex keeps its bind position. Normals are
+// transformed as in skin_linear_blend; both may be null.
+void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
+                 const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
 
 }  // namespace rig

@@ -34,6 +34,8 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
     rig::Pose pose;
     pose.reset(r.skeleton, &clip);
     std::vector<glm::vec3> positions(mesh.vertex_count()), normals(mesh.vertex_count());
+    rig::PackedWeights packed;
+    rig::pack_weights(mesh.authored, &packed);
     g_allocations = 0;
     g_counting = true;
     for (int frame = 0; frame < 240; ++frame) {
@@ -42,6 +44,9 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
       pose.evaluate(r.skeleton, clip, t, true);
       rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), mesh.authored, mesh.positions.data(),
                              mesh.normals.data(), mesh.vertex_count(), positions.data(), normals.data());
+      rig::skin_packed(pose.skinning().data(), packed, mesh.positions.data(), mesh.normals.data(), mesh.vertex_count(),
+                       positions.data(), normals.data());
+      rig::pack_weights(mesh.authored, &packed);  // repacking reuses its storage
     }
     pose.evaluate_bind(r.skeleton);
     pose.evaluate_rest(r.skeleton);

@@ -4,6 +4,8 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "rig/pose.h"
+#include "rig/synthetic_rig.h"
 #include "test_math.h"
 
 namespace {
@@ -69,6 +71,37 @@ TEST(Skinning, MirroredMatricesKeepNormalsFacingOut) {
   rig::skin_linear_blend(&mirror, 1, w, p, n, 1, op, on);
   EXPECT_TRUE(testing_math::near_vec3(op[0], glm::vec3(-1, 0, 0), 1e-6f));
   EXPECT_TRUE(testing_math::near_vec3(on[0], glm::vec3(-1, 0, 0), 1e-6f));
+}
+
+TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
+  rig::SyntheticRigSpec spec;
+  spec.vertices = 3001;  // not a multiple of anything: the last vertex takes the portable path
+  spec.joints = 20;
+  const rig::Rig r = rig::make_synthetic_rig(spec);
+  const rig::Mesh& m = r.meshes[0];
+  rig::Pose pose;
+  pose.reset(r.skeleton, &r.clips[0]);
+  pose.evaluate(r.skeleton, r.clips[0], 0.7f, true);
+  rig::PackedWeights packed;
+  rig::pack_weights(m.authored, &packed);
+  packed.weights[5] = glm::vec4(0.0f);  // an unweighted vertex keeps its bind position
+  rig::VertexWeights general = m.authored;
+  for (rig::Influence* i = general.influences.data() + general.offsets[5];
+       i != general.influences.data() + general.offsets[6]; ++i)
+    i->weight = 0.0f;
+  const size_t n = m.vertex_count();
+  std::vector<glm::vec3> p1(n), n1(n), p2(n), n2(n);
+  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), general, m.positions.data(),
+                         m.normals.data(), n, p1.data(), n1.data());
+  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), m.normals.data(), n, p2.data(), n2.data());
+  for (size_t v = 0; v < n; ++v) {
+    ASSERT_TRUE(testing_math::near_vec3(p1[v], p2[v], 1e-5f)) << v;
+    ASSERT_TRUE(testing_math::near_vec3(n1[v], n2[v], 1e-5f)) << v;
+  }
+  EXPECT_EQ(p2[5], m.positions[5]);
+  std::vector<glm::vec3> only(n);
+  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), nullptr, n, only.data(), nullptr);
+  EXPECT_EQ(only, p2);
 }
 
 }  // namespace
