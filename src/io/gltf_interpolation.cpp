@@ -3,7 +3,6 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
-#include <iterator>
 #include <unordered_map>
 
 #include "io/gltf_samplers.h"
@@ -33,9 +32,13 @@ void put_tangents(const rig::Track& track, const std::vector<T>& in, const std::
 // holds these twelve bytes; a false match only costs the full read). Files without them are all
 // linear, which Assimp already got right, so their JSON is not parsed a second time.
 bool mentions_non_linear_sampler(const std::string& path) {
-  std::ifstream f(path, std::ios::binary);
+  std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) return true;  // let the reader report why
-  const std::string text((std::istreambuf_iterator<char>(f)), std::istreambuf_iterator<char>());
+  const std::streamoff size = f.tellg();
+  if (size <= 0) return true;
+  std::string text(static_cast<size_t>(size), '\0');
+  f.seekg(0);
+  if (!f.read(text.data(), size)) return true;
   return text.find("\"STEP\"") != std::string::npos || text.find("\"CUBICSPLINE\"") != std::string::npos;
 }
 
