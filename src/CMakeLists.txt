@@ -92,8 +92,12 @@ add_library(rigscope_ui STATIC
   ui/weights_panel.cpp)
 target_link_libraries(rigscope_ui PUBLIC rigscope_app imgui_backends PRIVATE rigscope_warnings)
 
-add_executable(rigscope app/main.cpp app/editor.cpp)
-target_link_libraries(rigscope PRIVATE rigscope_ui CLI11::CLI11 rigscope_warnings)
+# The editor loop: app-level, but it draws the ui panels, so it is its own library above ui.
+add_library(rigscope_editor STATIC app/editor.cpp)
+target_link_libraries(rigscope_editor PUBLIC rigscope_ui PRIVATE rigscope_warnings)
+
+add_executable(rigscope app/main.cpp)
+target_link_libraries(rigscope PRIVATE rigscope_editor CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)
 
 # The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse

@@ -118,3 +118,12 @@ if(EXISTS ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf)
   rigscope_editor_smoke(shared_rigged_simple ${RIGSCOPE_SHARED_MODELS}/rigged_simple.gltf)
   rigscope_editor_smoke(shared_interpolation_test ${RIGSCOPE_SHARED_MODELS}/interpolation_test.gltf)
 endif()
+
+# The whole editor frame, allocation-counted, under a virtual X server.
+add_executable(editor_alloc_test app/editor_alloc_test.cpp)
+target_link_libraries(editor_alloc_test PRIVATE rigscope_editor GTest::gtest GTest::gtest_main rigscope_warnings)
+set_source_files_properties(app/editor_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+add_test(NAME editor.allocation
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:editor_alloc_test>)
+set_tests_properties(editor.allocation PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb
+  ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")

@@ -162,6 +162,29 @@ void apply_initial_state(const EditorArgs& args, EditorState* s) {
   if (render::parse_view_mode(args.view, &mode)) s->session.set_view_mode(mode);
   if (!args.joint.empty()) select_joint(s, rig::find_joint(s->session.rig().skeleton, args.joint));
   s->playback.set_playing(args.play);
+  s->show_bones = args.bones;
+}
+
+// Median and worst of the recorded frames after the first 10 (warm-up).
+void print_timing(std::vector<double> own, std::vector<double> submit, std::vector<double> total) {
+  const size_t skip = std::min<size_t>(10, own.size());
+  if (own.size() <= skip) {
+    std::printf("timing: no frames recorded\n");
+    return;
+  }
+  auto stats = [skip](std::vector<double> v, double* median, double* worst) {
+    v.erase(v.begin(), v.begin() + static_cast<long>(skip));
+    std::sort(v.begin(), v.end());
+    *median = v[v.size() / 2];
+    *worst = v.back();
+  };
+  double om, ow, sm, sw, tm, tw;
+  stats(own, &om, &ow);
+  stats(submit, &sm, &sw);
+  stats(total, &tm, &tw);
+  std::printf("timing: %zu frames; rigscope CPU median %.3f ms (worst %.3f); GL submission median %.3f ms (worst %.3f); "
+              "whole frame to glFinish median %.3f ms (worst %.3f)\n",
+              own.size() - skip, om, ow, sm, sw, tm, tw);
 }
 
 }  // namespace
@@ -203,7 +226,18 @@ int run_editor(const EditorArgs& args) {
   bool initial_applied = false;
   double last = glfwGetTime();
   int frame = 0;
+  // Per frame: rigscope's own CPU work (input, playback, pose, uploads, ImGui panels), the GL
+  // submission (draw calls, which llvmpipe partly executes on this thread), and the whole frame
+  // to glFinish. Sized once: no allocation in the loop.
+  std::vector<double> own_ms, submit_ms, total_ms;
+  if (args.timing && args.frames > 0) {
+    own_ms.reserve(static_cast<size_t>(args.frames));
+    submit_ms.reserve(static_cast<size_t>(args.frames));
+    total_ms.reserve(static_cast<size_t>(args.frames));
+  }
+  double ui_done = 0.0;
   while (!glfwWindowShouldClose(window)) {
+    const double frame_start = glfwGetTime();
     glfwPollEvents();
     if (!e.dropped.empty()) {
       if (!s.loader.start(e.dropped)) s.status = "a model is still loading; drop it again when it has finished";
@@ -268,6 +302,7 @@ int run_editor(const EditorArgs& args) {
     ui::draw_joint_inspector_panel(s);
     ui::draw_vertex_inspector_panel(s);
     ImGui::Render();
+    ui_done = glfwGetTime();
 
     glBindFramebuffer(GL_FRAMEBUFFER, 0);
     glViewport(0, 0, fb_w, fb_h);
@@ -296,6 +331,15 @@ int run_editor(const EditorArgs& args) {
     glDisable(GL_SCISSOR_TEST);
     glViewport(0, 0, fb_w, fb_h);
     ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+    if (args.timing && initial_applied) {
+      const double submitted = glfwGetTime();
+      glFinish();
+      if (own_ms.size() < own_ms.capacity()) {
+        own_ms.push_back((ui_done - frame_start) * 1000.0);
+        submit_ms.push_back((submitted - ui_done) * 1000.0);
+        total_ms.push_back((glfwGetTime() - frame_start) * 1000.0);
+      }
+    }
     ++frame;
     const bool last_frame = args.frames > 0 && frame >= args.frames && !s.loader.busy();
     if (last_frame && !args.screenshot.empty()) {
@@ -314,8 +358,10 @@ int run_editor(const EditorArgs& args) {
       }
     }
     glfwSwapBuffers(window);
+    if (args.on_frame && initial_applied) args.on_frame(frame);
     if (last_frame) break;
   }
+  if (args.timing) print_timing(own_ms, submit_ms, total_ms);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -1,6 +1,7 @@
 #pragma once
 // The interactive editor: a GLFW window with the renderer and the ImGui panels.
 
+#include <functional>
 #include <string>
 
 namespace app {
@@ -15,6 +16,12 @@ struct EditorArgs {
   std::string scheme = "authored";
   std::string view = "shaded";
   bool play = false;
+  bool bones = true;       // bone gizmos (and their hover names) shown at start
+  // With frames: print one line of frame timings at exit (median and worst of the CPU part, up to
+  // the GL submission, and of the whole frame, to glFinish), excluding the first 10 frames.
+  bool timing = false;
+  // Called after every frame with its number (from 1) once the first model is loaded; for tests.
+  std::function<void(int frame)> on_frame;
 };
 
 // Runs the editor until the window closes (or `frames` frames have been drawn). Returns 0, or 2

@@ -58,6 +58,10 @@ int main(int argc, char** argv) {
       ->check(CLI::IsMember({"shaded", "heatmap", "dominant", "influences", "weight-sum"}))
       ->capture_default_str();
   cli.add_flag("--play", editor.play, "Editor: start playing");
+  cli.add_flag("!--no-bones", editor.bones, "Editor: start with the bone gizmos hidden");
+  std::string window_size = "1400,900";
+  cli.add_option("--window-size", window_size, "Editor: window size W,H in pixels")->capture_default_str();
+  cli.add_flag("--timing", editor.timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");
 
   app::InspectArgs inspect;
   inspect.source = app::kDefaultSource;
@@ -132,5 +136,9 @@ int main(int argc, char** argv) {
     return app::run_render(render);
   }
   if (*inspect_cmd) return app::run_inspect(inspect);
+  if (!parse_resolution(window_size, &editor.width, &editor.height)) {
+    std::fprintf(stderr, "rigscope: --window-size takes W,H with each from 1 to 16384, not '%s'\n", window_size.c_str());
+    return app::kExitBadInput;
+  }
   return app::run_editor(editor);
 }

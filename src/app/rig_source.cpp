@@ -1,10 +1,30 @@
 #include "app/rig_source.h"
 
+#include <cstdio>
+
 #include "rig/demo_rig.h"
+#include "rig/synthetic_rig.h"
 
 namespace app {
 
 io::LoadResult load_source(const std::string& source, const io::LoadOptions& options) {
+  const std::string synthetic = "synthetic:";
+  if (source.compare(0, synthetic.size(), synthetic) == 0) {
+    io::LoadResult result;
+    unsigned long vertices = 0;
+    int joints = 0;
+    char extra = 0;
+    if (std::sscanf(source.c_str() + synthetic.size(), "%lux%d%c", &vertices, &joints, &extra) != 2 || vertices < 1 ||
+        vertices > 20000000 || joints < 2 || joints > 100000) {
+      result.error = "a synthetic rig is named synthetic:VERTICESxJOINTS (1..20000000 x 2..100000)";
+      return result;
+    }
+    rig::SyntheticRigSpec spec;
+    spec.vertices = vertices;
+    spec.joints = joints;
+    result.rig = rig::make_synthetic_rig(spec);
+    return result;
+  }
   const std::string prefix = "demo:";
   if (source.compare(0, prefix.size(), prefix) != 0) return io::load_rig(source, options);
   io::LoadResult result;

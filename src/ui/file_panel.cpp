@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cstdio>
 #include <filesystem>
 
 #include <imgui.h>
@@ -56,8 +57,9 @@ void draw_file_panel(app::EditorState& s) {
   ImGui::BeginChild("entries", ImVec2(0, 0), true);
   if (ImGui::Selectable("..")) s.browse_dir = std::filesystem::path(s.browse_dir).parent_path().string();
   for (const auto& [name, dir] : entries) {
-    const std::string label = dir ? name + "/" : name;
-    if (ImGui::Selectable(label.c_str(), false, ImGuiSelectableFlags_AllowDoubleClick) &&
+    char label[512];  // not a std::string: a frame allocates nothing
+    std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
+    if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick) &&
         (dir || ImGui::IsMouseDoubleClicked(0))) {
       const std::string full = (std::filesystem::path(s.browse_dir) / name).string();
       if (dir) {

@@ -12,14 +12,23 @@ namespace ui {
 
 namespace {
 
-std::string vec_text(const glm::vec4& v, bool rotation) {
-  char buf[96];
+// Cells are formatted into a stack buffer, not std::string: a frame allocates nothing.
+using Cell = char[96];
+
+void vec_text(const glm::vec4& v, bool rotation, Cell out) {
   if (rotation) {
-    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w);
+    std::snprintf(out, sizeof(Cell), "(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w);
   } else {
-    std::snprintf(buf, sizeof buf, "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
+    std::snprintf(out, sizeof(Cell), "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
   }
-  return buf;
+}
+
+void key_text(int index, float time_s, Cell out) {
+  if (index < 0) {
+    std::snprintf(out, sizeof(Cell), "-");
+  } else {
+    std::snprintf(out, sizeof(Cell), "#%d at %.4f s", index, time_s);
+  }
 }
 
 // One row of the probe table: a property of the T, R and S channels side by side.
@@ -31,16 +40,10 @@ void probe_row(const char* label, const rig::JointProbe& p, Fn cell) {
   const rig::ChannelProbe* channels[3] = {&p.translation, &p.rotation, &p.scale};
   for (int k = 0; k < 3; ++k) {
     ImGui::TableNextColumn();
-    const std::string text = cell(*channels[k], k == 1);
-    ImGui::TextUnformatted(text.c_str());
+    Cell text;
+    cell(*channels[k], k == 1, text);
+    ImGui::TextUnformatted(text);
   }
-}
-
-std::string key_text(int index, float time_s) {
-  if (index < 0) return "-";
-  char buf[48];
-  std::snprintf(buf, sizeof buf, "#%d at %.4f s", index, time_s);
-  return buf;
 }
 
 void matrix(const char* label, const glm::mat4& m) {
@@ -78,18 +81,21 @@ void draw_joint_inspector_panel(app::EditorState& s) {
       for (const char* h : {"", "translation", "rotation (x, y, z, w)", "scale"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       using CP = const rig::ChannelProbe&;
-      probe_row("method", probe, [](CP pr, bool) { return std::string(rig::to_string(pr.method)); });
-      probe_row("key before", probe, [](CP pr, bool) { return key_text(pr.key_before, pr.time_before_s); });
-      probe_row("value before", probe, [](CP pr, bool rot) { return pr.key_before < 0 ? "-" : vec_text(pr.value_before, rot); });
-      probe_row("key after", probe, [](CP pr, bool) { return key_text(pr.key_after, pr.time_after_s); });
-      probe_row("value after", probe, [](CP pr, bool rot) { return pr.key_after < 0 ? "-" : vec_text(pr.value_after, rot); });
-      probe_row("factor raw / used", probe, [](CP pr, bool) {
-        char buf[48];
-        std::snprintf(buf, sizeof buf, "%.4f / %.4f", pr.factor_raw, pr.factor);
-        return std::string(buf);
+      probe_row("method", probe, [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%s", rig::to_string(pr.method)); });
+      probe_row("key before", probe, [](CP pr, bool, Cell out) { key_text(pr.key_before, pr.time_before_s, out); });
+      probe_row("value before", probe, [](CP pr, bool rot, Cell out) {
+        pr.key_before < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_before, rot, out);
       });
-      probe_row("negated", probe, [](CP pr, bool rot) { return std::string(rot ? (pr.negated ? "yes" : "no") : ""); });
-      probe_row("result", probe, [](CP pr, bool rot) { return vec_text(pr.result, rot); });
+      probe_row("key after", probe, [](CP pr, bool, Cell out) { key_text(pr.key_after, pr.time_after_s, out); });
+      probe_row("value after", probe, [](CP pr, bool rot, Cell out) {
+        pr.key_after < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_after, rot, out);
+      });
+      probe_row("factor raw / used", probe,
+                [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%.4f / %.4f", pr.factor_raw, pr.factor); });
+      probe_row("negated", probe, [](CP pr, bool rot, Cell out) {
+        std::snprintf(out, sizeof(Cell), "%s", rot ? (pr.negated ? "yes" : "no") : "");
+      });
+      probe_row("result", probe, [](CP pr, bool rot, Cell out) { vec_text(pr.result, rot, out); });
       ImGui::EndTable();
     }
     app::refresh_curves(&s);

@@ -1,3 +1,5 @@
+#include <cstdio>
+
 #include <imgui.h>
 
 #include "app/editor_state.h"
@@ -43,8 +45,9 @@ void draw_scene_panel(app::EditorState& s) {
                         c.ticks_per_second, c.ticks_per_second_raw, c.channel_count());
     ImGui::TreePop();
   }
-  const std::string header = "Warnings (" + std::to_string(r.warnings.size()) + ")###warnings";
-  if (ImGui::CollapsingHeader(header.c_str(), r.warnings.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
+  char header[64];  // formatted here, not in a std::string: a frame allocates nothing
+  std::snprintf(header, sizeof header, "Warnings (%zu)###warnings", r.warnings.size());
+  if (ImGui::CollapsingHeader(header, r.warnings.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
     for (const rig::Diagnostic& d : r.warnings) {
       ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "[%s]", d.code.c_str());
       ImGui::SameLine();

@@ -20,8 +20,8 @@ void draw_timeline_panel(app::EditorState& s) {
   const rig::Rig& r = s.session.rig();
   int clip = s.session.clip();
   const rig::Clip* c = s.session.current_clip();
-  const std::string preview = c ? (c->name.empty() ? "(unnamed)" : c->name) : "(none)";
-  if (ImGui::BeginCombo("clip", preview.c_str())) {
+  const char* preview = c ? (c->name.empty() ? "(unnamed)" : c->name.c_str()) : "(none)";
+  if (ImGui::BeginCombo("clip", preview)) {
     for (int i = 0; i < static_cast<int>(r.clips.size()); ++i) {
       ImGui::PushID(i);
       const std::string& name = r.clips[static_cast<size_t>(i)].name;
