@@ -16,6 +16,10 @@ target_link_libraries(rigscope_bench PRIVATE rigscope_io assimp::assimp benchmar
 get_filename_component(bench_shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
 target_compile_definitions(rigscope_bench PRIVATE RIGSCOPE_SHARED_MODELS="${bench_shared_models}")
 
+# One load for instruction counting (bench/load_cost.sh runs it under callgrind).
+add_executable(load_cost load_cost.cpp)
+target_link_libraries(load_cost PRIVATE rigscope_io assimp::assimp rigscope_warnings)
+
 # The suite in a short smoke mode: every case once, small sizes only (no timing is asserted).
 add_test(NAME bench.smoke COMMAND rigscope_bench --benchmark_min_time=0.001
   "--benchmark_filter=(/10000/|/20$|/65$|/1$|/4$|BM_Load)")

@@ -22,6 +22,7 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigs
 
 # src/io: the only code that includes Assimp.
 add_library(rigscope_io STATIC
+  io/caching_io.cpp
   io/clip_convert.cpp
   io/gltf_bytes.cpp
   io/gltf_interpolation.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cctype>
 #include <fstream>
+#include <string_view>
 #include <unordered_map>
 
 #include "io/gltf_samplers.h"
@@ -31,7 +32,13 @@ void put_tangents(const rig::Track& track, const std::vector<T>& in, const std::
 // "STEP" / "CUBICSPLINE" (a base64 buffer holds no quote, and a .glb's binary chunk rarely
 // holds these twelve bytes; a false match only costs the full read). Files without them are all
 // linear, which Assimp already got right, so their JSON is not parsed a second time.
-bool mentions_non_linear_sampler(const std::string& path) {
+bool mentions(const char* data, size_t size) {
+  const std::string_view text(data, size);
+  return text.find("\"STEP\"") != std::string_view::npos || text.find("\"CUBICSPLINE\"") != std::string_view::npos;
+}
+
+bool mentions_non_linear_sampler(const std::string& path, const std::vector<uint8_t>* bytes) {
+  if (bytes) return mentions(reinterpret_cast<const char*>(bytes->data()), bytes->size());
   std::ifstream f(path, std::ios::binary | std::ios::ate);
   if (!f) return true;  // let the reader report why
   const std::streamoff size = f.tellg();
@@ -39,21 +46,15 @@ bool mentions_non_linear_sampler(const std::string& path) {
   std::string text(static_cast<size_t>(size), '\0');
   f.seekg(0);
   if (!f.read(text.data(), size)) return true;
-  return text.find("\"STEP\"") != std::string::npos || text.find("\"CUBICSPLINE\"") != std::string::npos;
+  return mentions(text.data(), text.size());
 }
 
 }  // namespace
 
-bool looks_like_gltf(const std::string& path) {
-  if (ends_with(path, ".gltf") || ends_with(path, ".glb")) return true;
-  std::ifstream f(path, std::ios::binary);
-  char magic[4] = {0, 0, 0, 0};
-  f.read(magic, 4);
-  return f.gcount() == 4 && magic[0] == 'g' && magic[1] == 'l' && magic[2] == 'T' && magic[3] == 'F';
-}
+bool looks_like_gltf(const std::string& path) { return ends_with(path, ".gltf") || ends_with(path, ".glb"); }
 
-void restore_gltf_interpolation(const std::string& path, rig::Rig* r) {
-  if (r->clips.empty() || !mentions_non_linear_sampler(path)) return;
+void restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* r) {
+  if (r->clips.empty() || !mentions_non_linear_sampler(path, file_bytes)) return;
   std::vector<GltfAnimationModes> modes;
   std::string error;
   if (!read_gltf_sampler_modes(path, &modes, &error)) {

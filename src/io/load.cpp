@@ -8,6 +8,7 @@
 #include <assimp/config.h>
 #include <assimp/scene.h>
 
+#include "io/caching_io.h"
 #include "io/gltf_interpolation.h"
 #include "io/scene_convert.h"
 
@@ -36,6 +37,12 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
   }
   try {
     Assimp::Importer importer;
+    // glTF files are looked at twice (Assimp, then the interpolation check): keep their bytes.
+    // Other formats read through Assimp's own IO, which was faster for the .X and SMD readers
+    // (measured: 2x slower through a memory stream). The importer owns and deletes the IO system.
+    const bool gltf = detail::looks_like_gltf(path);
+    detail::CachingIOSystem* files = gltf ? new detail::CachingIOSystem(path) : nullptr;
+    if (files) importer.SetIOHandler(files);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.preserve_fbx_pivots);
     // No post-processing: no aiProcess_LimitBoneWeights (rigscope reports truncation itself) and
@@ -47,8 +54,8 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       return result;
     }
     result = convert_scene(*scene, path);
-    if (result.ok() && detail::looks_like_gltf(path)) {
-      detail::restore_gltf_interpolation(path, &*result.rig);
+    if (result.ok() && gltf) {
+      detail::restore_gltf_interpolation(path, files->main_bytes(), &*result.rig);
       const std::string problem = rig::validate(*result.rig);
       if (!problem.empty()) {
         result = LoadResult{};

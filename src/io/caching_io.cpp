@@ -1,0 +1,30 @@
+#include "io/caching_io.h"
+
+#include <cstring>
+#include <memory>
+
+#include <assimp/IOStream.hpp>
+#include <assimp/MemoryIOWrapper.h>
+
+namespace io::detail {
+
+Assimp::IOStream* CachingIOSystem::Open(const char* file, const char* mode) {
+  const bool reading = mode && std::strchr(mode, 'w') == nullptr && std::strchr(mode, 'a') == nullptr;
+  if (!reading || !file || !ComparePaths(file, main_file_.c_str())) return DefaultIOSystem::Open(file, mode);
+  if (!loaded_) {
+    Assimp::IOStream* disk = DefaultIOSystem::Open(file, mode);
+    if (!disk) return nullptr;
+    bytes_.resize(disk->FileSize());
+    const size_t got = bytes_.empty() ? 0 : disk->Read(bytes_.data(), 1, bytes_.size());
+    DefaultIOSystem::Close(disk);
+    if (got != bytes_.size()) {
+      bytes_.clear();
+      return DefaultIOSystem::Open(file, mode);
+    }
+    loaded_ = true;
+  }
+  // Not owning: the bytes live as long as this IOSystem, which outlives the import.
+  return new Assimp::MemoryIOStream(bytes_.data(), bytes_.size(), false);
+}
+
+}  // namespace io::detail
