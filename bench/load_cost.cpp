@@ -1,6 +1,7 @@
 // One load of one file, for counting instructions with callgrind (deterministic, unlike wall
-// time on this machine): `load_cost MODE FILE` with MODE assimp (ReadFile alone, rigscope's
-// settings), rigscope (io::load_rig) or none (process start-up only, to subtract).
+// time on this machine) and for peak memory: `load_cost MODE FILE` with MODE assimp (ReadFile
+// alone, rigscope's settings, scene kept), rigscope (io::load_rig, rig kept) or none (process
+// start-up only, to subtract). Prints "peak_rss_kib N" (VmHWM) after the load.
 
 #include <cstdio>
 #include <cstring>
@@ -11,6 +12,27 @@
 
 #include "io/load.h"
 
+namespace {
+
+// Peak resident memory of this process so far (VmHWM), in KiB; -1 when unknown.
+long peak_rss_kib() {
+  FILE* f = std::fopen("/proc/self/status", "r");
+  if (!f) return -1;
+  char line[256];
+  long kib = -1;
+  while (std::fgets(line, sizeof line, f))
+    if (std::sscanf(line, "VmHWM: %ld kB", &kib) == 1) break;
+  std::fclose(f);
+  return kib;
+}
+
+int report(bool ok) {
+  std::printf("peak_rss_kib %ld\n", peak_rss_kib());
+  return ok ? 0 : 2;
+}
+
+}  // namespace
+
 int main(int argc, char** argv) {
   if (argc != 3) {
     std::fprintf(stderr, "usage: load_cost assimp|rigscope|none FILE\n");
@@ -20,8 +42,11 @@ int main(int argc, char** argv) {
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-    return importer.ReadFile(argv[2], 0) ? 0 : 2;
+    return report(importer.ReadFile(argv[2], 0) != nullptr);
   }
-  if (std::strcmp(argv[1], "rigscope") == 0) return io::load_rig(argv[2]).ok() ? 0 : 2;
-  return 0;
+  if (std::strcmp(argv[1], "rigscope") == 0) {
+    const io::LoadResult r = io::load_rig(argv[2]);
+    return report(r.ok());
+  }
+  return report(true);
 }

@@ -24,6 +24,7 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigs
 add_library(rigscope_io STATIC
   io/caching_io.cpp
   io/clip_convert.cpp
+  io/export.cpp
   io/gltf_bytes.cpp
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp
@@ -68,6 +69,7 @@ add_library(rigscope_app STATIC
   app/async_loader.cpp
   app/camera_view.cpp
   app/editor_state.cpp
+  app/export_command.cpp
   app/gl_context.cpp
   app/inspect_command.cpp
   app/inspect_report.cpp

@@ -51,6 +51,16 @@ struct RenderArgs {
 // then prints its path. Needs a display (xvfb-run works); without one it exits 2 with a reason.
 int run_render(const RenderArgs& args);
 
+struct ExportArgs {
+  std::string source;
+  std::string output;
+  std::string format;  // Assimp export id; "" = from the output's extension
+};
+
+// `rigscope export`: writes the rig (joints, meshes with authored weights, clips) through
+// Assimp's exporters. Exit 2 with one line when the format is unknown or the write fails.
+int run_export(const ExportArgs& args);
+
 // Prints "rigscope: cannot load 'SOURCE': REASON" to stderr and returns kExitBadInput.
 int report_load_failure(const std::string& source, const std::string& reason);
 

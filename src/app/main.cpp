@@ -115,6 +115,13 @@ int main(int argc, char** argv) {
       ->transform(CLI::CheckedTransformer(kCameraNames, CLI::ignore_case))
       ->default_str("three-quarter");
 
+  app::ExportArgs exporting;
+  exporting.source = app::kDefaultSource;
+  CLI::App* export_cmd = cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
+  export_cmd->add_option("FILE", exporting.source, "Model file, demo:NAME or synthetic:VxJ")->capture_default_str();
+  export_cmd->add_option("--output,-o", exporting.output, "File to write")->required();
+  export_cmd->add_option("--format", exporting.format, "Assimp export id (default: from the extension)");
+
   try {
     cli.parse(argc, argv);
   } catch (const CLI::CallForHelp& e) {
@@ -127,6 +134,7 @@ int main(int argc, char** argv) {
   }
 
   if (*weights_cmd) return app::run_weights(weights);
+  if (*export_cmd) return app::run_export(exporting);
   if (*render_cmd) {
     if (!parse_resolution(resolution, &render.width, &render.height)) {
       std::fprintf(stderr, "rigscope: --resolution takes W,H with each from 1 to 16384, not '%s'\n", resolution.c_str());

@@ -28,6 +28,45 @@ glm::vec4 material_color(const aiScene& scene, unsigned index, bool* found) {
   return glm::vec4(0.8f, 0.8f, 0.8f, 1.0f);
 }
 
+// Every bone weight of `src` in compressed rows, built in two passes over Assimp's bones (count
+// per vertex, then fill) so that no list of triples is held next to the scene: for a million
+// vertices that list alone was 48 MB of the load's peak. Weights naming a vertex past the mesh
+// are dropped and counted in `*dropped`; bone_weights[j] counts the positive weights of joint j.
+rig::VertexWeights authored_weights(const aiMesh& src, const std::vector<int>& bone_joint,
+                                    std::vector<size_t>* bone_weights, size_t* dropped) {
+  const unsigned nv = src.mVertices ? src.mNumVertices : 0;
+  rig::VertexWeights w;
+  w.offsets.assign(static_cast<size_t>(nv) + 1, 0);
+  for (unsigned b = 0; b < src.mNumBones; ++b) {
+    const aiBone* bone = src.mBones[b];
+    if (!bone || bone_joint[b] < 0 || !bone->mWeights) continue;
+    for (unsigned k = 0; k < bone->mNumWeights; ++k) {
+      const unsigned v = bone->mWeights[k].mVertexId;
+      if (v < nv) {
+        ++w.offsets[v + 1];
+      } else {
+        ++*dropped;
+      }
+    }
+  }
+  for (unsigned v = 0; v < nv; ++v) w.offsets[v + 1] += w.offsets[v];
+  w.influences.resize(w.offsets[nv]);
+  std::vector<uint32_t> cursor(w.offsets.begin(), w.offsets.end() - 1);
+  for (unsigned b = 0; b < src.mNumBones; ++b) {
+    const aiBone* bone = src.mBones[b];
+    if (!bone || bone_joint[b] < 0 || !bone->mWeights) continue;
+    const uint32_t joint = static_cast<uint32_t>(bone_joint[b]);
+    for (unsigned k = 0; k < bone->mNumWeights; ++k) {
+      const aiVertexWeight& vw = bone->mWeights[k];
+      if (vw.mVertexId >= nv) continue;
+      w.influences[cursor[vw.mVertexId]++] = {joint, vw.mWeight};
+      if (vw.mWeight > 0.0f) ++(*bone_weights)[joint];
+    }
+  }
+  rig::sort_influences(&w);
+  return w;
+}
+
 }  // namespace
 
 void convert_meshes(ConvertContext* ctx) {
@@ -96,30 +135,29 @@ void convert_meshes(ConvertContext* ctx) {
       mesh.normals = rig::compute_normals(mesh.positions, mesh.indices);
     }
 
-    rig::WeightsBuilder builder;
     if (src->mNumBones > 0 && src->mBones) {
+      std::vector<int> bone_joint(src->mNumBones, -1);
       for (unsigned b = 0; b < src->mNumBones; ++b) {
         const aiBone* bone = src->mBones[b];
         if (!bone) {
           ++null_bones;
           continue;
         }
-        const int j = ctx->joint_by_name.at(to_string(bone->mName));
-        bone_listed[j] = 1;
-        for (unsigned w = 0; w < (bone->mWeights ? bone->mNumWeights : 0); ++w) {
-          builder.add(bone->mWeights[w].mVertexId, static_cast<uint32_t>(j), bone->mWeights[w].mWeight);
-          if (bone->mWeights[w].mWeight > 0.0f) ++bone_weight_count[j];
-        }
+        bone_joint[b] = ctx->joint_by_name.at(to_string(bone->mName));
+        bone_listed[bone_joint[b]] = 1;
       }
+      mesh.authored = authored_weights(*src, bone_joint, &bone_weight_count, &bad_weight_vertices);
     } else if (node >= 0 && ctx->nodes[node].joint >= 0 && nv > 0) {
       // A mesh without bones moves rigidly with its node: bind every vertex to that joint.
       const uint32_t j = static_cast<uint32_t>(ctx->nodes[node].joint);
-      for (unsigned v = 0; v < nv; ++v) builder.add(v, j, 1.0f);
+      mesh.authored.offsets.resize(nv + 1);
+      mesh.authored.influences.resize(nv);
+      for (unsigned v = 0; v <= nv; ++v) mesh.authored.offsets[v] = v;
+      for (unsigned v = 0; v < nv; ++v) mesh.authored.influences[v] = {j, 1.0f};
       if (rigid_meshes++ < 3) rigid_names += (rigid_meshes > 1 ? ", '" : "'") + mesh.name + "'";
+    } else {
+      mesh.authored.offsets.assign(nv + 1, 0);
     }
-    size_t dropped = 0;
-    mesh.authored = builder.build(nv, &dropped);
-    bad_weight_vertices += dropped;
     r.meshes.push_back(std::move(mesh));
   }
 

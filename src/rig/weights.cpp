@@ -22,11 +22,17 @@ VertexWeights WeightsBuilder::build(size_t vertex_count, size_t* dropped) const 
   std::vector<uint32_t> fill(w.offsets.begin(), w.offsets.end() - 1);
   for (const Entry& e : entries_)
     if (e.vertex < vertex_count) w.influences[fill[e.vertex]++] = e.influence;
+  sort_influences(&w);
+  return w;
+}
+
+void sort_influences(VertexWeights* w) {
   // Insertion sort per vertex: lists are a handful long, and std::stable_sort would allocate a
   // buffer for every vertex. Stable, so equal weights keep the order the file gave them.
-  for (size_t v = 0; v < vertex_count; ++v) {
-    Influence* first = w.influences.data() + w.offsets[v];
-    Influence* last = w.influences.data() + w.offsets[v + 1];
+  const size_t n = w->vertex_count();
+  for (size_t v = 0; v < n; ++v) {
+    Influence* first = w->influences.data() + w->offsets[v];
+    Influence* last = w->influences.data() + w->offsets[v + 1];
     for (Influence* i = first + (first != last ? 1 : 0); i < last; ++i) {
       const Influence x = *i;
       Influence* j = i;
@@ -34,7 +40,6 @@ VertexWeights WeightsBuilder::build(size_t vertex_count, size_t* dropped) const 
       *j = x;
     }
   }
-  return w;
 }
 
 std::string validate(const VertexWeights& w, size_t vertex_count, int joint_count) {

@@ -45,6 +45,9 @@ class WeightsBuilder {
   std::vector<Entry> entries_;
 };
 
+// Orders each vertex's influences by decreasing weight, keeping the order of equal weights.
+void sort_influences(VertexWeights* weights);
+
 // Returns an empty string when offsets are monotone, sized for `vertex_count` vertices and end
 // at influences.size(), and every joint is below `joint_count`; otherwise the first problem.
 std::string validate(const VertexWeights& weights, size_t vertex_count, int joint_count);
