@@ -9,12 +9,14 @@ add_executable(rigscope_bench
   bench_pose.cpp
   bench_rigs.cpp
   bench_skinning.cpp
-  bench_weights.cpp)
-target_include_directories(rigscope_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  bench_weights.cpp
+  ${PROJECT_SOURCE_DIR}/tests/io/test_models.cpp)
+target_include_directories(rigscope_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
 target_link_libraries(rigscope_bench PRIVATE rigscope_io assimp::assimp benchmark::benchmark
   benchmark::benchmark_main rigscope_warnings)
 get_filename_component(bench_shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
-target_compile_definitions(rigscope_bench PRIVATE RIGSCOPE_SHARED_MODELS="${bench_shared_models}")
+target_compile_definitions(rigscope_bench PRIVATE RIGSCOPE_SHARED_MODELS="${bench_shared_models}"
+  RIGSCOPE_ASSIMP_MODELS="/usr/share/assimp/models")
 
 # One load for instruction counting (bench/load_cost.sh runs it under callgrind).
 add_executable(load_cost load_cost.cpp)

@@ -11,27 +11,9 @@
 #include <benchmark/benchmark.h>
 
 #include "io/load.h"
+#include "io/test_models.h"
 
 namespace {
-
-struct Model {
-  const char* label;
-  std::string path;
-};
-
-std::vector<Model> models() {
-  const std::string a = "/usr/share/assimp/models", s = RIGSCOPE_SHARED_MODELS;
-  return {{"X_Testwuson", a + "/X/Testwuson.X"},
-          {"X_BCN_Epileptic", a + "/X/BCN_Epileptic.X"},
-          {"X_anim_test", a + "/X/anim_test.x"},
-          {"FBX_animation_with_skeleton", a + "/FBX/animation_with_skeleton.fbx"},
-          {"FBX_huesitos", a + "/FBX/huesitos.fbx"},
-          {"glTF2_simple_skin", a + "/glTF2/simple_skin/simple_skin.gltf"},
-          {"MD5_SimpleCube", a + "/MD5/SimpleCube.md5mesh"},
-          {"SMD_WusonSMD", a + "/SMD/WusonSMD.smd"},
-          {"cesium_man", s + "/cesium_man.gltf"},
-          {"rigged_simple", s + "/rigged_simple.gltf"}};
-}
 
 void assimp_alone(benchmark::State& state, std::string path) {
   for (auto _ : state) {
@@ -52,13 +34,14 @@ void rigscope_load(benchmark::State& state, std::string path) {
   }
 }
 
-// Registered at start-up so that absent models are left out instead of failing.
+// The models of the tests (tests/io/test_models.cpp), registered at start-up so that absent
+// ones are left out instead of failing.
 const bool registered = [] {
-  for (const Model& m : models()) {
-    if (!std::filesystem::is_regular_file(m.path)) continue;
-    benchmark::RegisterBenchmark((std::string("BM_LoadAssimp/") + m.label).c_str(), assimp_alone, m.path)
+  for (const test_models::Model& m : test_models::skinned_models()) {
+    if (!test_models::available(m)) continue;
+    benchmark::RegisterBenchmark(("BM_LoadAssimp/" + m.label).c_str(), assimp_alone, m.path)
         ->Unit(benchmark::kMillisecond);
-    benchmark::RegisterBenchmark((std::string("BM_LoadRigscope/") + m.label).c_str(), rigscope_load, m.path)
+    benchmark::RegisterBenchmark(("BM_LoadRigscope/" + m.label).c_str(), rigscope_load, m.path)
         ->Unit(benchmark::kMillisecond);
   }
   return true;

@@ -9,13 +9,21 @@
 
 namespace {
 
-void BM_SkinPositionsNormals(benchmark::State& state) {
-  const int influences = static_cast<int>(state.range(0));
-  const rig::Rig& r = bench::synthetic(50000, 65, influences);
-  const rig::Mesh& m = r.meshes[0];
+// The 50k x 65 rig with `influences` per vertex, posed at 0.4 s.
+struct Posed {
+  const rig::Rig& rig;
   rig::Pose pose;
-  pose.reset(r.skeleton, &r.clips[0]);
-  pose.evaluate(r.skeleton, r.clips[0], 0.4f, true);
+  explicit Posed(int influences) : rig(bench::synthetic(50000, 65, influences)) {
+    pose.reset(rig.skeleton, &rig.clips[0]);
+    pose.evaluate(rig.skeleton, rig.clips[0], 0.4f, true);
+  }
+};
+
+void BM_SkinPositionsNormals(benchmark::State& state) {
+  Posed posed(static_cast<int>(state.range(0)));
+  const rig::Rig& r = posed.rig;
+  const rig::Pose& pose = posed.pose;
+  const rig::Mesh& m = r.meshes[0];
   std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());
   for (auto _ : state) {
     rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), m.authored, m.positions.data(),
@@ -29,12 +37,10 @@ void BM_SkinPositionsNormals(benchmark::State& state) {
 
 // The packed top-4 path (what the GPU does, on one core).
 void BM_SkinPackedPositionsNormals(benchmark::State& state) {
-  const int influences = static_cast<int>(state.range(0));
-  const rig::Rig& r = bench::synthetic(50000, 65, influences);
+  Posed posed(static_cast<int>(state.range(0)));
+  const rig::Rig& r = posed.rig;
+  const rig::Pose& pose = posed.pose;
   const rig::Mesh& m = r.meshes[0];
-  rig::Pose pose;
-  pose.reset(r.skeleton, &r.clips[0]);
-  pose.evaluate(r.skeleton, r.clips[0], 0.4f, true);
   rig::PackedWeights packed;
   rig::pack_weights(m.authored, &packed);
   std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());

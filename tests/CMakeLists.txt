@@ -122,9 +122,13 @@ endif()
 
 # The whole editor frame, allocation-counted, under a virtual X server.
 add_executable(editor_alloc_test app/editor_alloc_test.cpp)
+target_include_directories(editor_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(editor_alloc_test PRIVATE rigscope_editor GTest::gtest GTest::gtest_main rigscope_warnings)
 set_source_files_properties(app/editor_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
+# The screen is larger than the editor's 1280x720 window so that the X pointer, which starts at
+# the screen's centre, lies outside it: no hover tooltip can appear (and allocate its window the
+# first time) in the middle of a count.
 add_test(NAME editor.allocation
-  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1400x900x24" $<TARGET_FILE:editor_alloc_test>)
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 2800x1800x24" $<TARGET_FILE:editor_alloc_test>)
 set_tests_properties(editor.allocation PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb
   ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <exception>
 #include <memory>
+#include <type_traits>
 #include <vector>
 
 #include <assimp/Exporter.hpp>
@@ -106,33 +107,25 @@ std::unique_ptr<aiScene> build_scene(const rig::Rig& r) {
       aiNodeAnim* ch = new aiNodeAnim();
       ch->mNodeName = s.names[j];
       const rig::Transform& rest = s.rest_trs[j];
-      // Every channel gets at least one key: exporters expect all three.
-      const unsigned nt = std::max(jc.translation.count, 1u), nr = std::max(jc.rotation.count, 1u),
-                     ns = std::max(jc.scale.count, 1u);
-      ch->mNumPositionKeys = nt;
-      ch->mPositionKeys = new aiVectorKey[nt];
-      for (unsigned k = 0; k < nt; ++k) {
-        const bool keyed = jc.translation.count > 0;
-        const glm::vec3 p = keyed ? clip.translation_values[jc.translation.first + k] : rest.translation;
-        ch->mPositionKeys[k] = aiVectorKey(keyed ? clip.translation_times_s[jc.translation.first + k] * tps : 0.0,
-                                           aiVector3D(p.x, p.y, p.z));
-      }
-      ch->mNumRotationKeys = nr;
-      ch->mRotationKeys = new aiQuatKey[nr];
-      for (unsigned k = 0; k < nr; ++k) {
-        const bool keyed = jc.rotation.count > 0;
-        const glm::quat q = keyed ? clip.rotation_values[jc.rotation.first + k] : rest.rotation;
-        ch->mRotationKeys[k] = aiQuatKey(keyed ? clip.rotation_times_s[jc.rotation.first + k] * tps : 0.0,
-                                         aiQuaternion(q.w, q.x, q.y, q.z));
-      }
-      ch->mNumScalingKeys = ns;
-      ch->mScalingKeys = new aiVectorKey[ns];
-      for (unsigned k = 0; k < ns; ++k) {
-        const bool keyed = jc.scale.count > 0;
-        const glm::vec3 v = keyed ? clip.scale_values[jc.scale.first + k] : rest.scale;
-        ch->mScalingKeys[k] = aiVectorKey(keyed ? clip.scale_times_s[jc.scale.first + k] * tps : 0.0,
-                                          aiVector3D(v.x, v.y, v.z));
-      }
+      // Every channel gets at least one key (the rest value at 0): exporters expect all three.
+      auto keys = [tps](const rig::Track& track, const std::vector<float>& times, const auto& values,
+                        const auto& fallback, auto make_key, unsigned* count, auto** out) {
+        *count = std::max(track.count, 1u);
+        using Key = std::remove_pointer_t<std::remove_reference_t<decltype(*out)>>;
+        *out = new Key[*count];
+        for (unsigned k = 0; k < *count; ++k) {
+          const bool keyed = track.count > 0;
+          (*out)[k] = make_key(keyed ? times[track.first + k] * tps : 0.0, keyed ? values[track.first + k] : fallback);
+        }
+      };
+      auto vector_key = [](double t, const glm::vec3& v) { return aiVectorKey(t, aiVector3D(v.x, v.y, v.z)); };
+      auto quat_key = [](double t, const glm::quat& q) { return aiQuatKey(t, aiQuaternion(q.w, q.x, q.y, q.z)); };
+      keys(jc.translation, clip.translation_times_s, clip.translation_values, rest.translation, vector_key,
+           &ch->mNumPositionKeys, &ch->mPositionKeys);
+      keys(jc.rotation, clip.rotation_times_s, clip.rotation_values, rest.rotation, quat_key, &ch->mNumRotationKeys,
+           &ch->mRotationKeys);
+      keys(jc.scale, clip.scale_times_s, clip.scale_values, rest.scale, vector_key, &ch->mNumScalingKeys,
+           &ch->mScalingKeys);
       channels.push_back(ch);
     }
     anim->mNumChannels = static_cast<unsigned>(channels.size());

@@ -1,27 +1,11 @@
 // A frame allocates nothing: Pose::evaluate and CPU skinning run under a counting operator new.
 
-#include <atomic>
-#include <cstdlib>
-#include <new>
-
 #include <gtest/gtest.h>
 
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
-
-namespace {
-std::atomic<bool> g_counting{false};
-std::atomic<long> g_allocations{0};
-}  // namespace
-
-void* operator new(std::size_t size) {
-  if (g_counting.load(std::memory_order_relaxed)) g_allocations.fetch_add(1, std::memory_order_relaxed);
-  if (void* p = std::malloc(size == 0 ? 1 : size)) return p;
-  throw std::bad_alloc();
-}
-void operator delete(void* p) noexcept { std::free(p); }
-void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+#include "alloc_counter.h"
 
 namespace {
 
@@ -36,8 +20,8 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
     std::vector<glm::vec3> positions(mesh.vertex_count()), normals(mesh.vertex_count());
     rig::PackedWeights packed;
     rig::pack_weights(mesh.authored, &packed);
-    g_allocations = 0;
-    g_counting = true;
+    alloc_counter::allocations = 0;
+    alloc_counter::counting = true;
     for (int frame = 0; frame < 240; ++frame) {
       // Forward playback, a backwards scrub every 50 frames, and the bind and rest poses.
       const float t = frame % 50 == 49 ? 0.1f : static_cast<float>(frame) / 60.0f;
@@ -50,18 +34,18 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
     }
     pose.evaluate_bind(r.skeleton);
     pose.evaluate_rest(r.skeleton);
-    g_counting = false;
-    EXPECT_EQ(g_allocations.load(), 0) << name;
+    alloc_counter::counting = false;
+    EXPECT_EQ(alloc_counter::allocations.load(), 0) << name;
   }
 }
 
 TEST(PoseAllocation, TheCounterSeesAllocations) {
-  g_allocations = 0;
-  g_counting = true;
+  alloc_counter::allocations = 0;
+  alloc_counter::counting = true;
   std::vector<int>* v = new std::vector<int>(10);
-  g_counting = false;
+  alloc_counter::counting = false;
   delete v;
-  EXPECT_GE(g_allocations.load(), 2);
+  EXPECT_GE(alloc_counter::allocations.load(), 2);
 }
 
 }  // namespace
