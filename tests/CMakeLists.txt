@@ -127,8 +127,9 @@ target_link_libraries(editor_alloc_test PRIVATE rigscope_editor GTest::gtest GTe
 set_source_files_properties(app/editor_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
 # The screen is larger than the editor's 1280x720 window so that the X pointer, which starts at
 # the screen's centre, lies outside it: no hover tooltip can appear (and allocate its window the
-# first time) in the middle of a count.
+# first time) in the middle of a count. -noreset: the test opens the editor three times, and an
+# X server resets when its last client leaves, refusing the next connection for a moment.
 add_test(NAME editor.allocation
-  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 2800x1800x24" $<TARGET_FILE:editor_alloc_test>)
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-noreset -screen 0 2800x1800x24" $<TARGET_FILE:editor_alloc_test>)
 set_tests_properties(editor.allocation PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb
   ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")

@@ -1,6 +1,8 @@
 #include "app/gl_context.h"
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
@@ -26,7 +28,14 @@ bool GlContext::create(int width, int height, const char* title, bool visible, s
     *error = "no display (DISPLAY is not set): run it under xvfb-run -a";
     return false;
   }
-  if (!glfwInit()) {
+  // A display that is just starting (a fresh Xvfb) can refuse the first connection: try again
+  // for up to about two seconds before giving up.
+  bool started = false;
+  for (int attempt = 0; attempt < 20 && !started; ++attempt) {
+    started = glfwInit() == GLFW_TRUE;
+    if (!started) std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  }
+  if (!started) {
     *error = "cannot start GLFW: " + g_glfw_error;
     return false;
   }
