@@ -107,27 +107,34 @@ void two_bone_into(const glm::vec3* positions, std::vector<NearestPair>& pairs, 
   });
 }
 
+// The one path of both computed schemes: search and weights into caller-owned storage.
+void computed_into(Scheme scheme, const std::vector<glm::vec3>& positions, const CandidateSet& c,
+                   SchemeScratch* scratch, VertexWeights* out) {
+  if (c.joints.empty()) {
+    empty_into(positions.size(), out);
+    return;
+  }
+  scratch->pairs.resize(positions.size());
+  if (scheme == Scheme::kNearest) {
+    nearest_into(positions.data(), scratch->pairs, c, out);
+  } else {
+    two_bone_into(positions.data(), scratch->pairs, c, out);
+  }
+}
+
 }  // namespace
 
 VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  SchemeScratch scratch;
   VertexWeights w;
-  if (c.joints.empty()) {
-    empty_into(positions.size(), &w);
-    return w;
-  }
-  std::vector<NearestPair> pairs(positions.size());
-  nearest_into(positions.data(), pairs, c, &w);
+  computed_into(Scheme::kNearest, positions, c, &scratch, &w);
   return w;
 }
 
 VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  SchemeScratch scratch;
   VertexWeights w;
-  if (c.joints.empty()) {
-    empty_into(positions.size(), &w);
-    return w;
-  }
-  std::vector<NearestPair> pairs(positions.size());
-  two_bone_into(positions.data(), pairs, c, &w);
+  computed_into(Scheme::kTwoBone, positions, c, &scratch, &w);
   return w;
 }
 
@@ -168,21 +175,11 @@ VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const 
 
 void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& c, SchemeScratch* scratch,
                      VertexWeights* out) {
-  const size_t n = mesh.positions.size();
   if (scheme == Scheme::kAuthored) {
     *out = mesh.authored;
     return;
   }
-  if (c.joints.empty()) {
-    empty_into(n, out);
-    return;
-  }
-  scratch->pairs.resize(n);
-  if (scheme == Scheme::kNearest) {
-    nearest_into(mesh.positions.data(), scratch->pairs, c, out);
-  } else {
-    two_bone_into(mesh.positions.data(), scratch->pairs, c, out);
-  }
+  computed_into(scheme, mesh.positions, c, scratch, out);
 }
 
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates) {
