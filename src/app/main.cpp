@@ -27,6 +27,22 @@ const std::map<std::string, app::CameraView> kCameraNames = {{"three-quarter", a
                                                              {"side", app::CameraView::kSide},
                                                              {"top", app::CameraView::kTop}};
 
+// The options several subcommands share, defined once.
+void add_source(CLI::App* cmd, std::string* source) {
+  cmd->add_option("FILE", *source, "Model file, demo:arm / demo:mannequin / demo:tentacle, or synthetic:VxJ")
+      ->capture_default_str();
+}
+void add_scheme(CLI::App* cmd, rig::Scheme* scheme, const char* default_name) {
+  cmd->add_option("--scheme", *scheme, "Weighting scheme: authored, nearest or two-bone")
+      ->transform(CLI::CheckedTransformer(kSchemeNames, CLI::ignore_case))
+      ->default_str(default_name);
+}
+void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
+  cmd->add_option("--candidates", *candidates, "Joints the computed schemes may bind to: bones or all")
+      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
+      ->default_str("bones");
+}
+
 // Parses "W,H" with both in 1..16384.
 bool parse_resolution(const std::string& text, int* w, int* h) {
   int a = 0, b = 0;
@@ -66,38 +82,27 @@ int main(int argc, char** argv) {
   app::InspectArgs inspect;
   inspect.source = app::kDefaultSource;
   CLI::App* inspect_cmd = cli.add_subcommand("inspect", "Print meshes, joints, clips, weight statistics and warnings");
-  inspect_cmd->add_option("FILE", inspect.source, "Model file, or demo:arm / demo:mannequin")
-      ->capture_default_str();
+  add_source(inspect_cmd, &inspect.source);
   inspect_cmd->add_flag("--json", inspect.json, "Print JSON instead of text");
-  inspect_cmd->add_option("--candidates", inspect.candidates, "Joints the computed schemes may bind to")
-      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
-      ->default_str("bones");
+  add_candidates(inspect_cmd, &inspect.candidates);
 
   app::WeightsArgs weights;
   weights.source = app::kDefaultSource;
   CLI::App* weights_cmd = cli.add_subcommand("weights", "Write every vertex's weights under one scheme as JSON");
-  weights_cmd->add_option("FILE", weights.source, "Model file, or demo:arm / demo:mannequin")->capture_default_str();
-  weights_cmd->add_option("--scheme", weights.scheme, "Weighting scheme")
-      ->transform(CLI::CheckedTransformer(kSchemeNames, CLI::ignore_case))
-      ->default_str("two-bone");
-  weights_cmd->add_option("--candidates", weights.candidates, "Joints the computed schemes may bind to")
-      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
-      ->default_str("bones");
+  add_source(weights_cmd, &weights.source);
+  add_scheme(weights_cmd, &weights.scheme, "two-bone");
+  add_candidates(weights_cmd, &weights.candidates);
   weights_cmd->add_option("--output,-o", weights.output, "JSON file to write")->required();
 
   app::RenderArgs render;
   render.source = app::kDefaultSource;
   std::string resolution = "800,600";
   CLI::App* render_cmd = cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
-  render_cmd->add_option("FILE", render.source, "Model file, or demo:arm / demo:mannequin")->capture_default_str();
+  add_source(render_cmd, &render.source);
   render_cmd->add_option("--output,-o", render.output, "PNG file to write")->required();
   render_cmd->add_option("--resolution", resolution, "Image size W,H in pixels")->capture_default_str();
-  render_cmd->add_option("--scheme", render.scheme, "Weighting scheme")
-      ->transform(CLI::CheckedTransformer(kSchemeNames, CLI::ignore_case))
-      ->default_str("authored");
-  render_cmd->add_option("--candidates", render.candidates, "Joints the computed schemes may bind to")
-      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
-      ->default_str("bones");
+  add_scheme(render_cmd, &render.scheme, "authored");
+  add_candidates(render_cmd, &render.candidates);
   render_cmd->add_option("--view", render.view, "What the mesh colour shows")
       ->transform(CLI::CheckedTransformer(kViewNames, CLI::ignore_case))
       ->default_str("shaded");
@@ -118,7 +123,7 @@ int main(int argc, char** argv) {
   app::ExportArgs exporting;
   exporting.source = app::kDefaultSource;
   CLI::App* export_cmd = cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
-  export_cmd->add_option("FILE", exporting.source, "Model file, demo:NAME or synthetic:VxJ")->capture_default_str();
+  add_source(export_cmd, &exporting.source);
   export_cmd->add_option("--output,-o", exporting.output, "File to write")->required();
   export_cmd->add_option("--format", exporting.format, "Assimp export id (default: from the extension)");
 
