@@ -9,6 +9,21 @@
 
 namespace rig {
 
+namespace {
+
+// A normal under the blended 3x3 whose columns are a, b, c: the cofactor columns (the inverse
+// transpose up to scale), their determinant's sign keeping mirrored joints facing out; unit
+// length, or `n` itself when the result is degenerate.
+inline glm::vec3 blended_normal(const glm::vec3& a, const glm::vec3& b, const glm::vec3& c, const glm::vec3& n) {
+  const glm::vec3 k0 = glm::cross(b, c), k1 = glm::cross(c, a), k2 = glm::cross(a, b);
+  glm::vec3 r = k0 * n.x + k1 * n.y + k2 * n.z;
+  if (glm::dot(a, k0) < 0.0f) r = -r;
+  const float len = glm::length(r);
+  return (std::isfinite(len) && len > 0.0f) ? r / len : n;
+}
+
+}  // namespace
+
 void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexWeights& weights,
                        const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                        glm::vec3* out_normals) {
@@ -35,17 +50,7 @@ void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexW
     }
     const glm::vec3 p = positions[v];
     out_positions[v] = glm::vec3(c0) * p.x + glm::vec3(c1) * p.y + glm::vec3(c2) * p.z + glm::vec3(c3);
-    if (out_normals) {
-      const glm::vec3 a(c0), b(c1), c(c2);
-      // Columns of the cofactor matrix; their determinant sign keeps mirrored joints facing out.
-      const glm::vec3 k0 = glm::cross(b, c), k1 = glm::cross(c, a), k2 = glm::cross(a, b);
-      const float det = glm::dot(a, k0);
-      const glm::vec3 n = normals[v];
-      glm::vec3 r = k0 * n.x + k1 * n.y + k2 * n.z;
-      if (det < 0.0f) r = -r;
-      const float len = glm::length(r);
-      out_normals[v] = (std::isfinite(len) && len > 0.0f) ? r / len : n;
-    }
+    if (out_normals) out_normals[v] = blended_normal(glm::vec3(c0), glm::vec3(c1), glm::vec3(c2), normals[v]);
   }
 }
 
@@ -74,15 +79,7 @@ void skin_packed_portable(const glm::mat4* skinning, const PackedWeights& weight
     const glm::vec4 c3 = m0[3] * k.x + m1[3] * k.y + m2[3] * k.z + m3[3] * k.w;
     const glm::vec3 p = positions[v];
     out_positions[v] = glm::vec3(c0 * p.x + c1 * p.y + c2 * p.z + c3);
-    if (out_normals) {
-      const glm::vec3 a(c0), b(c1), c(c2);
-      const glm::vec3 k0 = glm::cross(b, c), k1 = glm::cross(c, a), k2 = glm::cross(a, b);
-      const glm::vec3 n = normals[v];
-      glm::vec3 r = k0 * n.x + k1 * n.y + k2 * n.z;
-      if (glm::dot(a, k0) < 0.0f) r = -r;
-      const float len2 = glm::dot(r, r);
-      out_normals[v] = len2 > 0.0f ? r * (1.0f / std::sqrt(len2)) : n;
-    }
+    if (out_normals) out_normals[v] = blended_normal(glm::vec3(c0), glm::vec3(c1), glm::vec3(c2), normals[v]);
   }
 }
 
