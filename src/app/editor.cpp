@@ -314,9 +314,7 @@ int run_editor(const EditorArgs& args) {
     glEnable(GL_SCISSOR_TEST);
     glScissor(vx, vy, vw, vh);
     render::DrawOptions options;
-    options.view = s.camera.view();
-    options.projection = s.camera.projection(viewport.x / viewport.y);
-    options.light_dir = glm::normalize(s.camera.eye() - s.camera.target());
+    options.look_through(s.camera, viewport.x / viewport.y);
     options.show_grid = s.show_grid;
     options.show_bones = s.show_bones;
     options.xray = s.xray;
@@ -343,16 +341,10 @@ int run_editor(const EditorArgs& args) {
     ++frame;
     const bool last_frame = args.frames > 0 && frame >= args.frames && !s.loader.busy();
     if (last_frame && !args.screenshot.empty()) {
-      std::vector<uint8_t> pixels(static_cast<size_t>(fb_w) * static_cast<size_t>(fb_h) * 4);
-      glPixelStorei(GL_PACK_ALIGNMENT, 1);
+      std::vector<uint8_t> pixels;
       glReadBuffer(GL_BACK);
-      glReadPixels(0, 0, fb_w, fb_h, GL_RGBA, GL_UNSIGNED_BYTE, pixels.data());
-      std::vector<uint8_t> flipped(pixels.size());
-      const size_t row = static_cast<size_t>(fb_w) * 4;
-      for (int y = 0; y < fb_h; ++y)
-        std::copy(pixels.begin() + static_cast<long>(y * row), pixels.begin() + static_cast<long>((y + 1) * row),
-                  flipped.begin() + static_cast<long>((fb_h - 1 - y) * row));
-      if (!render::write_png(args.screenshot, fb_w, fb_h, flipped, &error)) {
+      render::read_pixels_top_down(fb_w, fb_h, &pixels);
+      if (!render::write_png(args.screenshot, fb_w, fb_h, pixels, &error)) {
         std::fprintf(stderr, "rigscope: %s\n", error.c_str());
         return 2;
       }

@@ -67,9 +67,7 @@ int run_render(const RenderArgs& args) {
   frame_camera(framing_bounds(rig, session.pose(), &scratch), args.camera,
                static_cast<float>(args.width) / static_cast<float>(args.height), &camera);
   render::DrawOptions options;
-  options.view = camera.view();
-  options.projection = camera.projection(static_cast<float>(args.width) / static_cast<float>(args.height));
-  options.light_dir = glm::normalize(camera.eye() - camera.target());
+  options.look_through(camera, static_cast<float>(args.width) / static_cast<float>(args.height));
   options.show_grid = args.grid;
   options.show_bones = args.bones;
   options.xray = args.xray;

@@ -54,22 +54,26 @@ void Offscreen::bind() const {
   glViewport(0, 0, width_, height_);
 }
 
-void Offscreen::read_rgba(std::vector<uint8_t>* out) const {
-  const size_t row = static_cast<size_t>(width_) * 4;
-  out->resize(row * static_cast<size_t>(height_));
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+void read_pixels_top_down(int width, int height, std::vector<uint8_t>* out) {
+  const size_t row = static_cast<size_t>(width) * 4;
+  out->resize(row * static_cast<size_t>(height));
   glPixelStorei(GL_PACK_ALIGNMENT, 1);
-  glReadPixels(0, 0, width_, height_, GL_RGBA, GL_UNSIGNED_BYTE, out->data());
-  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
+  glReadPixels(0, 0, width, height, GL_RGBA, GL_UNSIGNED_BYTE, out->data());
   // GL's rows run bottom to top.
   std::vector<uint8_t> tmp(row);
-  for (int y = 0; y < height_ / 2; ++y) {
+  for (int y = 0; y < height / 2; ++y) {
     uint8_t* a = out->data() + static_cast<size_t>(y) * row;
-    uint8_t* b = out->data() + static_cast<size_t>(height_ - 1 - y) * row;
+    uint8_t* b = out->data() + static_cast<size_t>(height - 1 - y) * row;
     std::copy(a, a + row, tmp.data());
     std::copy(b, b + row, a);
     std::copy(tmp.data(), tmp.data() + row, b);
   }
+}
+
+void Offscreen::read_rgba(std::vector<uint8_t>* out) const {
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, fbo_);
+  read_pixels_top_down(width_, height_, out);
+  glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 
 bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string* error) {

@@ -31,6 +31,10 @@ class Offscreen {
   int width_ = 0, height_ = 0;
 };
 
+// Reads the bound read framebuffer's lower-left width x height pixels as RGBA8 rows from top to
+// bottom into `out` (resized).
+void read_pixels_top_down(int width, int height, std::vector<uint8_t>* out);
+
 // Writes RGBA8 pixels (rows top to bottom) as a PNG through a temporary file renamed into place,
 // so an interrupted write leaves any earlier file whole. Returns false with a reason on failure.
 bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string* error);

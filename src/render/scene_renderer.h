@@ -13,6 +13,7 @@
 #include "render/gl_program.h"
 #include "render/gpu_buffers.h"
 #include "render/gpu_mesh.h"
+#include "render/orbit_camera.h"
 #include "rig/rig.h"
 
 namespace render {
@@ -27,6 +28,13 @@ struct DrawOptions {
   bool xray = false;       // bones drawn over the mesh instead of depth-tested
   bool wireframe = false;  // triangle edges over the shaded mesh
   int selected_joint = -1;
+
+  // Sets view, projection and a headlight from `camera` for a viewport of `aspect` (width / height).
+  void look_through(const OrbitCamera& camera, float aspect) {
+    view = camera.view();
+    projection = camera.projection(aspect);
+    light_dir = glm::normalize(camera.eye() - camera.target());
+  }
 };
 
 class SceneRenderer {
