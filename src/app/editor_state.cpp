@@ -19,6 +19,7 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   s->playback = Playback{};
   s->picked = PickedVertex{};
   s->curves_joint = s->curves_clip = -2;
+  s->key_times_joint = s->key_times_clip = -2;
   s->frame_requested = true;
   const rig::Skeleton& sk = s->session.rig().skeleton;
   s->joint_depth.assign(static_cast<size_t>(sk.joint_count()), 0);
@@ -46,7 +47,7 @@ void pick_vertex(EditorState* s, int mesh, int vertex) {
   s->picked.mesh = mesh;
   s->picked.vertex = vertex;
   s->picked.bind_position = m.positions[static_cast<size_t>(vertex)];
-  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, s->session.candidates());
+  const rig::CandidateSet& candidates = s->session.candidate_set();
   const std::vector<glm::vec3> one{s->picked.bind_position};
   const std::vector<glm::vec3> joint_positions = rig::bind_joint_positions(r.skeleton);
   for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
@@ -98,6 +99,14 @@ void refresh_curves(EditorState* s) {
     for (int ch = 0; ch < 3; ++ch)
       for (int k = 0; k < 3; ++k) s->curves[static_cast<size_t>((ch * 3 + k) * n + i)] = values[ch][k];
   }
+}
+
+void refresh_key_times(EditorState* s) {
+  const int joint = s->session.selected_joint(), clip = s->session.clip();
+  if (joint == s->key_times_joint && clip == s->key_times_clip) return;
+  s->key_times_joint = joint;
+  s->key_times_clip = clip;
+  selected_key_times(*s, &s->key_times);
 }
 
 void selected_key_times(const EditorState& s, std::vector<float>* out) {

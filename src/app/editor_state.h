@@ -52,7 +52,8 @@ struct EditorState {
   std::string browse_dir;   // folder shown by the file panel
   std::string browse_listed;  // the folder `browse_entries` was read from
   std::vector<std::pair<std::string, bool>> browse_entries;  // name, is a folder
-  std::vector<float> key_times;  // the selected joint's key times, refilled each frame (storage reused)
+  std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change
+  int key_times_joint = -2, key_times_clip = -2;
   std::vector<int> joint_depth;  // depth of each joint in the tree, set on load
   bool frame_requested = true;
 
@@ -79,6 +80,9 @@ void pick_vertex(EditorState* state, int mesh, int vertex);
 
 // Refreshes `curves` for the selected joint and current clip if either changed.
 void refresh_curves(EditorState* state);
+
+// Refreshes `key_times` for the selected joint and current clip if either changed.
+void refresh_key_times(EditorState* state);
 
 // The key times (seconds) of the selected joint in the current clip, sorted and unique, into
 // `out` (cleared; storage reused).

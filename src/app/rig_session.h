@@ -32,6 +32,7 @@ class RigSession {
   double set_candidates(rig::Candidates candidates);
   rig::Scheme scheme() const { return scheme_; }
   rig::Candidates candidates() const { return candidates_; }
+  const rig::CandidateSet& candidate_set() const { return candidate_set_; }
   double last_compute_ms() const { return last_compute_ms_; }
 
   // View mode, selection and the heatmap's zero-weight toggle; each recolours the meshes.

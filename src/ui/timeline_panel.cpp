@@ -42,7 +42,7 @@ void draw_timeline_panel(app::EditorState& s) {
   app::Playback& p = s.playback;
   if (ImGui::Button("|<")) p.set_time(0.0f, duration);
   ImGui::SameLine();
-  app::selected_key_times(s, &s.key_times);
+  app::refresh_key_times(&s);
   const float now = p.time_s();
   if (ImGui::Button("< key")) {
     auto it = std::lower_bound(s.key_times.begin(), s.key_times.end(), now - 1e-5f);
