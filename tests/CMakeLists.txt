@@ -123,6 +123,7 @@ endif()
 # The whole editor frame, allocation-counted, under a virtual X server.
 add_executable(editor_alloc_test app/editor_alloc_test.cpp)
 target_include_directories(editor_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+target_link_options(editor_alloc_test PRIVATE -rdynamic)  # named frames in RIGSCOPE_ALLOC_TRACE stacks
 target_link_libraries(editor_alloc_test PRIVATE rigscope_editor GTest::gtest GTest::gtest_main rigscope_warnings)
 set_source_files_properties(app/editor_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
 # The screen is larger than the editor's 1280x720 window so that the X pointer, which starts at

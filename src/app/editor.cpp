@@ -257,7 +257,7 @@ int run_editor(const EditorArgs& args) {
       }
     }
     const double now = glfwGetTime();
-    const float dt = static_cast<float>(now - last);
+    const float dt = args.fixed_step_s > 0.0f ? args.fixed_step_s : static_cast<float>(now - last);
     last = now;
 
     int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;

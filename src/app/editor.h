@@ -17,6 +17,7 @@ struct EditorArgs {
   std::string view = "shaded";
   bool play = false;
   bool bones = true;       // bone gizmos (and their hover names) shown at start
+  float fixed_step_s = 0;  // > 0: playback advances this much per frame instead of by wall time
   // With frames: print one line of frame timings at exit (median and worst of the CPU part, up to
   // the GL submission, and of the whole frame, to glFinish), excluding the first 10 frames.
   bool timing = false;

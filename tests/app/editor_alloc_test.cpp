@@ -28,7 +28,10 @@ long allocations_over_frames(const std::string& source, const std::string& joint
   long counted = -1;
   app::EditorArgs args;
   args.source = source;
-  args.frames = 80;
+  // A fixed step makes the frames the same every run; 130 frames of warm-up play every clip
+  // here (2 s at most) through once, so ImGui's draw lists have met their longest texts.
+  args.frames = 170;
+  args.fixed_step_s = 1.0f / 60.0f;
   args.width = 1280;
   args.height = 720;
   args.joint = joint;
@@ -37,10 +40,10 @@ long allocations_over_frames(const std::string& source, const std::string& joint
   args.play = true;
   args.bones = bones;
   args.on_frame = [&](int frame) {
-    if (frame == 40) {
+    if (frame == 130) {
       alloc_counter::allocations = 0;
       alloc_counter::counting = true;
-    } else if (frame == 70) {
+    } else if (frame == 160) {
       alloc_counter::counting = false;
       counted = alloc_counter::allocations.load();
     }
