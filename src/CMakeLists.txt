@@ -10,6 +10,7 @@ add_library(rigscope_rig STATIC
   rig/pose.cpp
   rig/rig.cpp
   rig/sampler.cpp
+  rig/sampling_lanes.cpp
   rig/synthetic_rig.cpp
   rig/schemes.cpp
   rig/skeleton.cpp
@@ -106,4 +107,5 @@ add_dependencies(rigscope rigscope_shaders)
 # The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
 # the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
 set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-set_source_files_properties(rig/skinning.cpp PROPERTIES COMPILE_OPTIONS -O3)
+# The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
+set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)

@@ -29,6 +29,8 @@ rigscope_test(rig_tests
     rig/pose_alloc_test.cpp
     rig/pose_test.cpp
     rig/sampler_test.cpp
+    rig/sampling_lanes_test.cpp
+    rig/mat4_product_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
     rig/skinning_test.cpp

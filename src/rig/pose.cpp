@@ -2,40 +2,64 @@
 
 #include <cmath>
 
+#include "rig/mat4_product.h"
+
 namespace rig {
 
 void local_to_model(const int32_t* parents, int count, const glm::mat4* local, glm::mat4* model) {
   for (int i = 0; i < count; ++i) {
     const int32_t p = parents[i];
-    model[i] = p < 0 ? local[i] : model[p] * local[i];
+    if (p < 0) {
+      model[i] = local[i];
+    } else {
+      multiply(model[p], local[i], &model[i]);
+    }
   }
 }
 
 void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning) {
-  for (int i = 0; i < count; ++i) skinning[i] = model[i] * inverse_bind[i];
+  for (int i = 0; i < count; ++i) multiply(model[i], inverse_bind[i], &skinning[i]);
 }
+
+namespace {
+
+// local_to_model and skinning_matrices in one pass, so each model matrix is used while it is
+// still in registers.
+void model_and_skinning(const Skeleton& skeleton, const glm::mat4* local, glm::mat4* model, glm::mat4* skinning) {
+  const int n = skeleton.joint_count();
+  const int32_t* parents = skeleton.parents.data();
+  const glm::mat4* inverse_bind = skeleton.inverse_bind.data();
+  for (int i = 0; i < n; ++i) {
+    const int32_t p = parents[i];
+    if (p < 0) {
+      model[i] = local[i];
+    } else {
+      multiply(model[p], local[i], &model[i]);
+    }
+    multiply(model[i], inverse_bind[i], &skinning[i]);
+  }
+}
+
+}  // namespace
 
 void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   const size_t n = static_cast<size_t>(skeleton.joint_count());
   local_.assign(n, glm::mat4(1.0f));
   model_.assign(n, glm::mat4(1.0f));
   skinning_.assign(n, glm::mat4(1.0f));
-  if (clip) cursor_.reset(*clip);
+  if (clip) cursor_.reset(*clip, skeleton);
   evaluate_rest(skeleton);
 }
 
 void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
   sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
-  const int n = skeleton.joint_count();
-  local_to_model(skeleton.parents.data(), n, local_.data(), model_.data());
-  skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+  model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
 }
 
 void Pose::evaluate_rest(const Skeleton& skeleton) {
   const int n = skeleton.joint_count();
   for (int i = 0; i < n; ++i) local_[i] = skeleton.rest_local[i];
-  local_to_model(skeleton.parents.data(), n, local_.data(), model_.data());
-  skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+  model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
 }
 
 void Pose::evaluate_bind(const Skeleton& skeleton) {

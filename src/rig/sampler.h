@@ -8,6 +8,7 @@
 #include <glm/glm.hpp>
 
 #include "rig/clip.h"
+#include "rig/sampling_lanes.h"
 #include "rig/skeleton.h"
 #include "rig/transform.h"
 
@@ -21,9 +22,11 @@ float clip_time(const Clip& clip, float time_s, bool loop);
 // Remembers, per joint and channel, the key segment used last, so that forward playback finds
 // its keys in O(1) per channel; any other jump falls back to a binary search. Sized by reset().
 struct SamplingCursor {
-  std::vector<uint32_t> translation, rotation, scale;
-  // Sizes the cursor for `clip` (allocates) and points every channel at its first key.
-  void reset(const Clip& clip);
+  std::vector<uint32_t> translation, rotation, scale;  // key index within the track, per joint
+  SamplingLanes lanes;  // the four-joint fast path's cached segments
+  // Sizes the cursor for `clip` on `skeleton` (allocates) and points every channel at its first
+  // key. `clip` must have one entry per joint of `skeleton`.
+  void reset(const Clip& clip, const Skeleton& skeleton);
 };
 
 // How a channel's value was obtained.

@@ -57,4 +57,12 @@ inline void key_rotation(rig::Clip* c, int joint, const std::vector<float>& time
   c->rotation_values.insert(c->rotation_values.end(), values.begin(), values.end());
 }
 
+inline void key_scale(rig::Clip* c, int joint, const std::vector<float>& times, const std::vector<glm::vec3>& values) {
+  rig::Track& t = c->joints[joint].scale;
+  t.first = static_cast<uint32_t>(c->scale_times_s.size());
+  t.count = static_cast<uint32_t>(times.size());
+  c->scale_times_s.insert(c->scale_times_s.end(), times.begin(), times.end());
+  c->scale_values.insert(c->scale_values.end(), values.begin(), values.end());
+}
+
 }  // namespace fixture

@@ -128,7 +128,7 @@ TEST_F(LinearTrack, RepeatExtrapolationWrapsIntoTheKeyRange) {
 
 TEST_F(LinearTrack, ForwardPlaybackWithTheCursorMatchesRandomAccess) {
   rig::SamplingCursor cursor;
-  cursor.reset(clip);
+  cursor.reset(clip, skeleton);
   std::vector<glm::mat4> local(1);
   for (int frame = 0; frame <= 200; ++frame) {
     const float t = 3.0f * static_cast<float>(frame) / 200.0f;
