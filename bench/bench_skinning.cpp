@@ -35,8 +35,14 @@ void BM_SkinPositionsNormals(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.vertex_count()));
 }
 
-// The packed top-4 path (what the GPU does, on one core).
+// The packed top-4 path (what the GPU does, on one core); range(1) picks the kernel
+// (rig::SkinKernel: 1 SSE, 2 AVX2 + FMA), skipped where the machine lacks it.
 void BM_SkinPackedPositionsNormals(benchmark::State& state) {
+  const auto kernel = static_cast<rig::SkinKernel>(state.range(1));
+  if (static_cast<int>(kernel) > static_cast<int>(rig::best_skin_kernel())) {
+    state.SkipWithError("kernel not available on this CPU");
+    return;
+  }
   Posed posed(static_cast<int>(state.range(0)));
   const rig::Rig& r = posed.rig;
   const rig::Pose& pose = posed.pose;
@@ -45,8 +51,8 @@ void BM_SkinPackedPositionsNormals(benchmark::State& state) {
   rig::pack_weights(m.authored, &packed);
   std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());
   for (auto _ : state) {
-    rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), m.normals.data(), m.vertex_count(), p.data(),
-                     n.data());
+    rig::skin_packed_with(kernel, pose.skinning().data(), packed, m.positions.data(), m.normals.data(),
+                          m.vertex_count(), p.data(), n.data());
     benchmark::DoNotOptimize(p.data());
     benchmark::DoNotOptimize(n.data());
     benchmark::ClobberMemory();
@@ -55,6 +61,8 @@ void BM_SkinPackedPositionsNormals(benchmark::State& state) {
 }
 
 BENCHMARK(BM_SkinPositionsNormals)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
-BENCHMARK(BM_SkinPackedPositionsNormals)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinPackedPositionsNormals)
+    ->ArgsProduct({{1, 4}, {static_cast<int>(rig::SkinKernel::kSse), static_cast<int>(rig::SkinKernel::kAvx2)}})
+    ->Unit(benchmark::kMicrosecond);
 
 }  // namespace

@@ -2,6 +2,7 @@
 // CPU linear blend skinning: the reference for tests, vertex picking and export.
 
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -27,5 +28,19 @@ void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexW
 // transformed as in skin_linear_blend; both may be null.
 void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
                  const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
+
+// The loops skin_packed can run, from the most portable up: plain C++, one SSE register per
+// matrix column, or two columns per AVX register with fused multiply-adds (AVX2 + FMA, detected
+// at run time). They agree to float rounding (about 1e-6 of the model size), not bit for bit.
+enum class SkinKernel : uint8_t { kPortable, kSse, kAvx2, kBest };
+
+// The fastest kernel this machine runs.
+SkinKernel best_skin_kernel();
+
+// skin_packed with a chosen kernel (for tests and benchmarks); one the machine lacks, or kBest,
+// gives the best it has. Returns the kernel that ran.
+SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
+                            const glm::vec3* positions, const glm::vec3* normals, size_t count,
+                            glm::vec3* out_positions, glm::vec3* out_normals);
 
 }  // namespace rig

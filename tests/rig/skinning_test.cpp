@@ -1,5 +1,7 @@
 #include "rig/skinning.h"
 
+#include <string>
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -90,18 +92,29 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
        i != general.influences.data() + general.offsets[6]; ++i)
     i->weight = 0.0f;
   const size_t n = m.vertex_count();
-  std::vector<glm::vec3> p1(n), n1(n), p2(n), n2(n);
-  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), general, m.positions.data(),
-                         m.normals.data(), n, p1.data(), n1.data());
-  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), m.normals.data(), n, p2.data(), n2.data());
-  for (size_t v = 0; v < n; ++v) {
-    ASSERT_TRUE(testing_math::near_vec3(p1[v], p2[v], 1e-5f)) << v;
-    ASSERT_TRUE(testing_math::near_vec3(n1[v], n2[v], 1e-5f)) << v;
+  // The posed matrices, and the same mirrored (negative determinants: normals must flip back).
+  std::vector<glm::mat4> mirrored = pose.skinning();
+  for (glm::mat4& s : mirrored) s = glm::scale(glm::mat4(1.0f), glm::vec3(-1.0f, 1.0f, 1.0f)) * s;
+  const std::vector<glm::mat4>* both[] = {&pose.skinning(), &mirrored};
+  for (const std::vector<glm::mat4>* matrices : both) {
+    std::vector<glm::vec3> p1(n), n1(n);
+    rig::skin_linear_blend(matrices->data(), r.skeleton.joint_count(), general, m.positions.data(), m.normals.data(),
+                           n, p1.data(), n1.data());
+    for (rig::SkinKernel k : {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2}) {
+      std::vector<glm::vec3> p2(n), n2(n);
+      const rig::SkinKernel ran = rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(),
+                                                        m.normals.data(), n, p2.data(), n2.data());
+      const std::string what = "kernel " + std::to_string(static_cast<int>(ran));
+      for (size_t v = 0; v < n; ++v) {
+        ASSERT_TRUE(testing_math::near_vec3(p1[v], p2[v], 1e-5f)) << what << " vertex " << v;
+        ASSERT_TRUE(testing_math::near_vec3(n1[v], n2[v], 1e-5f)) << what << " vertex " << v;
+      }
+      EXPECT_EQ(p2[5], m.positions[5]) << what;
+      std::vector<glm::vec3> only(n);
+      rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(), nullptr, n, only.data(), nullptr);
+      EXPECT_EQ(only, p2) << what;
+    }
   }
-  EXPECT_EQ(p2[5], m.positions[5]);
-  std::vector<glm::vec3> only(n);
-  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), nullptr, n, only.data(), nullptr);
-  EXPECT_EQ(only, p2);
 }
 
 }  // namespace
