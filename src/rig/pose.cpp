@@ -24,8 +24,11 @@ void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inver
 namespace {
 
 // local_to_model and skinning_matrices in one pass, so each model matrix is used while it is
-// still in registers.
-void model_and_skinning(const Skeleton& skeleton, const glm::mat4* local, glm::mat4* model, glm::mat4* skinning) {
+// still in registers. The loop is written once for both products; always_inline makes the
+// compiler expand it inside the AVX function, where multiply_avx can be inlined too.
+template <void (*kMultiply)(const glm::mat4&, const glm::mat4&, glm::mat4*)>
+__attribute__((always_inline)) inline void model_and_skinning_with(const Skeleton& skeleton, const glm::mat4* local,
+                                                                   glm::mat4* model, glm::mat4* skinning) {
   const int n = skeleton.joint_count();
   const int32_t* parents = skeleton.parents.data();
   const glm::mat4* inverse_bind = skeleton.inverse_bind.data();
@@ -34,10 +37,24 @@ void model_and_skinning(const Skeleton& skeleton, const glm::mat4* local, glm::m
     if (p < 0) {
       model[i] = local[i];
     } else {
-      multiply(model[p], local[i], &model[i]);
+      kMultiply(model[p], local[i], &model[i]);
     }
-    multiply(model[i], inverse_bind[i], &skinning[i]);
+    kMultiply(model[i], inverse_bind[i], &skinning[i]);
   }
+}
+
+#if defined(RIGSCOPE_MAT4_AVX)
+__attribute__((target("avx"))) void model_and_skinning_avx(const Skeleton& skeleton, const glm::mat4* local,
+                                                           glm::mat4* model, glm::mat4* skinning) {
+  model_and_skinning_with<multiply_avx>(skeleton, local, model, skinning);
+}
+#endif
+
+void model_and_skinning(const Skeleton& skeleton, const glm::mat4* local, glm::mat4* model, glm::mat4* skinning) {
+#if defined(RIGSCOPE_MAT4_AVX)
+  if (has_avx()) return model_and_skinning_avx(skeleton, local, model, skinning);
+#endif
+  model_and_skinning_with<multiply>(skeleton, local, model, skinning);
 }
 
 }  // namespace

@@ -25,6 +25,13 @@ TEST(Mat4Product, EqualsGlmBitForBit) {
     glm::mat4 got;
     rig::multiply(a, b, &got);
     ASSERT_EQ(std::memcmp(&got, &expected, sizeof got), 0) << "case " << i;
+#if defined(RIGSCOPE_MAT4_AVX)
+    if (rig::has_avx()) {
+      glm::mat4 wide;
+      rig::multiply_avx(a, b, &wide);
+      ASSERT_EQ(std::memcmp(&wide, &expected, sizeof wide), 0) << "AVX, case " << i;
+    }
+#endif
   }
 }
 
@@ -33,8 +40,15 @@ TEST(Mat4Product, OutputMayBeTheRightOperand) {
   const glm::mat4 a = pseudo_random_matrix(&state);
   glm::mat4 b = pseudo_random_matrix(&state);
   const glm::mat4 expected = a * b;
+  glm::mat4 b2 = b;
   rig::multiply(a, b, &b);
   EXPECT_EQ(std::memcmp(&b, &expected, sizeof b), 0);
+#if defined(RIGSCOPE_MAT4_AVX)
+  if (rig::has_avx()) {
+    rig::multiply_avx(a, b2, &b2);
+    EXPECT_EQ(std::memcmp(&b2, &expected, sizeof b2), 0);
+  }
+#endif
 }
 
 }  // namespace
