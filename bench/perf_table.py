@@ -68,11 +68,13 @@ def main():
     print("| path | influences | M vertices/s |")
     print("|---|---|---|")
     for name, label in (("BM_SkinPositionsNormals", "general (any influence count)"),
-                        ("BM_SkinPackedPositionsNormals", "packed top-4 (SSE)")):
+                        ("BM_SkinPackedPositionsNormals/%d/1", "packed top-4, SSE kernel"),
+                        ("BM_SkinPackedPositionsNormals/%d/2", "packed top-4, AVX2 + FMA kernel")):
         for k in (1, 4):
-            b = med.get("%s/%d" % (name, k))
+            key = name % k if "%" in name else "%s/%d" % (name, k)
+            b = med.get(key)
             if b:
-                print("| %s | %d | %.1f (%s) |" % (label, k, b["items_per_second"] / 1e6, spread(cv, "%s/%d" % (name, k))))
+                print("| %s | %d | %.1f (%s) |" % (label, k, b["items_per_second"] / 1e6, spread(cv, key)))
     print()
     print("### (d) Loading: rigscope's whole load against Assimp's ReadFile alone, same settings")
     print()

@@ -9,6 +9,7 @@ add_library(rigscope_rig STATIC
   rig/parallel_for.cpp
   rig/pose.cpp
   rig/rig.cpp
+  rig/rig_codec.cpp
   rig/sampler.cpp
   rig/sampling_lanes.cpp
   rig/synthetic_rig.cpp
@@ -79,6 +80,7 @@ add_library(rigscope_app STATIC
   app/rig_json.cpp
   app/rig_session.cpp
   app/rig_source.cpp
+  app/isolated_load.cpp
   app/weights_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)

@@ -28,6 +28,7 @@ rigscope_test(rig_tests
     rig/packed_weights_test.cpp
     rig/pose_alloc_test.cpp
     rig/pose_test.cpp
+    rig/rig_codec_test.cpp
     rig/sampler_test.cpp
     rig/sampling_lanes_test.cpp
     rig/mat4_product_test.cpp
@@ -57,6 +58,7 @@ rigscope_test(app_tests
     app/cli_test.cpp
     app/editor_state_test.cpp
     app/inspect_report_test.cpp
+    app/isolated_load_test.cpp
     app/playback_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp

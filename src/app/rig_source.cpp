@@ -7,7 +7,7 @@
 
 namespace app {
 
-io::LoadResult load_source(const std::string& source, const io::LoadOptions& options) {
+io::LoadResult load_source(const std::string& source, const io::LoadOptions& options, const ImportLimits& limits) {
   const std::string synthetic = "synthetic:";
   if (source.compare(0, synthetic.size(), synthetic) == 0) {
     io::LoadResult result;
@@ -26,7 +26,7 @@ io::LoadResult load_source(const std::string& source, const io::LoadOptions& opt
     return result;
   }
   const std::string prefix = "demo:";
-  if (source.compare(0, prefix.size(), prefix) != 0) return io::load_rig(source, options);
+  if (source.compare(0, prefix.size(), prefix) != 0) return load_isolated(source, options, limits);
   io::LoadResult result;
   rig::Rig r;
   if (rig::make_demo_rig(source.substr(prefix.size()), &r)) {

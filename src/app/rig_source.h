@@ -3,6 +3,7 @@
 
 #include <string>
 
+#include "app/isolated_load.h"
 #include "io/load.h"
 
 namespace app {
@@ -12,7 +13,9 @@ inline constexpr const char* kDefaultSource = "demo:arm";
 
 // Loads `source`: "demo:NAME" builds a demo rig (see rig::make_demo_rig), "synthetic:VxJ" a
 // benchmark rig of about V vertices and J joints (rig::make_synthetic_rig), anything else is read
-// as a file through io::load_rig. Fails with a reason for an unknown name or a bad file.
-io::LoadResult load_source(const std::string& source, const io::LoadOptions& options = {});
+// as a file through io::load_rig in a child process under `limits` (see load_isolated). Fails
+// with a reason for an unknown name, a bad file or an importer that crashed or ran away.
+io::LoadResult load_source(const std::string& source, const io::LoadOptions& options = {},
+                           const ImportLimits& limits = {});
 
 }  // namespace app
