@@ -12,7 +12,7 @@ add_executable(rigscope_bench
   bench_weights.cpp
   ${PROJECT_SOURCE_DIR}/tests/io/test_models.cpp)
 target_include_directories(rigscope_bench PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${PROJECT_SOURCE_DIR}/tests)
-target_link_libraries(rigscope_bench PRIVATE rigscope_io assimp::assimp benchmark::benchmark
+target_link_libraries(rigscope_bench PRIVATE rigscope_app assimp::assimp benchmark::benchmark
   benchmark::benchmark_main rigscope_warnings)
 get_filename_component(bench_shared_models ${PROJECT_SOURCE_DIR}/../shared/models ABSOLUTE)
 target_compile_definitions(rigscope_bench PRIVATE RIGSCOPE_SHARED_MODELS="${bench_shared_models}"

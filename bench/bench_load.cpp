@@ -1,5 +1,5 @@
 // (d) Loading each real model: rigscope's whole load against Assimp's ReadFile alone with the
-// same settings.
+// same settings, in process and isolated in a child process (what the CLI and editor do).
 
 #include <filesystem>
 #include <string>
@@ -10,6 +10,7 @@
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
 
+#include "app/isolated_load.h"
 #include "io/load.h"
 #include "io/test_models.h"
 
@@ -34,6 +35,16 @@ void rigscope_load(benchmark::State& state, std::string path) {
   }
 }
 
+// The same load in a forked child with the rig handed back (app::load_isolated): what the
+// isolation costs on top (fork, encoding, the pipe, decoding, validation).
+void isolated_load(benchmark::State& state, std::string path) {
+  for (auto _ : state) {
+    io::LoadResult r = app::load_isolated(path, {}, {});
+    if (!r.ok()) state.SkipWithError(r.error.c_str());
+    benchmark::DoNotOptimize(r);
+  }
+}
+
 // The models of the tests (tests/io/test_models.cpp), registered at start-up so that absent
 // ones are left out instead of failing.
 const bool registered = [] {
@@ -43,6 +54,10 @@ const bool registered = [] {
         ->Unit(benchmark::kMillisecond);
     benchmark::RegisterBenchmark(("BM_LoadRigscope/" + m.label).c_str(), rigscope_load, m.path)
         ->Unit(benchmark::kMillisecond);
+    // Wall time: the child's work is not this process's CPU time.
+    benchmark::RegisterBenchmark(("BM_LoadIsolated/" + m.label).c_str(), isolated_load, m.path)
+        ->Unit(benchmark::kMillisecond)
+        ->UseRealTime();
   }
   return true;
 }();

@@ -78,14 +78,17 @@ def main():
     print()
     print("### (d) Loading: rigscope's whole load against Assimp's ReadFile alone, same settings")
     print()
-    print("| model | Assimp ms | rigscope ms | ratio |")
-    print("|---|---|---|---|")
+    print("| model | Assimp ms | rigscope ms | ratio | isolated ms | isolated ratio |")
+    print("|---|---|---|---|---|---|")
     for name in sorted(k for k in med if k.startswith("BM_LoadAssimp/")):
         model = name.split("/", 1)[1]
         a, r = med[name], med.get("BM_LoadRigscope/" + model)
+        iso_name = "BM_LoadIsolated/%s/real_time" % model
+        i = med.get(iso_name)
         if r:
-            print("| %s | %.3f (%s) | %.3f (%s) | %.2f |" % (model, ms(a), spread(cv, name), ms(r),
-                                                         spread(cv, "BM_LoadRigscope/" + model), ms(r) / ms(a)))
-
+            iso = "%.3f (%s) | %.2f" % (ms(i), spread(cv, iso_name), ms(i) / ms(a)) if i else "- | -"
+            print("| %s | %.3f (%s) | %.3f (%s) | %.2f | %s |" % (model, ms(a), spread(cv, name), ms(r),
+                                                               spread(cv, "BM_LoadRigscope/" + model), ms(r) / ms(a),
+                                                               iso))
 
 main()
