@@ -138,3 +138,18 @@ add_test(NAME editor.allocation
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-noreset -screen 0 2800x1800x24" $<TARGET_FILE:editor_alloc_test>)
 set_tests_properties(editor.allocation PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb
   ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")
+
+# Issue 5's sweep: inspect and render every file of assimp-testmodels and ../shared/models, and a
+# seeded mutation corpus (truncated and byte-flipped copies) of the skinned models of the core
+# issue (the list of tests/io/test_models.cpp), each within 20 s, exit 0 or one line and exit 2.
+set(sweep_models "/usr/share/assimp/models")
+foreach(m X/Testwuson.X X/BCN_Epileptic.X X/anim_test.x FBX/animation_with_skeleton.fbx FBX/huesitos.fbx
+          glTF2/simple_skin/simple_skin.gltf MD5/SimpleCube.md5mesh SMD/WusonSMD.smd)
+  list(APPEND sweep_mutate ${sweep_models}/${m})
+endforeach()
+list(APPEND sweep_mutate ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf ${RIGSCOPE_SHARED_MODELS}/rigged_simple.gltf)
+add_test(NAME robustness.file_sweep
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" /usr/bin/python3
+    ${CMAKE_CURRENT_SOURCE_DIR}/robustness/file_sweep.py --rigscope $<TARGET_FILE:rigscope>
+    --work ${CMAKE_CURRENT_BINARY_DIR}/file-sweep --mutate ${sweep_mutate} -- ${sweep_models} ${RIGSCOPE_SHARED_MODELS})
+set_tests_properties(robustness.file_sweep PROPERTIES TIMEOUT 1200 RESOURCE_LOCK xvfb PROCESSORS 2)

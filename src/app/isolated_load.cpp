@@ -2,6 +2,7 @@
 
 #include <fcntl.h>
 #include <poll.h>
+#include <sys/prctl.h>
 #include <signal.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
@@ -51,6 +52,15 @@ std::string out_of_memory(size_t memory_mib) {
 
 [[noreturn]] void run_child(int fd, const std::string& path, const io::LoadOptions& options, size_t limit_bytes,
                             size_t memory_mib) {
+  // Some importers print to stdout or stderr themselves (OpenGEX's parser does); the CLI's
+  // output is its own, a report or one line of error, so the child writes nowhere.
+  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  if (null_fd >= 0) {
+    ::dup2(null_fd, STDOUT_FILENO);
+    ::dup2(null_fd, STDERR_FILENO);
+  }
+  // Dies with the process that waits for it, so that a killed CLI leaves no runaway import.
+  ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const rlimit as{limit_bytes, limit_bytes};
   ::setrlimit(RLIMIT_AS, &as);
   const rlimit no_core{0, 0};
