@@ -16,9 +16,11 @@ void JointTexture::create(int joints) {
   capacity_ = std::max(joints, 1);
   if (!buffer_) glGenBuffers(1, &buffer_);
   if (!texture_) glGenTextures(1, &texture_);
+  rows_.assign(static_cast<size_t>(capacity_) * 3, glm::vec4(0.0f));
+  for (int j = 0; j < capacity_; ++j)
+    for (int r = 0; r < 3; ++r) rows_[static_cast<size_t>(j) * 3 + r][r] = 1.0f;  // identity
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
-  std::vector<glm::mat4> identity(static_cast<size_t>(capacity_), glm::mat4(1.0f));
-  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(identity.size() * sizeof(glm::mat4)), identity.data(),
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(rows_.size() * sizeof(glm::vec4)), rows_.data(),
                GL_DYNAMIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, texture_);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_);
@@ -28,8 +30,14 @@ void JointTexture::create(int joints) {
 void JointTexture::upload(const glm::mat4* matrices, int count) {
   count = std::min(count, capacity_);
   if (!buffer_ || count <= 0) return;
+  for (int j = 0; j < count; ++j) {
+    const glm::mat4& m = matrices[j];
+    glm::vec4* row = &rows_[static_cast<size_t>(j) * 3];
+    for (int r = 0; r < 3; ++r) row[r] = glm::vec4(m[0][r], m[1][r], m[2][r], m[3][r]);
+  }
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
-  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(count * sizeof(glm::mat4)), matrices);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(static_cast<size_t>(count) * 3 * sizeof(glm::vec4)),
+                  rows_.data());
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 

@@ -10,7 +10,8 @@
 
 namespace render {
 
-// Skinning matrices as a GL_RGBA32F texture buffer, four texels per joint: no fixed joint limit.
+// Skinning matrices as a GL_RGBA32F texture buffer, three texels per joint (the rows of the
+// affine 3x4 part: skinning ignores the bottom row, as the CPU skinner does): no fixed joint limit.
 class JointTexture {
  public:
   JointTexture() = default;
@@ -19,7 +20,7 @@ class JointTexture {
   JointTexture& operator=(const JointTexture&) = delete;
   // Sizes the buffer for `joints` matrices (at least one). Allocates; call per load.
   void create(int joints);
-  // Uploads `count` matrices (at most the created size). No allocation.
+  // Uploads the rows of `count` matrices (at most the created size). No allocation.
   void upload(const glm::mat4* matrices, int count);
   // Binds the texture to texture unit `unit`.
   void bind(int unit) const;
@@ -27,6 +28,7 @@ class JointTexture {
  private:
   unsigned buffer_ = 0, texture_ = 0;
   int capacity_ = 0;
+  std::vector<glm::vec4> rows_;  // three per joint, reused by every upload
 };
 
 // A growable vertex buffer of FlatVertex for lines and triangles; it only reallocates when a
