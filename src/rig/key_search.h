@@ -31,8 +31,14 @@ inline int linear_segment(const Track& track, const float* all_times, float t, u
   if (track.interpolation != Interpolation::kLinear || track.count < 2) return -1;
   const float* times = all_times + track.first;
   const uint32_t n = track.count;
+  // Forward playback: the hint's segment or one of the next few. A segment found there lies
+  // inside the key range, so the end keys (another cache line) are only read after a jump.
+  if (hint + 1 < n && times[hint] <= t) {
+    for (int step = 0; step < 4 && hint + 1 < n; ++step, ++hint)
+      if (t < times[hint + 1]) return static_cast<int>(hint);
+  }
   if (!(t >= times[0] && t < times[n - 1])) return -1;
-  return static_cast<int>(find_segment(times, n, t, hint));
+  return static_cast<int>(find_segment(times, n, t, UINT32_MAX - 1));
 }
 
 }  // namespace rig
