@@ -9,6 +9,7 @@ add_library(rigscope_rig STATIC
   rig/parallel_for.cpp
   rig/pose.cpp
   rig/rig.cpp
+  rig/rig_checks.cpp
   rig/rig_codec.cpp
   rig/sampler.cpp
   rig/sampling_lanes.cpp

@@ -47,6 +47,7 @@ rigscope_test(io_tests
     io/export_test.cpp
     io/gltf_bytes_test.cpp
     io/gltf_interpolation_test.cpp
+    io/degenerate_scene_test.cpp
     io/gltf_samplers_test.cpp
     io/load_test.cpp
     io/reference_pose_test.cpp

@@ -1,5 +1,7 @@
 #include "io/scene_convert.h"
 
+#include "rig/rig_checks.h"
+
 #include <exception>
 
 #include <assimp/scene.h>
@@ -27,6 +29,7 @@ LoadResult convert_scene(const aiScene& scene, const std::string& source) {
       result.error = "inconsistent data after conversion: " + problem;
       return result;
     }
+    rig::check_rig(ctx.rig, &ctx.rig.warnings);
     result.rig = std::move(ctx.rig);
   } catch (const std::bad_alloc&) {
     result.error = "out of memory while converting the scene";

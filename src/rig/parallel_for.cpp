@@ -1,5 +1,7 @@
 #include "rig/parallel_for.h"
 
+#include <unistd.h>
+
 #include <algorithm>
 #include <condition_variable>
 #include <mutex>
@@ -17,6 +19,9 @@ class Pool {
     return pool;
   }
   unsigned size() const { return static_cast<unsigned>(workers_.size()) + 1; }
+  // False in a child forked after the pool started (the import child): it has none of the
+  // worker threads, and a mutex may have been held at the fork, so it must not use the pool.
+  bool usable() const { return ::getpid() == owner_; }
 
   // Runs job(i) for i in [1, parts) on the workers and job(0) on the caller.
   void run(unsigned parts, const std::function<void(unsigned)>& job) {
@@ -67,6 +72,7 @@ class Pool {
     }
   }
 
+  pid_t owner_ = ::getpid();
   std::vector<std::thread> workers_;
   std::mutex call_mutex_, mutex_;
   std::condition_variable wake_, done_;
@@ -81,7 +87,7 @@ void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_
   Pool& pool = Pool::instance();
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
   const unsigned parts = static_cast<unsigned>(std::min<size_t>(pool.size(), std::max<size_t>(by_size, 1)));
-  if (parts <= 1) {
+  if (parts <= 1 || !pool.usable()) {
     if (count > 0) body(0, count);
     return;
   }

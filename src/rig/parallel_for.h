@@ -9,7 +9,8 @@ namespace rig {
 
 // Calls body(begin, end) on disjoint chunks covering [0, count), in parallel on up to
 // std::thread::hardware_concurrency() threads (the caller's included), and returns when all are
-// done. Runs inline when count < min_chunk * 2 or only one core is available. `body` must be
+// done. Runs inline when count < min_chunk * 2, only one core is available, or the process is a
+// fork of the one that started the workers. `body` must be
 // safe to run concurrently on disjoint ranges and must not throw.
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body);
 

@@ -1,6 +1,9 @@
 #include "rig/weight_stats.h"
 
+#include <algorithm>
 #include <cmath>
+#include <cstdio>
+#include <utility>
 
 namespace rig {
 
@@ -14,7 +17,20 @@ void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
   for (size_t v = 0; v < n; ++v) {
     const uint32_t count = w.count(v);
     if (count > s->max_influences) s->max_influences = count;
-    if (count > 4) ++s->over_four;
+    if (count > 4) {
+      ++s->over_four;
+      // The GPU path keeps the 4 largest and renormalises: what share of the sum is lost.
+      float top[4] = {0, 0, 0, 0}, total = 0.0f;
+      for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
+        if (!(i->weight > 0.0f) || !std::isfinite(i->weight)) continue;
+        total += i->weight;
+        float x = i->weight;
+        for (float& t : top)
+          if (x > t) std::swap(x, t);
+      }
+      const float kept = top[0] + top[1] + top[2] + top[3];
+      if (total > 0.0f) s->max_dropped = std::max(s->max_dropped, (total - kept) / total);
+    }
     float sum = 0.0f, best = 0.0f;
     int best_joint = -1;
     for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
@@ -39,13 +55,24 @@ void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
   }
 }
 
+namespace {
+
+std::string percent(float share) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.1f%%", 100.0 * static_cast<double>(share));
+  return text;
+}
+
+}  // namespace
+
 void report(const WeightStats& s, const std::string& what, Diagnostics* out) {
   auto add = [&](const char* code, size_t n, const std::string& text) {
     if (n > 0) out->push_back({code, std::to_string(n) + " " + text});
   };
   add("weights.over_four", s.over_four,
       "vertices have more than 4 " + what + " influences (at most " + std::to_string(s.max_influences) +
-          "); the GPU keeps the 4 largest");
+          "); the GPU keeps the 4 largest and renormalises them, dropping up to " + percent(s.max_dropped) +
+          " of a vertex's weight");
   add("weights.sum", s.sum_off, "vertices have " + what + " weights that do not sum to 1 (off by more than 1e-3)");
   add("weights.range", s.out_of_range, what + " weights lie outside [0,1] or are not finite");
   add("weights.unweighted", s.unweighted, "vertices have no " + what + " weight: they stay at their bind position");

@@ -16,6 +16,7 @@ struct WeightStats {
   size_t influences = 0;
   uint32_t max_influences = 0;
   size_t over_four = 0;           // vertices with more than 4 influences
+  float max_dropped = 0.0f;       // largest share of a vertex's weight beyond its 4 largest
   size_t sum_off = 0;             // vertices whose weights do not sum to 1
   size_t out_of_range = 0;        // influences with a weight outside [0,1] or not finite
   size_t unweighted = 0;          // vertices with no influence of positive weight
