@@ -16,6 +16,7 @@ function(rigscope_test name)
   target_compile_definitions(${name} PRIVATE
     RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}"
     RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}"
+    RIGSCOPE_TEST_ASSETS="${CMAKE_CURRENT_SOURCE_DIR}/assets"
     RIGSCOPE_EXE="$<TARGET_FILE:rigscope>")
   gtest_discover_tests(${name} DISCOVERY_TIMEOUT 60 PROPERTIES TIMEOUT 300)
 endfunction()
@@ -60,6 +61,7 @@ rigscope_test(app_tests
     app/editor_state_test.cpp
     app/inspect_report_test.cpp
     app/isolated_load_test.cpp
+    app/missing_parts_test.cpp
     app/playback_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
@@ -104,7 +106,7 @@ rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSay
 # The editor opens every real model for a few frames and exits 0 (one line per model).
 function(rigscope_editor_smoke name file)
   add_test(NAME editor.${name}
-    COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:rigscope> ${file} --frames=5)
+    COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:rigscope> ${file} --frames=5 ${ARGN})
   set_tests_properties(editor.${name} PROPERTIES TIMEOUT 120 RESOURCE_LOCK xvfb
     ENVIRONMENT "XDG_CONFIG_HOME=${CMAKE_CURRENT_BINARY_DIR}/editor-config")
 endfunction()
@@ -119,6 +121,11 @@ rigscope_editor_smoke(FBX_huesitos ${RIGSCOPE_ASSIMP_MODELS}/FBX/huesitos.fbx)
 rigscope_editor_smoke(glTF2_simple_skin ${RIGSCOPE_ASSIMP_MODELS}/glTF2/simple_skin/simple_skin.gltf)
 rigscope_editor_smoke(MD5_SimpleCube ${RIGSCOPE_ASSIMP_MODELS}/MD5/SimpleCube.md5mesh)
 rigscope_editor_smoke(SMD_WusonSMD ${RIGSCOPE_ASSIMP_MODELS}/SMD/WusonSMD.smd)
+# Files that lack a part still open (issue 5): a static mesh with a computed scheme, a skeleton
+# without a mesh, a scene without nodes.
+rigscope_editor_smoke(static_mesh_two_bone ${RIGSCOPE_ASSIMP_MODELS}/OBJ/box.obj --scheme=two-bone)
+rigscope_editor_smoke(skeleton_only ${CMAKE_CURRENT_SOURCE_DIR}/assets/skeleton_only.gltf)
+rigscope_editor_smoke(no_nodes ${RIGSCOPE_ASSIMP_MODELS}/glTF2/TestNoRootNode/SceneWithoutNodes.gltf)
 if(EXISTS ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf)
   rigscope_editor_smoke(shared_cesium_man ${RIGSCOPE_SHARED_MODELS}/cesium_man.gltf)
   rigscope_editor_smoke(shared_rigged_simple ${RIGSCOPE_SHARED_MODELS}/rigged_simple.gltf)

@@ -1,5 +1,7 @@
 #include "app/inspect_report.h"
 
+#include "app/missing_parts.h"
+
 #include <chrono>
 #include <cstdio>
 #include <sstream>
@@ -95,6 +97,9 @@ std::string format_text(const InspectReport& report) {
     }
     o << (any ? "\n" : " none\n");
   }
+  const char* missing[kMaxMissingParts];
+  const int missing_count = missing_parts(r, missing);
+  for (int i = 0; i < missing_count; ++i) o << "missing: " << missing[i] << "\n";
   o << "warnings: " << r.warnings.size() << "\n";
   for (const rig::Diagnostic& d : r.warnings) o << "  [" << d.code << "] " << d.message << "\n";
   return o.str();

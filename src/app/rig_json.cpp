@@ -1,5 +1,7 @@
 #include "app/rig_json.h"
 
+#include "app/missing_parts.h"
+
 namespace app {
 
 using nlohmann::json;
@@ -52,6 +54,9 @@ json to_json(const InspectReport& report) {
   }
   json warnings = json::array();
   for (const rig::Diagnostic& d : r.warnings) warnings.push_back({{"code", d.code}, {"message", d.message}});
+  json missing = json::array();
+  const char* parts[kMaxMissingParts];
+  for (int i = 0, n = missing_parts(r, parts); i < n; ++i) missing.push_back(parts[i]);
   return {{"source", r.source},
           {"vertices", r.vertex_count()},
           {"triangles", r.triangle_count()},
@@ -61,6 +66,7 @@ json to_json(const InspectReport& report) {
           {"candidates", report.candidates == rig::Candidates::kBones ? "bones" : "all"},
           {"candidate_joints", report.candidate_count},
           {"schemes", schemes},
+          {"missing", missing},
           {"warnings", warnings}};
 }
 
@@ -80,6 +86,9 @@ json weights_to_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates cand
     }
     meshes.push_back({{"name", mesh.name}, {"vertices", vertices}});
   }
+  json missing = json::array();
+  const char* parts[kMaxMissingParts];
+  for (int i = 0, n = missing_parts(r, parts); i < n; ++i) missing.push_back(parts[i]);
   return {{"source", r.source},
           {"scheme", rig::to_string(scheme)},
           {"candidates", candidates == rig::Candidates::kBones ? "bones" : "all"},

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "app/editor_state.h"
+#include "app/missing_parts.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 
@@ -30,9 +31,11 @@ void draw_scene_panel(app::EditorState& s) {
   for (int j = 0; j < r.skeleton.joint_count(); ++j) bones += r.skeleton.is_bone(j) ? 1 : 0;
   ImGui::Text("%zu meshes, %zu vertices, %zu triangles", r.meshes.size(), r.vertex_count(), r.triangle_count());
   ImGui::Text("%d joints (%d bones), %zu clips", r.skeleton.joint_count(), bones, r.clips.size());
-  if (r.meshes.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No mesh: only the skeleton is drawn.");
-  if (r.skeleton.joint_count() == 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No skeleton: nothing to weight.");
-  if (r.clips.empty()) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "No animation: the rest pose is shown.");
+  const char* missing[app::kMaxMissingParts];
+  const int missing_count = app::missing_parts(r, missing);
+  ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
+  for (int i = 0; i < missing_count; ++i) ImGui::TextWrapped("%s", missing[i]);
+  ImGui::PopStyleColor();
   if (ImGui::TreeNode("Meshes")) {
     for (const rig::Mesh& m : r.meshes)
       ImGui::BulletText("%s: %zu vertices, %zu triangles", m.name.c_str(), m.vertex_count(), m.triangle_count());
