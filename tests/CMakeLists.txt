@@ -57,6 +57,7 @@ rigscope_test(io_tests
 
 rigscope_test(app_tests
   SOURCES
+    app/atomic_file_test.cpp
     app/cli_test.cpp
     app/editor_state_test.cpp
     app/inspect_report_test.cpp
@@ -83,7 +84,8 @@ target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTe
   rigscope_warnings)
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
   RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
-  RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders")
+  RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
+  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -101,6 +103,8 @@ rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
 rigscope_render_test(Views/RenderBaseline.*)
 rigscope_render_test(RenderErrors.ABrokenShaderNamesFileAndLineAndExitsTwo)
+rigscope_render_test(EditorErrors.*)
+rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 
 # The editor opens every real model for a few frames and exits 0 (one line per model).

@@ -1,5 +1,7 @@
 #include "app/editor.h"
 
+#include "app/atomic_file.h"
+
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
@@ -154,6 +156,20 @@ std::string settings_path() {
   return ec ? std::string() : base + "/rigscope/imgui.ini";
 }
 
+// Writes ImGui's layout to `path` (nothing when empty) through a temporary file renamed into
+// place; a failure is said on stderr once and otherwise ignored: the layout is a convenience.
+void save_settings(const std::string& path) {
+  if (path.empty()) return;
+  size_t size = 0;
+  const char* text = ImGui::SaveIniSettingsToMemory(&size);
+  const std::string error = write_file_atomically(path, std::string(text, size));
+  static bool said = false;
+  if (!error.empty() && !said) {
+    std::fprintf(stderr, "rigscope: the window layout is not saved: %s\n", error.c_str());
+    said = true;
+  }
+}
+
 // The command line's initial selection, scheme and view, applied once the first model is in.
 void apply_initial_state(const EditorArgs& args, EditorState* s) {
   rig::Scheme scheme;
@@ -212,9 +228,11 @@ int run_editor(const EditorArgs& args) {
 
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
-  static std::string ini;  // ImGui keeps the pointer
-  ini = args.frames > 0 ? std::string() : settings_path();
-  ImGui::GetIO().IniFilename = ini.empty() ? nullptr : ini.c_str();
+  // The layout is read from the settings file once and written back through
+  // write_file_atomically, never by ImGui itself (which truncates the file in place).
+  const std::string ini = args.frames > 0 ? std::string() : settings_path();
+  ImGui::GetIO().IniFilename = nullptr;
+  if (!ini.empty() && std::filesystem::exists(ini)) ImGui::LoadIniSettingsFromDisk(ini.c_str());
   ImGui::StyleColorsDark();
   glfwSetScrollCallback(window, on_scroll);  // before the backend, which chains to it
   ImGui_ImplGlfw_InitForOpenGL(window, true);
@@ -240,7 +258,7 @@ int run_editor(const EditorArgs& args) {
     const double frame_start = glfwGetTime();
     glfwPollEvents();
     if (!e.dropped.empty()) {
-      if (!s.loader.start(e.dropped)) s.status = "a model is still loading; drop it again when it has finished";
+      request_load(&s, e.dropped);
       e.dropped.clear();
     }
     if (std::optional<io::LoadResult> done = s.loader.poll()) {
@@ -350,10 +368,15 @@ int run_editor(const EditorArgs& args) {
       }
     }
     glfwSwapBuffers(window);
+    if (ImGui::GetIO().WantSaveIniSettings) {
+      save_settings(ini);
+      ImGui::GetIO().WantSaveIniSettings = false;
+    }
     if (args.on_frame && initial_applied) args.on_frame(frame);
     if (last_frame) break;
   }
   if (args.timing) print_timing(own_ms, submit_ms, total_ms);
+  save_settings(ini);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

@@ -28,6 +28,14 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   s->status = "loaded '" + source + "'";
 }
 
+void request_load(EditorState* s, const std::string& source) {
+  if (s->loader.start(source)) {
+    s->status.clear();
+  } else {
+    s->status = "a model is still loading (" + s->loader.source() + "); open " + source + " again when it has finished";
+  }
+}
+
 void select_joint(EditorState* s, int joint) { s->session.set_selected_joint(joint); }
 
 void switch_scheme(EditorState* s, rig::Scheme scheme) {

@@ -69,6 +69,10 @@ struct EditorState {
 // and `error` says why. Allocates; called once per load.
 void apply_load_result(EditorState* state, io::LoadResult result, const std::string& source);
 
+// Starts loading `source` in the background (a drop or the File panel): while another load is
+// running nothing starts and `status` says so; the current rig stays either way.
+void request_load(EditorState* state, const std::string& source);
+
 // Selects a joint (-1 clears) everywhere at once: heatmap, gizmos, inspector, skeleton tree.
 void select_joint(EditorState* state, int joint);
 

@@ -21,10 +21,6 @@ bool is_model_file(const std::filesystem::path& p) {
   return std::find(std::begin(kExtensions), std::end(kExtensions), ext) != std::end(kExtensions);
 }
 
-void start_load(app::EditorState& s, const std::string& path) {
-  if (!s.loader.start(path)) s.status = "a model is still loading; try again when it has finished";
-}
-
 }  // namespace
 
 void draw_file_panel(app::EditorState& s) {
@@ -33,10 +29,10 @@ void draw_file_panel(app::EditorState& s) {
   ImGui::SetNextItemWidth(-60.0f);
   const bool enter = ImGui::InputText("##path", &s.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) start_load(s, s.open_path);
-  if (ImGui::Button("demo:arm")) start_load(s, "demo:arm");
+  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) app::request_load(&s, s.open_path);
+  if (ImGui::Button("demo:arm")) app::request_load(&s, "demo:arm");
   ImGui::SameLine();
-  if (ImGui::Button("demo:mannequin")) start_load(s, "demo:mannequin");
+  if (ImGui::Button("demo:mannequin")) app::request_load(&s, "demo:mannequin");
 
   // The folder listing is read when the folder changes, not every frame.
   std::vector<std::pair<std::string, bool>>& entries = s.browse_entries;
@@ -66,7 +62,7 @@ void draw_file_panel(app::EditorState& s) {
         s.browse_dir = full;
       } else {
         s.open_path = full;
-        start_load(s, full);
+        app::request_load(&s, full);
       }
     }
   }

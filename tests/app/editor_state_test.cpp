@@ -4,7 +4,9 @@
 #include "app/editor_state.h"
 
 #include <algorithm>
+#include <chrono>
 #include <cmath>
+#include <thread>
 
 #include <gtest/gtest.h>
 
@@ -32,6 +34,26 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   EXPECT_EQ(s.session.rig().source, "demo:mannequin");
   EXPECT_EQ(s.session.selected_joint(), -1);
   EXPECT_TRUE(s.error.empty());
+}
+
+// A second load requested while one runs (a file dropped during a load) starts nothing, says so,
+// and leaves both the current rig and the running load alone.
+TEST(EditorState, ALoadRequestedDuringAnotherIsRefusedWithAMessage) {
+  app::EditorState s;
+  load(&s, "demo:arm");
+  app::request_load(&s, "synthetic:1500000x65");  // takes a while to build
+  ASSERT_TRUE(s.loader.busy());
+  app::request_load(&s, "demo:mannequin");
+  EXPECT_NE(s.status.find("still loading (synthetic:1500000x65)"), std::string::npos) << s.status;
+  EXPECT_EQ(s.session.rig().source, "demo:arm");
+  std::optional<io::LoadResult> done;
+  while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  app::apply_load_result(&s, std::move(*done), s.loader.source());
+  EXPECT_EQ(s.session.rig().vertex_count() > 1000000, true);
+  app::request_load(&s, "demo:mannequin");  // idle again: starts
+  EXPECT_TRUE(s.loader.busy());
+  while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  EXPECT_TRUE(done->ok());
 }
 
 TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {

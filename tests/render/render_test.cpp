@@ -11,6 +11,7 @@
 #include <fstream>
 #include <iterator>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -185,6 +186,63 @@ TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
   const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   EXPECT_NE(message.find("shaders/skinned.frag:4: "), std::string::npos) << message;
   EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+  std::filesystem::remove_all(dir);
+}
+
+// Runs `command` through the shell with stderr to a file; returns the exit status and stderr.
+std::pair<int, std::string> run_with_stderr(const std::string& command) {
+  const std::string err = testing::TempDir() + "/rigscope_cmd_" + std::to_string(getpid()) + ".err";
+  const int status = std::system((command + " >/dev/null 2>'" + err + "'").c_str());
+  std::ifstream in(err);
+  std::string text((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::filesystem::remove(err);
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, text};
+}
+
+TEST(EditorErrors, ABrokenShaderIsNamedOnStderrAndTheEditorExitsTwo) {
+  const std::string dir = testing::TempDir() + "/rigscope_editor_bad_shaders_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  for (const char* f : {"skinned.vert", "skinned.frag", "flat.vert", "flat.frag"})
+    std::filesystem::copy_file(std::string(RIGSCOPE_SHADER_SOURCE_DIR) + "/" + f, dir + "/" + f,
+                               std::filesystem::copy_options::overwrite_existing);
+  std::ofstream(dir + "/flat.vert", std::ios::trunc) << "#version 330 core\nvoid main() { gl_Position = nope; }\n";
+  const auto [code, err] =
+      run_with_stderr("RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' demo:arm --frames=3");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("shaders/flat.vert:2: "), std::string::npos) << err;
+  std::filesystem::remove_all(dir);
+}
+
+TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
+  // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
+  for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
+    const auto [code, err] = run_with_stderr(std::string("MESA_GL_VERSION_OVERRIDE=3.0 '") + RIGSCOPE_EXE + "' " + mode);
+    EXPECT_EQ(code, 2) << mode;
+    EXPECT_NE(err.find("no OpenGL 3.3 core context"), std::string::npos) << err;
+  }
+}
+
+// The editor reads the model and writes only what it is asked to (here a screenshot), beside
+// nothing of the model's.
+TEST(EditorFiles, TheOpenedFileIsNeverWritten) {
+  const std::string dir = testing::TempDir() + "/rigscope_editor_files_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/model");
+  const std::string model = dir + "/model/simple_skin.gltf";
+  std::filesystem::copy_file(std::string(RIGSCOPE_ASSIMP_MODELS) + "/glTF2/simple_skin/simple_skin.gltf", model);
+  std::ifstream before_in(model, std::ios::binary);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), std::istreambuf_iterator<char>());
+  const auto stamp = std::filesystem::last_write_time(model);
+  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + model +
+                                           "' --frames=5 --scheme=two-bone --screenshot='" + dir + "/shot.png'");
+  EXPECT_EQ(code, 0) << err;
+  std::ifstream after_in(model, std::ios::binary);
+  const std::string after((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>());
+  EXPECT_EQ(after, before);
+  EXPECT_EQ(std::filesystem::last_write_time(model), stamp);
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir + "/model"), {}), 1);
+  EXPECT_TRUE(std::filesystem::exists(dir + "/shot.png"));
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir), {}), 2);  // model/ and shot.png
   std::filesystem::remove_all(dir);
 }
 
