@@ -15,6 +15,7 @@ endif()
 option(RIGSCOPE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(RIGSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RIGSCOPE_BUILD_BENCH "Build the Google Benchmark suite" ON)
+option(RIGSCOPE_FUZZ "Build only the libFuzzer targets (fuzz/; needs clang, see scripts/fuzz.sh)" OFF)
 
 # Warnings for the project's own code only (third_party targets keep upstream's defaults).
 add_library(rigscope_warnings INTERFACE)
@@ -25,9 +26,16 @@ endif()
 
 find_package(glm REQUIRED)
 find_package(assimp REQUIRED)
-find_package(CLI11 REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
+
+if(RIGSCOPE_FUZZ)
+  add_subdirectory(src)
+  add_subdirectory(fuzz)
+  return()
+endif()
+
+find_package(CLI11 REQUIRED)
 find_package(OpenGL REQUIRED)
 find_package(glfw3 REQUIRED)
 

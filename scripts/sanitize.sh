@@ -6,10 +6,11 @@ cd "$(dirname "$0")/.."
 build_dir=${1:-build-sanitize}
 jobs=$(nproc 2>/dev/null || echo 2)
 bash scripts/setup.sh "$build_dir"
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer"
+# -Wno-maybe-uninitialized: GCC 12 with ASan warns falsely inside libstdc++ (<regex>, <functional>).
+flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIGSCOPE_WERROR=ON \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
-  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" >/dev/null
+  -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DRIGSCOPE_BUILD_BENCH=OFF >/dev/null
 cmake --build "$build_dir" -j "$jobs"
 # Leaks inside libraries this project cannot change are listed, with why, in .ci/lsan.supp.
 export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"

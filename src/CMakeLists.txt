@@ -37,6 +37,17 @@ add_library(rigscope_io STATIC
   io/skeleton_convert.cpp)
 target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlohmann_json::nlohmann_json rigscope_warnings)
 
+# The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
+# the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
+set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+# The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
+set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
+
+# The fuzz build (fuzz/, clang with libFuzzer) needs only the core and the importer.
+if(RIGSCOPE_FUZZ)
+  return()
+endif()
+
 # src/render: OpenGL 3.3 drawing (knows rig/, never ImGui).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
@@ -108,9 +119,3 @@ target_link_libraries(rigscope_editor PUBLIC rigscope_ui PRIVATE rigscope_warnin
 add_executable(rigscope app/main.cpp)
 target_link_libraries(rigscope PRIVATE rigscope_editor CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)
-
-# The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
-# the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
-set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
-# The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
-set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)

@@ -50,7 +50,8 @@ TEST(IsolatedLoad, AnImporterCrashBecomesAReason) {
   const std::string path = truncated_copy(kModels + "/MD5/SimpleCube.md5mesh", 0.5, "truncated.md5mesh");
   const io::LoadResult r = app::load_isolated(path, {}, {});
   EXPECT_FALSE(r.ok());
-  EXPECT_NE(r.error.find("the importer crashed (signal 11"), std::string::npos) << r.error;
+  // Under AddressSanitizer the fault is reported and the child aborts (signal 6) instead.
+  EXPECT_NE(r.error.find("the importer crashed (signal"), std::string::npos) << r.error;
 }
 
 TEST(IsolatedLoad, ARunawayImportIsStoppedAtTheTimeLimit) {
@@ -66,7 +67,12 @@ TEST(IsolatedLoad, TheMemoryLimitHolds) {
   limits.memory_mib = 1;
   const io::LoadResult r = app::load_isolated(kModels + "/X/Testwuson.X", {}, limits);
   EXPECT_FALSE(r.ok());
+#if defined(__SANITIZE_ADDRESS__)
+  // AddressSanitizer's allocator aborts the child when the limit refuses it memory.
+  EXPECT_NE(r.error.find("the importer crashed (signal 6"), std::string::npos) << r.error;
+#else
   EXPECT_NE(r.error.find("more memory than the import may take (1 MiB)"), std::string::npos) << r.error;
+#endif
 }
 
 }  // namespace

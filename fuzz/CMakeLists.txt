@@ -1,0 +1,11 @@
+# libFuzzer targets (issue 5): built by scripts/fuzz.sh in their own tree with clang-14, the
+# whole of rig/ and io/ instrumented with AddressSanitizer and UndefinedBehaviorSanitizer.
+if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
+  message(FATAL_ERROR "RIGSCOPE_FUZZ needs clang (CXX=clang++-14)")
+endif()
+foreach(target fuzz_scene fuzz_import)
+  add_executable(${target} ${target}.cpp)
+  target_include_directories(${target} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_link_libraries(${target} PRIVATE rigscope_io assimp::assimp)
+  target_link_options(${target} PRIVATE -fsanitize=fuzzer,address,undefined)
+endforeach()

@@ -1,0 +1,64 @@
+#!/usr/bin/env bash
+# Builds the two libFuzzer targets (fuzz/) with clang-14, AddressSanitizer and
+# UndefinedBehaviorSanitizer, and runs each for SECONDS (default 60):
+#   fuzz_scene   aiScenes built from the fuzz input, through rigscope's conversion and everything
+#                after it; any crash or sanitizer report fails the run.
+#   fuzz_import  files through Assimp's ReadFileFromMemory, seeded with the real skinned models;
+#                crashes are kept (fork mode) and each is replayed: one whose stack reaches
+#                rigscope's code before Assimp's fails the run, the others are Assimp's own and
+#                are listed (docs/ROBUSTNESS.md).
+# Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]
+set -euo pipefail
+cd "$(dirname "$0")/.."
+seconds=${1:-60}
+build_dir=${2:-build-fuzz}
+jobs=$(nproc 2>/dev/null || echo 2)
+flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
+CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DRIGSCOPE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
+  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" >/dev/null
+cmake --build "$build_dir" -j "$jobs"
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
+export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
+export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+out="$build_dir/fuzz-run"
+rm -rf "$out"
+mkdir -p "$out/scene-corpus" "$out/scene-crashes" "$out/import-corpus" "$out/import-seeds" "$out/import-crashes"
+
+echo "== fuzz_scene, $seconds s"
+"$build_dir/fuzz/fuzz_scene" -max_total_time="$seconds" -max_len=4096 -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -artifact_prefix="$out/scene-crashes/" "$out/scene-corpus" 2>&1 | tail -n 12 || true
+
+# Seeds: each skinned model of the core issue, prefixed with its format's index in fuzz_import's
+# hint table (x fbx gltf glb md5mesh smd dae iqm).
+models=/usr/share/assimp/models
+seed() { { printf "\\$(printf '%03o' "$1")"; cat "$2"; } > "$out/import-seeds/$(basename "$2")"; }
+seed 0 "$models/X/Testwuson.X"; seed 0 "$models/X/BCN_Epileptic.X"; seed 0 "$models/X/anim_test.x"
+seed 1 "$models/FBX/animation_with_skeleton.fbx"; seed 1 "$models/FBX/huesitos.fbx"
+seed 2 "$models/glTF2/simple_skin/simple_skin.gltf"; seed 4 "$models/MD5/SimpleCube.md5mesh"
+seed 5 "$models/SMD/WusonSMD.smd"
+for f in ../shared/models/cesium_man.gltf ../shared/models/rigged_simple.gltf; do [ -f "$f" ] && seed 2 "$f"; done
+
+echo "== fuzz_import, $seconds s"
+"$build_dir/fuzz/fuzz_import" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
+  -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=200000 \
+  -artifact_prefix="$out/import-crashes/" "$out/import-corpus" "$out/import-seeds" 2>&1 | tail -n 6 || true
+echo "import corpus: $(ls "$out/import-corpus" | wc -l) inputs"
+
+# Replay every import crash: the first frame in Assimp's code or in rigscope's decides whose it is.
+ours=0
+for crash in "$out"/import-crashes/*; do
+  [ -f "$crash" ] || continue
+  report=$("$build_dir/fuzz/fuzz_import" "$crash" 2>&1 || true)
+  owner=$(printf '%s\n' "$report" | grep -E '^ +#[0-9]+ ' | grep -m1 -oE 'libassimp|/src/(io|rig)/' || true)
+  reason=$(printf '%s\n' "$report" | grep -m1 -E 'ERROR: |runtime error|deadly signal' || true)
+  if [ "$owner" = "libassimp" ]; then
+    echo "Assimp's own crash: $(basename "$crash"): $reason"
+  else
+    echo "rigscope crash: $(basename "$crash"): $reason"
+    printf '%s\n' "$report" | grep -E '^ +#[0-9]+ ' | head -n 12
+    ours=$((ours + 1))
+  fi
+done
+scene_crashes=$(ls "$out/scene-crashes" | wc -l)
+echo "fuzz: scene crashes $scene_crashes, import crashes in rigscope's code $ours"
+[ "$scene_crashes" -eq 0 ] && [ "$ours" -eq 0 ]
