@@ -7,7 +7,9 @@ build_dir=${1:-build-sanitize}
 jobs=$(nproc 2>/dev/null || echo 2)
 bash scripts/setup.sh "$build_dir"
 # -Wno-maybe-uninitialized: GCC 12 with ASan warns falsely inside libstdc++ (<regex>, <functional>).
-flags="-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized"
+# -fno-sanitize=vptr: the dynamic-type check keeps a cache that LeakSanitizer reports as leaked
+# and cannot always attribute to libubsan (so no suppression matches it).
+flags="-fsanitize=address,undefined -fno-sanitize=vptr -fno-sanitize-recover=all -fno-omit-frame-pointer -Wno-maybe-uninitialized"
 cmake -S . -B "$build_dir" -G Ninja -DCMAKE_BUILD_TYPE=RelWithDebInfo -DRIGSCOPE_WERROR=ON \
   -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" \
   -DCMAKE_EXE_LINKER_FLAGS="-fsanitize=address,undefined" -DRIGSCOPE_BUILD_BENCH=OFF >/dev/null

@@ -8,7 +8,9 @@ namespace render {
 void build_grid(const glm::vec3& center, float half_extent, float step, std::vector<FlatVertex>* lines) {
   lines->clear();
   if (!(step > 0.0f) || !(half_extent > 0.0f)) return;
-  const int n = std::min(static_cast<int>(half_extent / step), 200);
+  // Compared as a float first: a huge model over a tiny step gives a ratio no int holds.
+  const float ratio = half_extent / step;
+  const int n = ratio < 200.0f ? static_cast<int>(ratio) : 200;
   const float cx = std::round(center.x / step) * step, cz = std::round(center.z / step) * step;
   const float e = static_cast<float>(n) * step;
   for (int i = -n; i <= n; ++i) {

@@ -79,6 +79,14 @@ TEST(FlatGeometry, BonesAndMarkersForEveryJoint) {
   EXPECT_TRUE(lines.empty());
 }
 
+// A model far larger than its grid step (a PLY in metres-as-micrometres): the line count is
+// capped, not an int overflow (UBSan found it in the file sweep).
+TEST(FlatGeometry, AHugeModelGetsTheCappedGrid) {
+  std::vector<render::FlatVertex> lines;
+  render::build_grid(glm::vec3(0), 1e30f, 1e-3f, &lines);
+  EXPECT_EQ(lines.size(), 401u * 4u);
+}
+
 TEST(Picking, JointsAndVerticesUnderTheCursor) {
   rig::Rig arm;
   rig::make_demo_rig("arm", &arm);
