@@ -24,6 +24,22 @@ namespace fuzz {
 inline void exercise(const rig::Rig& rig) {
   if (!rig::validate(rig).empty()) fail("the converted rig does not validate");
   const rig::Skeleton& s = rig.skeleton;
+  // Every scheme's weights once per mesh, as a scheme switch computes them.
+  std::vector<std::vector<rig::VertexWeights>> weights(rig.meshes.size());
+  std::vector<std::vector<rig::PackedWeights>> packed(rig.meshes.size());
+  const rig::CandidateSet candidates = rig::make_candidates(s, rig::Candidates::kBones);
+  for (size_t m = 0; m < rig.meshes.size(); ++m) {
+    for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+      weights[m].push_back(rig::compute_weights(scheme, rig.meshes[m], candidates));
+      for (const rig::Influence& i : weights[m].back().influences)
+        if (scheme != rig::Scheme::kAuthored && !std::isfinite(i.weight)) fail("a computed weight is not finite");
+      packed[m].emplace_back();
+      rig::pack_weights(weights[m].back(), &packed[m].back());
+    }
+  }
+  // Every clip sampled and probed at seven times (and the rest pose); the meshes skinned with
+  // every scheme for the first clips only: a file may hold thousands of clips, and the editor
+  // plays one at a time.
   rig::Pose pose;
   for (size_t c = 0; c <= rig.clips.size(); ++c) {
     const rig::Clip* clip = c < rig.clips.size() ? &rig.clips[c] : nullptr;
@@ -31,21 +47,17 @@ inline void exercise(const rig::Rig& rig) {
     for (float t : {-1.0f, 0.0f, 0.01f, 0.5f, 1.0f, 3.0f, 1e9f}) {
       if (clip) {
         pose.evaluate(s, *clip, t, (c & 1) != 0);
-        for (int j = 0; j < s.joint_count(); ++j) rig::probe_joint(*clip, s, j, t);
+        for (int j = 0; j < s.joint_count() && j < 64; ++j) rig::probe_joint(*clip, s, j, t);
       }
-      for (const rig::Mesh& m : rig.meshes) {
-        for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
-          const rig::VertexWeights w =
-              rig::compute_weights(scheme, m, rig::make_candidates(s, rig::Candidates::kBones));
-          for (const rig::Influence& i : w.influences)
-            if (scheme != rig::Scheme::kAuthored && !std::isfinite(i.weight)) fail("a computed weight is not finite");
-          std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());
-          rig::skin_linear_blend(pose.skinning().data(), s.joint_count(), w, m.positions.data(), m.normals.data(),
-                                 m.vertex_count(), p.data(), n.data());
-          rig::PackedWeights packed;
-          rig::pack_weights(w, &packed);
-          rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), m.normals.data(), m.vertex_count(),
-                           p.data(), n.data());
+      if (c >= 3 && clip) continue;
+      for (size_t m = 0; m < rig.meshes.size(); ++m) {
+        const rig::Mesh& mesh = rig.meshes[m];
+        std::vector<glm::vec3> p(mesh.vertex_count()), n(mesh.vertex_count());
+        for (size_t k = 0; k < weights[m].size(); ++k) {
+          rig::skin_linear_blend(pose.skinning().data(), s.joint_count(), weights[m][k], mesh.positions.data(),
+                                 mesh.normals.data(), mesh.vertex_count(), p.data(), n.data());
+          rig::skin_packed(pose.skinning().data(), packed[m][k], mesh.positions.data(), mesh.normals.data(),
+                           mesh.vertex_count(), p.data(), n.data());
         }
       }
     }

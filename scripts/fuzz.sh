@@ -44,21 +44,26 @@ echo "== fuzz_import, $seconds s"
   -artifact_prefix="$out/import-crashes/" "$out/import-corpus" "$out/import-seeds" 2>&1 | tail -n 6 || true
 echo "import corpus: $(ls "$out/import-corpus" | wc -l) inputs"
 
-# Replay every import crash: the first frame in Assimp's code or in rigscope's decides whose it is.
-ours=0
-for crash in "$out"/import-crashes/*; do
-  [ -f "$crash" ] || continue
-  report=$("$build_dir/fuzz/fuzz_import" "$crash" 2>&1 || true)
-  owner=$(printf '%s\n' "$report" | grep -E '^ +#[0-9]+ ' | grep -m1 -oE 'libassimp|/src/(io|rig)/' || true)
-  reason=$(printf '%s\n' "$report" | grep -m1 -E 'ERROR: |runtime error|deadly signal' || true)
+# Replay every kept input (crash-, leak-, timeout-, oom-): the first frame in Assimp's code or in
+# rigscope's decides whose it is. Replays are bounded: a timeout input hangs by definition.
+set +e +o pipefail
+ours=0 theirs=0
+for kept in "$out"/import-crashes/*; do
+  [ -f "$kept" ] || continue
+  report=$(timeout 60 "$build_dir/fuzz/fuzz_import" -timeout=10 -rss_limit_mb=2048 "$kept" 2>&1)
+  frames=$(printf '%s\n' "$report" | grep -E '^ +#[0-9]+ ')
+  owner=$(printf '%s\n' "$frames" | grep -m1 -oE 'libassimp|/src/(io|rig)/')
+  reason=$(printf '%s\n' "$report" | grep -m1 -E 'ERROR: |runtime error|deadly signal|ALARM|out-of-memory')
   if [ "$owner" = "libassimp" ]; then
-    echo "Assimp's own crash: $(basename "$crash"): $reason"
+    echo "Assimp's own: $(basename "$kept"): $reason"
+    theirs=$((theirs + 1))
   else
-    echo "rigscope crash: $(basename "$crash"): $reason"
-    printf '%s\n' "$report" | grep -E '^ +#[0-9]+ ' | head -n 12
+    echo "rigscope's (or unattributed): $(basename "$kept"): $reason"
+    printf '%s\n' "$frames" | head -n 12
     ours=$((ours + 1))
   fi
 done
 scene_crashes=$(ls "$out/scene-crashes" | wc -l)
-echo "fuzz: scene crashes $scene_crashes, import crashes in rigscope's code $ours"
+echo "fuzz: fuzz_scene corpus $(ls "$out/scene-corpus" | wc -l), crashes $scene_crashes;" \
+  "fuzz_import corpus $(ls "$out/import-corpus" | wc -l), Assimp's own $theirs, rigscope's $ours"
 [ "$scene_crashes" -eq 0 ] && [ "$ours" -eq 0 ]

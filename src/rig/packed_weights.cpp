@@ -2,9 +2,12 @@
 
 #include <cmath>
 
+#include "rig/denormals.h"
+
 namespace rig {
 
 void pack_weights(const VertexWeights& w, PackedWeights* out) {
+  ScopedFlushDenormals flush;
   const size_t n = w.vertex_count();
   out->joints.resize(n);
   out->weights.resize(n);

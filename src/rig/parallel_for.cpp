@@ -8,6 +8,8 @@
 #include <thread>
 #include <vector>
 
+#include "rig/denormals.h"
+
 namespace rig {
 
 namespace {
@@ -88,11 +90,13 @@ void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
   const unsigned parts = static_cast<unsigned>(std::min<size_t>(pool.size(), std::max<size_t>(by_size, 1)));
   if (parts <= 1 || !pool.usable()) {
+    ScopedFlushDenormals flush;
     if (count > 0) body(0, count);
     return;
   }
   const size_t chunk = (count + parts - 1) / parts;
   pool.run(parts, [&](unsigned part) {
+    ScopedFlushDenormals flush;  // per thread: workers do not share the caller's SSE state
     const size_t begin = part * chunk, end = std::min(count, begin + chunk);
     if (begin < end) body(begin, end);
   });

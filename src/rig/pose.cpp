@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "rig/denormals.h"
 #include "rig/mat4_product.h"
 
 namespace rig {
@@ -69,6 +70,7 @@ void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
 }
 
 void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+  ScopedFlushDenormals flush;
   sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
 }

@@ -3,6 +3,8 @@
 #include <cassert>
 #include <cmath>
 
+#include "rig/denormals.h"
+
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
 #define RIGSCOPE_X86 1
@@ -28,6 +30,7 @@ inline glm::vec3 blended_normal(const glm::vec3& a, const glm::vec3& b, const gl
 void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexWeights& weights,
                        const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                        glm::vec3* out_normals) {
+  ScopedFlushDenormals flush;
   (void)joint_count;
   assert(weights.vertex_count() >= count);
   for (size_t v = 0; v < count; ++v) {
@@ -322,6 +325,7 @@ SkinKernel best_skin_kernel() {
 SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
                             const glm::vec3* positions, const glm::vec3* normals, size_t count,
                             glm::vec3* out_positions, glm::vec3* out_normals) {
+  ScopedFlushDenormals flush;
   const SkinKernel best = best_skin_kernel();
   if (kernel == SkinKernel::kBest || static_cast<int>(kernel) > static_cast<int>(best)) kernel = best;
   switch (kernel) {
