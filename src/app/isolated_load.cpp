@@ -15,6 +15,7 @@
 #include <cstring>
 #include <new>
 
+#include "rig/parallel_for.h"
 #include "rig/rig_codec.h"
 
 namespace app {
@@ -59,6 +60,8 @@ std::string out_of_memory(size_t memory_mib) {
     ::dup2(null_fd, STDOUT_FILENO);
     ::dup2(null_fd, STDERR_FILENO);
   }
+  // No threads in a fork of a threaded process: the conversion's loops run serially here.
+  rig::run_parallel_for_serially();
   // Dies with the process that waits for it, so that a killed CLI leaves no runaway import.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const rlimit as{limit_bytes, limit_bytes};

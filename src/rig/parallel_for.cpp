@@ -3,6 +3,7 @@
 #include <unistd.h>
 
 #include <algorithm>
+#include <atomic>
 #include <condition_variable>
 #include <mutex>
 #include <thread>
@@ -85,7 +86,18 @@ class Pool {
 
 }  // namespace
 
+namespace {
+std::atomic<bool> g_serial{false};
+}  // namespace
+
+void run_parallel_for_serially() { g_serial = true; }
+
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body) {
+  if (g_serial) {
+    ScopedFlushDenormals flush;
+    if (count > 0) body(0, count);
+    return;
+  }
   Pool& pool = Pool::instance();
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
   const unsigned parts = static_cast<unsigned>(std::min<size_t>(pool.size(), std::max<size_t>(by_size, 1)));

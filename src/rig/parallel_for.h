@@ -14,4 +14,9 @@ namespace rig {
 // safe to run concurrently on disjoint ranges and must not throw.
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body);
 
+// Makes every later parallel_for in this process run on the calling thread. For a child forked
+// from a threaded process (the import child): creating threads there, or waking a pool whose
+// threads stayed behind, is not safe.
+void run_parallel_for_serially();
+
 }  // namespace rig

@@ -1,6 +1,7 @@
 #include "app/isolated_load.h"
 
 #include <fstream>
+#include <string>
 #include <iterator>
 
 #include <gtest/gtest.h>
@@ -54,6 +55,33 @@ TEST(IsolatedLoad, AnImporterCrashBecomesAReason) {
   EXPECT_NE(r.error.find("the importer crashed (signal"), std::string::npos) << r.error;
 }
 
+// A glTF that fuzz_import made from ../shared/models/rigged_simple.gltf: Assimp's glTF2 importer
+// reads through a null pointer on it (tests/assets/fuzz/rigged_simple_gltf2_null_read.txt holds
+// the changed bytes, so the model itself stays in ../shared).
+TEST(IsolatedLoad, TheGltfCrashTheFuzzerFoundBecomesAReason) {
+  const std::string original = std::string(RIGSCOPE_SHARED_MODELS) + "/rigged_simple.gltf";
+  std::ifstream in(original, std::ios::binary);
+  if (!in) GTEST_SKIP() << "no " << original;
+  std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  std::ifstream patch(std::string(RIGSCOPE_TEST_ASSETS) + "/fuzz/rigged_simple_gltf2_null_read.txt");
+  ASSERT_TRUE(patch);
+  std::string line;
+  int changed = 0;
+  while (std::getline(patch, line)) {
+    if (line.empty() || line[0] == '#') continue;
+    const size_t offset = std::stoul(line.substr(0, line.find(' ')));
+    ASSERT_LT(offset, bytes.size());
+    bytes[offset] = static_cast<char>(std::stoul(line.substr(line.find(' ') + 1), nullptr, 16));
+    ++changed;
+  }
+  EXPECT_EQ(changed, 35);
+  const std::string path = ::testing::TempDir() + "fuzzed_rigged_simple.gltf";
+  std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+  const io::LoadResult r = app::load_isolated(path, {}, {});
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("the importer crashed (signal"), std::string::npos) << r.error;
+}
+
 TEST(IsolatedLoad, ARunawayImportIsStoppedAtTheTimeLimit) {
   app::ImportLimits limits;
   limits.timeout_s = 0.0;
@@ -62,16 +90,19 @@ TEST(IsolatedLoad, ARunawayImportIsStoppedAtTheTimeLimit) {
   EXPECT_NE(r.error.find("was stopped"), std::string::npos) << r.error;
 }
 
+// invalid/OutOfMemory.off asks for about 16 GB (Assimp runs for a minute in process); under the
+// limit the allocation fails at once. (The child may also reuse heap its parent freed, so a
+// small budget on an ordinary file proves nothing.)
 TEST(IsolatedLoad, TheMemoryLimitHolds) {
   app::ImportLimits limits;
-  limits.memory_mib = 1;
-  const io::LoadResult r = app::load_isolated(kModels + "/X/Testwuson.X", {}, limits);
+  limits.memory_mib = 64;
+  const io::LoadResult r = app::load_isolated(kModels + "/invalid/OutOfMemory.off", {}, limits);
   EXPECT_FALSE(r.ok());
 #if defined(__SANITIZE_ADDRESS__)
   // AddressSanitizer's allocator aborts the child when the limit refuses it memory.
   EXPECT_NE(r.error.find("the importer crashed (signal 6"), std::string::npos) << r.error;
 #else
-  EXPECT_NE(r.error.find("more memory than the import may take (1 MiB)"), std::string::npos) << r.error;
+  EXPECT_NE(r.error.find("more memory than the import may take (64 MiB)"), std::string::npos) << r.error;
 #endif
 }
 
