@@ -10,65 +10,65 @@ namespace {
 
 constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '1'};
 
+template <class T>
+constexpr bool kRaw = std::is_trivially_copyable<T>::value && !std::is_same<T, bool>::value;
+
+// Appends each field: plain data as its bytes, strings and vectors as a 64-bit count and then
+// their bytes or elements.
 class Writer {
  public:
   explicit Writer(std::string* out) : out_(out) {}
   template <class T>
-  void pod(const T& v) {
-    static_assert(std::is_trivially_copyable<T>::value, "raw bytes only for plain data");
+  std::enable_if_t<kRaw<T>> field(const T& v) {
     out_->append(reinterpret_cast<const char*>(&v), sizeof v);
   }
-  void text(const std::string& s) {
-    pod<uint64_t>(s.size());
+  void field(const bool& b) { field(static_cast<uint8_t>(b ? 1 : 0)); }
+  void field(const std::string& s) {
+    field(static_cast<uint64_t>(s.size()));
     out_->append(s);
   }
   template <class T>
-  void array(const std::vector<T>& v) {
-    static_assert(std::is_trivially_copyable<T>::value, "raw bytes only for plain data");
-    pod<uint64_t>(v.size());
-    if (!v.empty()) out_->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
-  }
+  void field(const std::vector<T>& v);
 
  private:
   std::string* out_;
 };
 
-// Reads what Writer wrote; every read checks the bytes left first, and a failed read leaves
-// the reader failed for good so that callers can test once at the end.
+// Reads what Writer wrote; every read checks the bytes left first (counts included, so that a
+// corrupt count cannot make it allocate more than the input could hold), and a failed read
+// leaves the reader failed for good so that the caller tests once at the end.
 class Reader {
  public:
   explicit Reader(const std::string& in) : p_(in.data()), left_(in.size()) {}
   bool ok() const { return ok_; }
   size_t left() const { return left_; }
   template <class T>
-  bool pod(T* v) {
-    if (!take(sizeof(T))) return false;
-    std::memcpy(v, p_ - sizeof(T), sizeof(T));
-    return true;
+  std::enable_if_t<kRaw<T>> field(T& v) {
+    if (take(sizeof(T))) std::memcpy(&v, p_ - sizeof(T), sizeof(T));
   }
-  bool text(std::string* s) {
-    uint64_t n = 0;
-    if (!pod(&n) || n > left_) return ok_ = false;
-    s->assign(p_, static_cast<size_t>(n));
-    take(static_cast<size_t>(n));
-    return ok_;
+  void field(bool& b) {
+    uint8_t byte = 0;
+    field(byte);
+    b = byte != 0;
+  }
+  void field(std::string& s) {
+    size_t n = 0;
+    if (!count(&n, 1)) return;
+    s.assign(p_, n);
+    take(n);
   }
   template <class T>
-  bool array(std::vector<T>* v) {
-    uint64_t n = 0;
-    if (!pod(&n) || n > left_ / sizeof(T)) return ok_ = false;
-    v->resize(static_cast<size_t>(n));
-    if (n) std::memcpy(v->data(), p_, static_cast<size_t>(n) * sizeof(T));
-    take(static_cast<size_t>(n) * sizeof(T));
-    return ok_;
-  }
-  // A count of elements that take at least `min_bytes` each: never more than the bytes left.
-  bool count(uint64_t* n, size_t min_bytes) {
-    if (!pod(n) || *n > left_ / min_bytes) return ok_ = false;
-    return true;
-  }
+  void field(std::vector<T>& v);
 
  private:
+  // A count of elements that take at least `min_bytes` each: never more than the bytes left.
+  bool count(size_t* n, size_t min_bytes) {
+    uint64_t raw = 0;
+    field(raw);
+    if (!ok_ || raw > left_ / min_bytes) return ok_ = false;
+    *n = static_cast<size_t>(raw);
+    return true;
+  }
   bool take(size_t n) {
     if (!ok_ || n > left_) return ok_ = false;
     p_ += n;
@@ -80,138 +80,136 @@ class Reader {
   bool ok_ = true;
 };
 
-void write_weights(Writer& w, const VertexWeights& v) {
-  w.array(v.offsets);
-  w.array(v.influences);
+// The layout, written once for both directions: each visit_* takes the object const (from
+// encode_rig, for the Writer) or mutable (from decode_rig, for the Reader to fill).
+template <class IO, class W>
+void visit_weights(IO& io, W& w) {
+  io.field(w.offsets);
+  io.field(w.influences);
 }
 
-void read_weights(Reader& r, VertexWeights* v) {
-  r.array(&v->offsets);
-  r.array(&v->influences);
+template <class IO, class S>
+void visit_skeleton(IO& io, S& s) {
+  io.field(s.names);
+  io.field(s.parents);
+  io.field(s.rest_local);
+  io.field(s.rest_trs);
+  io.field(s.inverse_bind);
+  io.field(s.flags);
+}
+
+template <class IO, class M>
+void visit_element(IO& io, M& m, std::enable_if_t<std::is_same<std::decay_t<M>, Mesh>::value>* = nullptr) {
+  io.field(m.name);
+  io.field(m.positions);
+  io.field(m.normals);
+  io.field(m.indices);
+  io.field(m.color);
+  io.field(m.has_color);
+  io.field(m.node_to_model);
+  visit_weights(io, m.authored);
+}
+
+template <class IO, class C>
+void visit_element(IO& io, C& c, std::enable_if_t<std::is_same<std::decay_t<C>, Clip>::value>* = nullptr) {
+  io.field(c.name);
+  io.field(c.duration_ticks);
+  io.field(c.ticks_per_second_raw);
+  io.field(c.ticks_per_second);
+  io.field(c.duration_s);
+  io.field(c.joints);
+  io.field(c.translation_times_s);
+  io.field(c.translation_values);
+  io.field(c.rotation_times_s);
+  io.field(c.rotation_values);
+  io.field(c.scale_times_s);
+  io.field(c.scale_values);
+  io.field(c.translation_in_tangents);
+  io.field(c.translation_out_tangents);
+  io.field(c.rotation_in_tangents);
+  io.field(c.rotation_out_tangents);
+  io.field(c.scale_in_tangents);
+  io.field(c.scale_out_tangents);
+}
+
+template <class IO, class D>
+void visit_element(IO& io, D& d, std::enable_if_t<std::is_same<std::decay_t<D>, Diagnostic>::value>* = nullptr) {
+  io.field(d.code);
+  io.field(d.message);
+}
+
+template <class IO, class T>
+void visit_element(IO& io, T& s, std::enable_if_t<std::is_same<std::decay_t<T>, std::string>::value>* = nullptr) {
+  io.field(s);
+}
+
+template <class IO, class R>
+void visit_rig(IO& io, R& rig) {
+  io.field(rig.source);
+  visit_skeleton(io, rig.skeleton);
+  io.field(rig.meshes);
+  io.field(rig.clips);
+  io.field(rig.warnings);
+}
+
+template <class T>
+void Writer::field(const std::vector<T>& v) {
+  field(static_cast<uint64_t>(v.size()));
+  if constexpr (kRaw<T>) {
+    if (!v.empty()) out_->append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+  } else {
+    for (const T& e : v) visit_element(*this, e);
+  }
+}
+
+template <class T>
+void Reader::field(std::vector<T>& v) {
+  size_t n = 0;
+  // Plain elements take their size; every structured one (string, mesh, clip, warning) at least
+  // the 8 bytes of its first count.
+  if (!count(&n, kRaw<T> ? sizeof(T) : 8)) return;
+  v.resize(n);
+  if constexpr (kRaw<T>) {
+    if (n) std::memcpy(v.data(), p_, n * sizeof(T));
+    take(n * sizeof(T));
+  } else {
+    for (T& e : v) {
+      visit_element(*this, e);
+      if (!ok_) return;
+    }
+  }
+}
+
+// Enum fields come back as raw bytes: only values the sampler knows are accepted.
+bool enums_known(const Rig& rig) {
+  for (const Clip& c : rig.clips)
+    for (const JointChannels& ch : c.joints)
+      for (const Track* t : {&ch.translation, &ch.rotation, &ch.scale})
+        if (static_cast<uint8_t>(t->interpolation) > static_cast<uint8_t>(Interpolation::kCubicSpline) ||
+            static_cast<uint8_t>(ch.pre) > static_cast<uint8_t>(Extrapolation::kRepeat) ||
+            static_cast<uint8_t>(ch.post) > static_cast<uint8_t>(Extrapolation::kRepeat))
+          return false;
+  return true;
 }
 
 }  // namespace
 
 void encode_rig(const Rig& rig, std::string* out) {
   Writer w(out);
-  w.pod(kMagic);
-  w.text(rig.source);
-  const Skeleton& s = rig.skeleton;
-  w.pod<uint64_t>(s.names.size());
-  for (const std::string& name : s.names) w.text(name);
-  w.array(s.parents);
-  w.array(s.rest_local);
-  w.array(s.rest_trs);
-  w.array(s.inverse_bind);
-  w.array(s.flags);
-  w.pod<uint64_t>(rig.meshes.size());
-  for (const Mesh& m : rig.meshes) {
-    w.text(m.name);
-    w.array(m.positions);
-    w.array(m.normals);
-    w.array(m.indices);
-    w.pod(m.color);
-    w.pod<uint8_t>(m.has_color ? 1 : 0);
-    w.pod(m.node_to_model);
-    write_weights(w, m.authored);
-  }
-  w.pod<uint64_t>(rig.clips.size());
-  for (const Clip& c : rig.clips) {
-    w.text(c.name);
-    w.pod(c.duration_ticks);
-    w.pod(c.ticks_per_second_raw);
-    w.pod(c.ticks_per_second);
-    w.pod(c.duration_s);
-    w.array(c.joints);
-    w.array(c.translation_times_s);
-    w.array(c.translation_values);
-    w.array(c.rotation_times_s);
-    w.array(c.rotation_values);
-    w.array(c.scale_times_s);
-    w.array(c.scale_values);
-    w.array(c.translation_in_tangents);
-    w.array(c.translation_out_tangents);
-    w.array(c.rotation_in_tangents);
-    w.array(c.rotation_out_tangents);
-    w.array(c.scale_in_tangents);
-    w.array(c.scale_out_tangents);
-  }
-  w.pod<uint64_t>(rig.warnings.size());
-  for (const Diagnostic& d : rig.warnings) {
-    w.text(d.code);
-    w.text(d.message);
-  }
+  w.field(kMagic);
+  visit_rig(w, rig);
 }
 
 bool decode_rig(const std::string& bytes, Rig* out, std::string* error) {
   Reader r(bytes);
   char magic[sizeof kMagic] = {};
-  if (!r.pod(&magic) || std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
+  r.field(magic);
+  if (!r.ok() || std::memcmp(magic, kMagic, sizeof kMagic) != 0) {
     *error = "not an encoded rig";
     return false;
   }
   Rig rig;
-  r.text(&rig.source);
-  uint64_t n = 0;
-  Skeleton& s = rig.skeleton;
-  if (r.count(&n, sizeof(uint64_t))) {
-    s.names.resize(static_cast<size_t>(n));
-    for (std::string& name : s.names) r.text(&name);
-  }
-  r.array(&s.parents);
-  r.array(&s.rest_local);
-  r.array(&s.rest_trs);
-  r.array(&s.inverse_bind);
-  r.array(&s.flags);
-  // Every mesh, clip or warning takes more than 8 bytes, which bounds the counts.
-  if (r.count(&n, 8)) {
-    rig.meshes.resize(static_cast<size_t>(n));
-    for (Mesh& m : rig.meshes) {
-      r.text(&m.name);
-      r.array(&m.positions);
-      r.array(&m.normals);
-      r.array(&m.indices);
-      r.pod(&m.color);
-      uint8_t has_color = 0;
-      r.pod(&has_color);
-      m.has_color = has_color != 0;
-      r.pod(&m.node_to_model);
-      read_weights(r, &m.authored);
-      if (!r.ok()) break;
-    }
-  }
-  if (r.ok() && r.count(&n, 8)) {
-    rig.clips.resize(static_cast<size_t>(n));
-    for (Clip& c : rig.clips) {
-      r.text(&c.name);
-      r.pod(&c.duration_ticks);
-      r.pod(&c.ticks_per_second_raw);
-      r.pod(&c.ticks_per_second);
-      r.pod(&c.duration_s);
-      r.array(&c.joints);
-      r.array(&c.translation_times_s);
-      r.array(&c.translation_values);
-      r.array(&c.rotation_times_s);
-      r.array(&c.rotation_values);
-      r.array(&c.scale_times_s);
-      r.array(&c.scale_values);
-      r.array(&c.translation_in_tangents);
-      r.array(&c.translation_out_tangents);
-      r.array(&c.rotation_in_tangents);
-      r.array(&c.rotation_out_tangents);
-      r.array(&c.scale_in_tangents);
-      r.array(&c.scale_out_tangents);
-      if (!r.ok()) break;
-    }
-  }
-  if (r.ok() && r.count(&n, 16)) {
-    rig.warnings.resize(static_cast<size_t>(n));
-    for (Diagnostic& d : rig.warnings) {
-      r.text(&d.code);
-      r.text(&d.message);
-      if (!r.ok()) break;
-    }
-  }
+  visit_rig(r, rig);
   if (!r.ok()) {
     *error = "the encoded rig is truncated or inconsistent";
     return false;
@@ -220,16 +218,10 @@ bool decode_rig(const std::string& bytes, Rig* out, std::string* error) {
     *error = "the encoded rig has " + std::to_string(r.left()) + " bytes of trailing data";
     return false;
   }
-  // Enum fields came back as raw bytes: keep only values the sampler knows.
-  for (const Clip& c : rig.clips)
-    for (const JointChannels& ch : c.joints)
-      for (const Track* t : {&ch.translation, &ch.rotation, &ch.scale})
-        if (static_cast<uint8_t>(t->interpolation) > static_cast<uint8_t>(Interpolation::kCubicSpline) ||
-            static_cast<uint8_t>(ch.pre) > static_cast<uint8_t>(Extrapolation::kRepeat) ||
-            static_cast<uint8_t>(ch.post) > static_cast<uint8_t>(Extrapolation::kRepeat)) {
-          *error = "the encoded rig names an unknown interpolation or extrapolation";
-          return false;
-        }
+  if (!enums_known(rig)) {
+    *error = "the encoded rig names an unknown interpolation or extrapolation";
+    return false;
+  }
   const std::string invalid = validate(rig);
   if (!invalid.empty()) {
     *error = "the encoded rig is inconsistent: " + invalid;
