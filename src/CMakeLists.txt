@@ -78,6 +78,14 @@ foreach(shader IN LISTS rigscope_shader_files)
 endforeach()
 add_custom_target(rigscope_shaders ALL DEPENDS ${rigscope_shader_copies})
 
+# The import isolation and its helper: app-level, but small, so that rigscope-import (the
+# process that reads files) links only the core and the importer, not GL or ImGui.
+add_library(rigscope_import STATIC app/isolated_load.cpp)
+target_link_libraries(rigscope_import PUBLIC rigscope_io PRIVATE rigscope_warnings)
+add_executable(rigscope-import app/import_helper_main.cpp)
+target_link_libraries(rigscope-import PRIVATE rigscope_import rigscope_warnings)
+target_compile_definitions(rigscope_import PRIVATE RIGSCOPE_IMPORT_HELPER_BUILD_PATH="$<TARGET_FILE:rigscope-import>")
+
 # src/app: command line.
 add_library(rigscope_app STATIC
   app/async_loader.cpp
@@ -94,9 +102,8 @@ add_library(rigscope_app STATIC
   app/rig_source.cpp
   app/missing_parts.cpp
   app/atomic_file.cpp
-  app/isolated_load.cpp
   app/weights_command.cpp)
-target_link_libraries(rigscope_app PUBLIC rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
+target_link_libraries(rigscope_app PUBLIC rigscope_import rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)
 
 # src/ui: ImGui panels, one per file (knows rig/ and the editor state, never GL).
@@ -117,5 +124,6 @@ add_library(rigscope_editor STATIC app/editor.cpp)
 target_link_libraries(rigscope_editor PUBLIC rigscope_ui PRIVATE rigscope_warnings)
 
 add_executable(rigscope app/main.cpp)
+add_dependencies(rigscope rigscope-import)
 target_link_libraries(rigscope PRIVATE rigscope_editor CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)

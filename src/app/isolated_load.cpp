@@ -12,6 +12,7 @@
 #include <chrono>
 #include <cstdint>
 #include <cstdio>
+#include <cstdlib>
 #include <cstring>
 #include <new>
 
@@ -51,8 +52,9 @@ std::string out_of_memory(size_t memory_mib) {
   return "reading it needs more memory than the import may take (" + std::to_string(memory_mib) + " MiB)";
 }
 
-[[noreturn]] void run_child(int fd, const std::string& path, const io::LoadOptions& options, size_t limit_bytes,
-                            size_t memory_mib) {
+// The fork-only child (no helper found): the same isolation set up in place, then the import.
+[[noreturn]] void run_forked_child(int fd, const std::string& path, const io::LoadOptions& options,
+                                   size_t memory_mib) {
   // Some importers print to stdout or stderr themselves (OpenGEX's parser does); the CLI's
   // output is its own, a report or one line of error, so the child writes nowhere.
   const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
@@ -60,14 +62,28 @@ std::string out_of_memory(size_t memory_mib) {
     ::dup2(null_fd, STDOUT_FILENO);
     ::dup2(null_fd, STDERR_FILENO);
   }
-  // No threads in a fork of a threaded process: the conversion's loops run serially here.
-  rig::run_parallel_for_serially();
   // Dies with the process that waits for it, so that a killed CLI leaves no runaway import.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
-  const rlimit as{limit_bytes, limit_bytes};
-  ::setrlimit(RLIMIT_AS, &as);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
+  serve_import(fd, path, options, memory_mib);
+}
+
+std::string signal_name(int sig) {
+  const char* d = ::strsignal(sig);
+  return "signal " + std::to_string(sig) + (d ? std::string(" (") + d + ")" : std::string());
+}
+
+}  // namespace
+
+void serve_import(int fd, const std::string& path, const io::LoadOptions& options, size_t memory_mib) {
+  // The limit counts from what this process maps now (its libraries; under AddressSanitizer
+  // also the shadow memory), so that the budget is what the import itself may add.
+  const size_t limit_bytes = mapped_bytes() + memory_mib * (size_t{1} << 20);
+  const rlimit as{limit_bytes, limit_bytes};
+  ::setrlimit(RLIMIT_AS, &as);
+  // No threads in a fork of a threaded process: the conversion's loops run serially here.
+  rig::run_parallel_for_serially();
   std::string answer(9, '\0');
   try {
     io::LoadResult result = io::load_rig(path, options);
@@ -94,12 +110,21 @@ std::string out_of_memory(size_t memory_mib) {
   ::_exit(sent ? 0 : 3);
 }
 
-std::string signal_name(int sig) {
-  const char* d = ::strsignal(sig);
-  return "signal " + std::to_string(sig) + (d ? std::string(" (") + d + ")" : std::string());
+std::string import_helper_path() {
+  auto usable = [](const std::string& p) { return !p.empty() && ::access(p.c_str(), X_OK) == 0; };
+  if (const char* env = std::getenv("RIGSCOPE_IMPORT_HELPER"); env && usable(env)) return env;
+  char self[4096];
+  const ssize_t n = ::readlink("/proc/self/exe", self, sizeof self - 1);
+  if (n > 0) {
+    std::string dir(self, static_cast<size_t>(n));
+    dir = dir.substr(0, dir.rfind('/') + 1);
+    if (usable(dir + "rigscope-import")) return dir + "rigscope-import";
+  }
+#ifdef RIGSCOPE_IMPORT_HELPER_BUILD_PATH
+  if (usable(RIGSCOPE_IMPORT_HELPER_BUILD_PATH)) return RIGSCOPE_IMPORT_HELPER_BUILD_PATH;
+#endif
+  return {};
 }
-
-}  // namespace
 
 io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& options, const ImportLimits& limits) {
   io::LoadResult result;
@@ -108,7 +133,13 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
     result.error = std::string("cannot start the import process: ") + std::strerror(errno);
     return result;
   }
-  const size_t limit_bytes = mapped_bytes() + limits.memory_mib * (size_t{1} << 20);
+  // The helper's arguments are built before the fork: between fork and exec the child may only
+  // make system calls (the parent may have threads, whose locks the child inherits held).
+  const std::string helper = import_helper_path();
+  const std::string memory = std::to_string(limits.memory_mib);
+  const char* argv[] = {helper.c_str(), memory.c_str(), options.preserve_fbx_pivots ? "1" : "0", path.c_str(),
+                        nullptr};
+  const int null_fd = helper.empty() ? -1 : ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   std::fflush(nullptr);  // nothing buffered may be written twice
   const pid_t pid = ::fork();
   if (pid < 0) {
@@ -118,9 +149,20 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
     return result;
   }
   if (pid == 0) {
-    ::close(fds[0]);
-    run_child(fds[1], path, options, limit_bytes, limits.memory_mib);
+    if (helper.empty()) run_forked_child(fds[1], path, options, limits.memory_mib);
+    // The answer goes to fd 3 (dup2 clears close-on-exec there); stdout and stderr to /dev/null.
+    ::dup2(fds[1], 3);
+    if (null_fd >= 0) {
+      ::dup2(null_fd, STDOUT_FILENO);
+      ::dup2(null_fd, STDERR_FILENO);
+    }
+    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // kept across exec
+    const rlimit no_core{0, 0};
+    ::setrlimit(RLIMIT_CORE, &no_core);
+    ::execv(argv[0], const_cast<char* const*>(argv));
+    ::_exit(127);
   }
+  if (null_fd >= 0) ::close(null_fd);
   ::close(fds[1]);
 
   // Read the answer until the child closes the pipe or the time is up.
@@ -150,8 +192,9 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
     while (header_got < sizeof header && used < static_cast<size_t>(got)) header[header_got++] = buffer[used++];
     if (header_got == sizeof header && answer.empty() && expected == 0) {
       std::memcpy(&expected, header + 1, sizeof expected);
-      // The payload was built in the child's memory, so it cannot be larger than its limit.
-      if (expected > limit_bytes) {
+      // The payload was built in the child's memory, so it cannot be larger than its budget
+      // (plus what a process maps to start).
+      if (expected > (limits.memory_mib + 4096) * (uint64_t{1} << 20)) {
         oversized = true;
         break;
       }
@@ -171,6 +214,8 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
     result.error = std::string("the importer ran for more than ") + limit + " s and was stopped";
   } else if (WIFSIGNALED(status)) {
     result.error = "the importer crashed (" + signal_name(WTERMSIG(status)) + ")";
+  } else if (WIFEXITED(status) && WEXITSTATUS(status) == 127 && header_got == 0) {
+    result.error = "cannot start the import helper '" + helper + "'";
   } else if (oversized || header_got < sizeof header || answer.size() != expected) {
     result.error = "the import process stopped without a complete answer";
   } else if (header[0] == kError) {

@@ -1,5 +1,6 @@
 #include "app/isolated_load.h"
 
+#include <cstdlib>
 #include <fstream>
 #include <string>
 #include <iterator>
@@ -27,6 +28,18 @@ TEST(IsolatedLoad, GivesTheSameRigAsLoadingInProcess) {
     EXPECT_EQ(here.rig->clips.size(), there.rig->clips.size()) << m.label;
     EXPECT_EQ(here.rig->warnings.size(), there.rig->warnings.size()) << m.label;
   }
+}
+
+// The child is the rigscope-import helper this build made (a fresh process, not a fork of a
+// threaded one); a helper that gives no answer is a clear failure, not a hang.
+TEST(IsolatedLoad, ReadsInTheImportHelper) {
+  const std::string helper = app::import_helper_path();
+  EXPECT_NE(helper.find("rigscope-import"), std::string::npos) << helper;
+  ::setenv("RIGSCOPE_IMPORT_HELPER", "/bin/true", 1);
+  const io::LoadResult r = app::load_isolated(kModels + "/X/anim_test.x", {}, {});
+  ::unsetenv("RIGSCOPE_IMPORT_HELPER");
+  EXPECT_FALSE(r.ok());
+  EXPECT_NE(r.error.find("without a complete answer"), std::string::npos) << r.error;
 }
 
 TEST(IsolatedLoad, PassesTheImportersReasonOn) {
