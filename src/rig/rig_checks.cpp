@@ -17,25 +17,22 @@ void add(Diagnostics* out, const char* code, size_t count, const std::string& te
 
 std::string quoted(const Skeleton& s, int j) { return "'" + s.names[static_cast<size_t>(j)] + "'"; }
 
-}  // namespace
-
-float degenerate_tolerance(const Skeleton& skeleton, const std::vector<Mesh>& meshes) {
+float tolerance_of(const std::vector<glm::vec3>& joints_at, const std::vector<Mesh>& meshes) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
   auto grow = [&](const glm::vec3& p) {
     if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   };
-  for (const glm::vec3& p : bind_joint_positions(skeleton)) grow(p);
+  for (const glm::vec3& p : joints_at) grow(p);
   for (const Mesh& m : meshes)
     for (const glm::vec3& p : m.positions) grow(p);
   const float size = lo.x <= hi.x ? glm::length(hi - lo) : 0.0f;
   return std::isfinite(size) && size > 0.0f ? size * 1e-5f : 1e-9f;
 }
 
-void check_skeleton(const Skeleton& s, float tolerance, Diagnostics* out) {
+void check_skeleton_at(const Skeleton& s, const std::vector<glm::vec3>& at, float tolerance, Diagnostics* out) {
   const int n = s.joint_count();
-  const std::vector<glm::vec3> at = bind_joint_positions(s);
   const float tol2 = tolerance * tolerance;
   auto close = [&](int a, int b) {
     const glm::vec3 d = at[static_cast<size_t>(a)] - at[static_cast<size_t>(b)];
@@ -83,15 +80,17 @@ void check_skeleton(const Skeleton& s, float tolerance, Diagnostics* out) {
                         "limit); rigscope draws them all"});
 }
 
-void check_meshes(const Skeleton& s, const std::vector<Mesh>& meshes, float tolerance, Diagnostics* out) {
+void check_meshes_at(const Skeleton& s, const std::vector<glm::vec3>& at, const std::vector<Mesh>& meshes,
+                     float tolerance, Diagnostics* out) {
   if (s.joint_count() == 0) return;
-  const std::vector<glm::vec3> at = bind_joint_positions(s);
   std::vector<NearestPair> nearest;
   size_t on_joint = 0;
   int first_joint = -1;
   for (const Mesh& m : meshes) {
     nearest.resize(m.positions.size());
-    nearest_one(m.positions.data(), m.positions.size(), at, nearest.data());
+    // On the loading thread: waking (or, at the first load, starting) the pool costs more than
+    // the search on the small files most loads are.
+    nearest_one_serial(m.positions.data(), m.positions.size(), at, nearest.data());
     for (const NearestPair& p : nearest) {
       if (p.d1 <= tolerance * tolerance) {
         if (on_joint++ == 0) first_joint = static_cast<int>(p.first);
@@ -102,6 +101,20 @@ void check_meshes(const Skeleton& s, const std::vector<Mesh>& meshes, float tole
       "vertices lie on a joint's bind position, first on " +
           (first_joint >= 0 ? quoted(s, first_joint) : std::string()) +
           ": distance weighting binds them to it alone");
+}
+
+}  // namespace
+
+float degenerate_tolerance(const Skeleton& skeleton, const std::vector<Mesh>& meshes) {
+  return tolerance_of(bind_joint_positions(skeleton), meshes);
+}
+
+void check_skeleton(const Skeleton& skeleton, float tolerance, Diagnostics* out) {
+  check_skeleton_at(skeleton, bind_joint_positions(skeleton), tolerance, out);
+}
+
+void check_meshes(const Skeleton& skeleton, const std::vector<Mesh>& meshes, float tolerance, Diagnostics* out) {
+  check_meshes_at(skeleton, bind_joint_positions(skeleton), meshes, tolerance, out);
 }
 
 void check_clip(const Clip& c, const Skeleton& s, Diagnostics* out) {
@@ -151,9 +164,10 @@ void check_clip(const Clip& c, const Skeleton& s, Diagnostics* out) {
 }
 
 void check_rig(const Rig& rig, Diagnostics* out) {
-  const float tol = degenerate_tolerance(rig.skeleton, rig.meshes);
-  check_skeleton(rig.skeleton, tol, out);
-  check_meshes(rig.skeleton, rig.meshes, tol, out);
+  const std::vector<glm::vec3> at = bind_joint_positions(rig.skeleton);  // once for every check
+  const float tol = tolerance_of(at, rig.meshes);
+  check_skeleton_at(rig.skeleton, at, tol, out);
+  check_meshes_at(rig.skeleton, at, rig.meshes, tol, out);
   for (const Clip& c : rig.clips) check_clip(c, rig.skeleton, out);
 }
 
