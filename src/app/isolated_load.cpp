@@ -52,21 +52,18 @@ std::string out_of_memory(size_t memory_mib) {
   return "reading it needs more memory than the import may take (" + std::to_string(memory_mib) + " MiB)";
 }
 
-// The fork-only child (no helper found): the same isolation set up in place, then the import.
-[[noreturn]] void run_forked_child(int fd, const std::string& path, const io::LoadOptions& options,
-                                   size_t memory_mib) {
-  // Some importers print to stdout or stderr themselves (OpenGEX's parser does); the CLI's
-  // output is its own, a report or one line of error, so the child writes nowhere.
-  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+// What every import child does first, with system calls only (it may run between fork and
+// exec): stdout and stderr to `null_fd` (some importers print, OpenGEX's parser does, and the
+// CLI's output is its own: a report or one line of error), death with the waiting parent (so a
+// killed CLI leaves no runaway import; kept across exec), and no core file.
+void isolate_child(int null_fd) {
   if (null_fd >= 0) {
     ::dup2(null_fd, STDOUT_FILENO);
     ::dup2(null_fd, STDERR_FILENO);
   }
-  // Dies with the process that waits for it, so that a killed CLI leaves no runaway import.
   ::prctl(PR_SET_PDEATHSIG, SIGKILL);
   const rlimit no_core{0, 0};
   ::setrlimit(RLIMIT_CORE, &no_core);
-  serve_import(fd, path, options, memory_mib);
 }
 
 std::string signal_name(int sig) {
@@ -139,26 +136,22 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
   const std::string memory = std::to_string(limits.memory_mib);
   const char* argv[] = {helper.c_str(), memory.c_str(), options.preserve_fbx_pivots ? "1" : "0", path.c_str(),
                         nullptr};
-  const int null_fd = helper.empty() ? -1 : ::open("/dev/null", O_WRONLY | O_CLOEXEC);
+  const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   std::fflush(nullptr);  // nothing buffered may be written twice
   const pid_t pid = ::fork();
   if (pid < 0) {
+    const int why = errno;
     ::close(fds[0]);
     ::close(fds[1]);
-    result.error = std::string("cannot start the import process: ") + std::strerror(errno);
+    if (null_fd >= 0) ::close(null_fd);
+    result.error = std::string("cannot start the import process: ") + std::strerror(why);
     return result;
   }
   if (pid == 0) {
-    if (helper.empty()) run_forked_child(fds[1], path, options, limits.memory_mib);
-    // The answer goes to fd 3 (dup2 clears close-on-exec there); stdout and stderr to /dev/null.
-    ::dup2(fds[1], 3);
-    if (null_fd >= 0) {
-      ::dup2(null_fd, STDOUT_FILENO);
-      ::dup2(null_fd, STDERR_FILENO);
-    }
-    ::prctl(PR_SET_PDEATHSIG, SIGKILL);  // kept across exec
-    const rlimit no_core{0, 0};
-    ::setrlimit(RLIMIT_CORE, &no_core);
+    isolate_child(null_fd);
+    // No helper: the import runs in this fork itself.
+    if (helper.empty()) serve_import(fds[1], path, options, limits.memory_mib);
+    ::dup2(fds[1], 3);  // the helper's answer goes to fd 3 (dup2 clears close-on-exec there)
     ::execv(argv[0], const_cast<char* const*>(argv));
     ::_exit(127);
   }

@@ -93,21 +93,18 @@ std::atomic<bool> g_serial{false};
 void run_parallel_for_serially() { g_serial = true; }
 
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body) {
-  if (g_serial) {
-    ScopedFlushDenormals flush;
-    if (count > 0) body(0, count);
-    return;
-  }
-  Pool& pool = Pool::instance();
+  // g_serial is tested before Pool::instance(), which would start the workers.
+  Pool* pool = g_serial ? nullptr : &Pool::instance();
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
-  const unsigned parts = static_cast<unsigned>(std::min<size_t>(pool.size(), std::max<size_t>(by_size, 1)));
-  if (parts <= 1 || !pool.usable()) {
+  const unsigned parts =
+      pool ? static_cast<unsigned>(std::min<size_t>(pool->size(), std::max<size_t>(by_size, 1))) : 1;
+  if (parts <= 1 || !pool->usable()) {
     ScopedFlushDenormals flush;
     if (count > 0) body(0, count);
     return;
   }
   const size_t chunk = (count + parts - 1) / parts;
-  pool.run(parts, [&](unsigned part) {
+  pool->run(parts, [&](unsigned part) {
     ScopedFlushDenormals flush;  // per thread: workers do not share the caller's SSE state
     const size_t begin = part * chunk, end = std::min(count, begin + chunk);
     if (begin < end) body(begin, end);

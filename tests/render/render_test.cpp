@@ -166,16 +166,21 @@ TEST(RenderArm, SameRenderTwiceIsIdentical) {
   EXPECT_TRUE(a.rgba == b.rgba);
 }
 
-TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
-  const std::string dir = testing::TempDir() + "/rigscope_bad_shaders_" + std::to_string(getpid());
+// A copy of the shaders in a fresh folder named `name`, with `file` replaced by `source`.
+std::string broken_shader_dir(const std::string& name, const char* file, const char* source) {
+  const std::string dir = testing::TempDir() + "/" + name + "_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
   for (const char* f : {"skinned.vert", "skinned.frag", "flat.vert", "flat.frag"})
     std::filesystem::copy_file(std::string(RIGSCOPE_SHADER_SOURCE_DIR) + "/" + f, dir + "/" + f,
                                std::filesystem::copy_options::overwrite_existing);
-  {
-    std::ofstream broken(dir + "/skinned.frag", std::ios::trunc);
-    broken << "#version 330 core\nout vec4 frag_color;\nvoid main() {\n  frag_color = undeclared_thing;\n}\n";
-  }
+  std::ofstream(dir + "/" + file, std::ios::trunc) << source;
+  return dir;
+}
+
+TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
+  const std::string dir =
+      broken_shader_dir("rigscope_bad_shaders", "skinned.frag",
+                        "#version 330 core\nout vec4 frag_color;\nvoid main() {\n  frag_color = undeclared_thing;\n}\n");
   const std::string err = testing::TempDir() + "/rigscope_bad_shaders.err";
   const std::string cmd = "RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' render demo:arm --output '" + dir +
                           "/x.png' >/dev/null 2>'" + err + "'";
@@ -200,12 +205,8 @@ std::pair<int, std::string> run_with_stderr(const std::string& command) {
 }
 
 TEST(EditorErrors, ABrokenShaderIsNamedOnStderrAndTheEditorExitsTwo) {
-  const std::string dir = testing::TempDir() + "/rigscope_editor_bad_shaders_" + std::to_string(getpid());
-  std::filesystem::create_directories(dir);
-  for (const char* f : {"skinned.vert", "skinned.frag", "flat.vert", "flat.frag"})
-    std::filesystem::copy_file(std::string(RIGSCOPE_SHADER_SOURCE_DIR) + "/" + f, dir + "/" + f,
-                               std::filesystem::copy_options::overwrite_existing);
-  std::ofstream(dir + "/flat.vert", std::ios::trunc) << "#version 330 core\nvoid main() { gl_Position = nope; }\n";
+  const std::string dir = broken_shader_dir("rigscope_editor_bad_shaders", "flat.vert",
+                                            "#version 330 core\nvoid main() { gl_Position = nope; }\n");
   const auto [code, err] =
       run_with_stderr("RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' demo:arm --frames=3");
   EXPECT_EQ(code, 2);
