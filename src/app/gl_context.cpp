@@ -1,8 +1,16 @@
 #include "app/gl_context.h"
 
+#include "app/address_sanitizer.h"
+
+#include <dlfcn.h>
+#include <link.h>
+
 #include <chrono>
 #include <cstdlib>
+#include <cstring>
+#include <string>
 #include <thread>
+#include <vector>
 
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
@@ -14,6 +22,25 @@ namespace {
 std::string g_glfw_error;
 
 void on_glfw_error(int, const char* description) { g_glfw_error = description ? description : "unknown"; }
+
+// LeakSanitizer names a leak's frames at exit, after glfwTerminate has unloaded the GL driver
+// (Mesa's *_dri.so); frames in an unloaded library cannot be named, so no suppression can match
+// the blocks Mesa leaves behind. In leak-checked builds the driver is kept loaded to the end.
+// Elsewhere this does nothing.
+void keep_gl_driver_loaded() {
+#if RIGSCOPE_ADDRESS_SANITIZER
+  std::vector<std::string> drivers;
+  dl_iterate_phdr(
+      [](dl_phdr_info* info, std::size_t, void* found) {
+        if (info->dlpi_name && std::strstr(info->dlpi_name, "_dri.so"))
+          static_cast<std::vector<std::string>*>(found)->emplace_back(info->dlpi_name);
+        return 0;
+      },
+      &drivers);
+  // Outside the iteration, which holds the loader's lock. The handle is never closed.
+  for (const std::string& driver : drivers) dlopen(driver.c_str(), RTLD_NOW | RTLD_NOLOAD | RTLD_NODELETE);
+#endif
+}
 
 }  // namespace
 
@@ -51,6 +78,7 @@ bool GlContext::create(int width, int height, const char* title, bool visible, s
     return false;
   }
   glfwMakeContextCurrent(window_);
+  keep_gl_driver_loaded();
   if (!gladLoadGL(glfwGetProcAddress)) {
     *error = "cannot load the OpenGL 3.3 functions";
     return false;
