@@ -15,7 +15,7 @@ endif()
 option(RIGSCOPE_WERROR "Treat compiler warnings as errors (on in CI)" OFF)
 option(RIGSCOPE_BUILD_TESTS "Build the GoogleTest suite" ON)
 option(RIGSCOPE_BUILD_BENCH "Build the Google Benchmark suite" ON)
-option(RIGSCOPE_FUZZ "Build only the libFuzzer targets (fuzz/; needs clang, see scripts/fuzz.sh)" OFF)
+option(RIGSCOPE_FUZZ "Also build the libFuzzer targets (fuzz/; needs clang, see scripts/sanitized_tree.sh)" OFF)
 
 # Warnings for the project's own code only (third_party targets keep upstream's defaults).
 add_library(rigscope_warnings INTERFACE)
@@ -29,18 +29,15 @@ find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)
 
-if(RIGSCOPE_FUZZ)
-  add_subdirectory(src)
-  add_subdirectory(fuzz)
-  return()
-endif()
-
 find_package(CLI11 REQUIRED)
 find_package(OpenGL REQUIRED)
 find_package(glfw3 REQUIRED)
 
 add_subdirectory(third_party)
 add_subdirectory(src)
+if(RIGSCOPE_FUZZ)
+  add_subdirectory(fuzz)
+endif()
 
 if(RIGSCOPE_BUILD_TESTS)
   enable_testing()

@@ -1,5 +1,6 @@
-# libFuzzer targets (issue 5): built by scripts/fuzz.sh in their own tree with clang-14, the
-# whole of rig/ and io/ instrumented with AddressSanitizer and UndefinedBehaviorSanitizer.
+# libFuzzer targets (issue 5): built in the sanitized tree (scripts/sanitized_tree.sh: clang-14,
+# everything instrumented for AddressSanitizer, UndefinedBehaviorSanitizer and libFuzzer's
+# coverage), so that the fuzzers see rig/ and io/ the way the sanitized test suite does.
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
   message(FATAL_ERROR "RIGSCOPE_FUZZ needs clang (CXX=clang++-14)")
 endif()

@@ -1,25 +1,20 @@
 #!/usr/bin/env bash
 # Builds the two libFuzzer targets (fuzz/) with clang-14, AddressSanitizer and
-# UndefinedBehaviorSanitizer, and runs each for SECONDS (default 60):
+# UndefinedBehaviorSanitizer (scripts/sanitized_tree.sh), and runs each for SECONDS:
 #   fuzz_scene   aiScenes built from the fuzz input, through rigscope's conversion and everything
 #                after it; any crash or sanitizer report fails the run.
 #   fuzz_import  files through Assimp's ReadFileFromMemory, seeded with the real skinned models;
 #                crashes are kept (fork mode) and each is replayed: one whose stack reaches
 #                rigscope's code before Assimp's fails the run, the others are Assimp's own and
 #                are listed (docs/ROBUSTNESS.md).
-# Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]
+# Usage: scripts/fuzz.sh [SECONDS] [BUILD_DIR]   (default: 60, build-sanitize: the tree
+# scripts/sanitize.sh builds, so that after it only the two targets are left to link)
 set -euo pipefail
 cd "$(dirname "$0")/.."
 seconds=${1:-60}
-build_dir=${2:-build-fuzz}
-jobs=$(nproc 2>/dev/null || echo 2)
-flags="-fsanitize=fuzzer-no-link,address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer"
-CC=clang-14 CXX=clang++-14 cmake -S . -B "$build_dir" -G Ninja -DRIGSCOPE_FUZZ=ON -DCMAKE_BUILD_TYPE=RelWithDebInfo \
-  -DCMAKE_C_FLAGS="$flags" -DCMAKE_CXX_FLAGS="$flags" >/dev/null
-cmake --build "$build_dir" -j "$jobs"
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1"
-export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
-export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
+build_dir=${2:-build-sanitize}
+source scripts/sanitized_tree.sh
+build_sanitized_tree "$build_dir" fuzz_scene fuzz_import
 out="$build_dir/fuzz-run"
 rm -rf "$out"
 mkdir -p "$out/scene-corpus" "$out/scene-crashes" "$out/import-corpus" "$out/import-seeds" "$out/import-crashes"

@@ -43,11 +43,6 @@ set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -f
 # The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
 set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
-# The fuzz build (fuzz/, clang with libFuzzer) needs only the core and the importer.
-if(RIGSCOPE_FUZZ)
-  return()
-endif()
-
 # src/render: OpenGL 3.3 drawing (knows rig/, never ImGui).
 find_package(PkgConfig REQUIRED)
 pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)

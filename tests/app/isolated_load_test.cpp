@@ -7,6 +7,7 @@
 
 #include <gtest/gtest.h>
 
+#include "app/address_sanitizer.h"
 #include "io/test_models.h"
 
 namespace {
@@ -111,8 +112,9 @@ TEST(IsolatedLoad, TheMemoryLimitHolds) {
   limits.memory_mib = 64;
   const io::LoadResult r = app::load_isolated(kModels + "/invalid/OutOfMemory.off", {}, limits);
   EXPECT_FALSE(r.ok());
-#if defined(__SANITIZE_ADDRESS__)
-  // AddressSanitizer's allocator aborts the child when the limit refuses it memory.
+#if RIGSCOPE_ADDRESS_SANITIZER
+  // AddressSanitizer's operator new cannot throw: when the limit refuses it memory it reports
+  // and aborts the child (allocator_may_return_null covers only malloc and nothrow new).
   EXPECT_NE(r.error.find("the importer crashed (signal 6"), std::string::npos) << r.error;
 #else
   EXPECT_NE(r.error.find("more memory than the import may take (64 MiB)"), std::string::npos) << r.error;
