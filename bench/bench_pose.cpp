@@ -61,12 +61,27 @@ void run_tutorial(benchmark::State& state, bool scrub) {
   set_counters(state, joints);
 }
 
+// The finiteness pass every evaluation ends with (rig::all_finite over the skinning matrices),
+// alone: its share of an evaluation.
+void BM_PoseFiniteCheck(benchmark::State& state) {
+  const int joints = static_cast<int>(state.range(0));
+  const rig::Rig& r = bench::synthetic(2000, joints);
+  rig::Pose pose;
+  pose.reset(r.skeleton, &r.clips[0]);
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(rig::all_finite(pose.skinning().data(), joints));
+    benchmark::ClobberMemory();
+  }
+  set_counters(state, joints);
+}
+
 void BM_PoseForward(benchmark::State& s) { run_pose(s, false); }
 void BM_PoseScrub(benchmark::State& s) { run_pose(s, true); }
 void BM_TutorialForward(benchmark::State& s) { run_tutorial(s, false); }
 void BM_TutorialScrub(benchmark::State& s) { run_tutorial(s, true); }
 
 BENCHMARK(BM_PoseForward)->Apply(args);
+BENCHMARK(BM_PoseFiniteCheck)->Apply(args);
 BENCHMARK(BM_PoseScrub)->Apply(args);
 BENCHMARK(BM_TutorialForward)->Apply(args);
 BENCHMARK(BM_TutorialScrub)->Apply(args);

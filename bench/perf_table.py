@@ -51,17 +51,19 @@ def main():
     print()
     print("### (b) Pose evaluation per frame (sampling + local-to-model + skinning matrices)")
     print()
-    print("| joints | forward ns/joint | scrub ns/joint | scrub / forward | tutorial forward ns/joint | tutorial scrub ns/joint | speed-up forward | speed-up scrub |")
-    print("|---|---|---|---|---|---|---|---|")
+    print("| joints | forward ns/joint | scrub ns/joint | scrub / forward | tutorial forward ns/joint | tutorial scrub ns/joint | speed-up forward | speed-up scrub | finite check ns/joint (share of forward) |")
+    print("|---|---|---|---|---|---|---|---|---|")
     for j in (20, 65, 256, 1024):
         f, s = med.get("BM_PoseForward/%d" % j), med.get("BM_PoseScrub/%d" % j)
         tf, ts = med.get("BM_TutorialForward/%d" % j), med.get("BM_TutorialScrub/%d" % j)
         if not (f and s and tf and ts):
             continue
         pj = lambda b: b["per_joint"] * 1e9
-        print("| %d | %.1f (%s) | %.1f (%s) | %.2f | %.1f | %.1f | %.1fx | %.1fx |" % (
+        fc = med.get("BM_PoseFiniteCheck/%d" % j)
+        check = "%.2f (%.0f%%)" % (pj(fc), 100.0 * pj(fc) / pj(f)) if fc else "-"
+        print("| %d | %.1f (%s) | %.1f (%s) | %.2f | %.1f | %.1f | %.1fx | %.1fx | %s |" % (
             j, pj(f), spread(cv, "BM_PoseForward/%d" % j), pj(s), spread(cv, "BM_PoseScrub/%d" % j), pj(s) / pj(f),
-            pj(tf), pj(ts), pj(tf) / pj(f), pj(ts) / pj(s)))
+            pj(tf), pj(ts), pj(tf) / pj(f), pj(ts) / pj(s), check))
     print()
     print("### (c) CPU skinning of positions and normals, 50k vertices, one core")
     print()

@@ -1,7 +1,7 @@
 #pragma once
 // What both fuzz targets do with a converted rig: everything the editor does per frame or per
 // switch (sampling every clip, the pose, every weighting scheme, packing and both CPU skinners),
-// and the check that no NaN or infinity comes out of any of it.
+// and the checks that no NaN or infinity comes out of the computed weights and the poses.
 
 #include <cmath>
 #include <cstdio>
@@ -13,12 +13,20 @@
 #include "rig/sampler.h"
 #include "rig/schemes.h"
 #include "rig/skinning.h"
+#include "rig/transform.h"
 
 namespace fuzz {
 
 [[noreturn]] inline void fail(const char* what) {
   std::fprintf(stderr, "fuzz: %s\n", what);
   std::abort();
+}
+
+// Whatever the keys, a pose hands on finite model and skinning matrices (rig::Pose holds joints
+// that overflow).
+inline void check_finite(const rig::Pose& pose) {
+  for (size_t j = 0; j < pose.skinning().size(); ++j)
+    if (!rig::is_finite(pose.model()[j]) || !rig::is_finite(pose.skinning()[j])) fail("a pose matrix is not finite");
 }
 
 inline void exercise(const rig::Rig& rig) {
@@ -41,12 +49,17 @@ inline void exercise(const rig::Rig& rig) {
   // every scheme for the first clips only: a file may hold thousands of clips, and the editor
   // plays one at a time.
   rig::Pose pose;
+  pose.reset(s, nullptr);
+  pose.evaluate_bind(s);
+  check_finite(pose);
   for (size_t c = 0; c <= rig.clips.size(); ++c) {
     const rig::Clip* clip = c < rig.clips.size() ? &rig.clips[c] : nullptr;
     pose.reset(s, clip);
+    check_finite(pose);
     for (float t : {-1.0f, 0.0f, 0.01f, 0.5f, 1.0f, 3.0f, 1e9f}) {
       if (clip) {
         pose.evaluate(s, *clip, t, (c & 1) != 0);
+        check_finite(pose);
         for (int j = 0; j < s.joint_count() && j < 64; ++j) rig::probe_joint(*clip, s, j, t);
       }
       if (c >= 3 && clip) continue;

@@ -4,6 +4,7 @@
 
 #include "rig/denormals.h"
 #include "rig/mat4_product.h"
+#include "rig/transform.h"
 
 namespace rig {
 
@@ -20,6 +21,14 @@ void local_to_model(const int32_t* parents, int count, const glm::mat4* local, g
 
 void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning) {
   for (int i = 0; i < count; ++i) multiply(model[i], inverse_bind[i], &skinning[i]);
+}
+
+// x * 0 is 0 for a finite x and NaN for an infinity or NaN, and a NaN survives every later
+// addition: one pass, no branches.
+bool all_finite(const glm::mat4* m, int count) {
+  glm::vec4 acc(0.0f);
+  for (int i = 0; i < count; ++i) acc += m[i][0] * 0.0f + m[i][1] * 0.0f + m[i][2] * 0.0f + m[i][3] * 0.0f;
+  return acc == acc;
 }
 
 namespace {
@@ -60,6 +69,31 @@ void model_and_skinning(const Skeleton& skeleton, const glm::mat4* local, glm::m
 
 }  // namespace
 
+int Pose::hold_overflowed_joints(const Skeleton& skeleton) {
+  const int n = skeleton.joint_count();
+  held_joints_ = 0;
+  if (all_finite(skinning_.data(), n)) return 0;
+  // Rare: finite but huge keys or rest transforms overflowed in a product. In parent-before-child
+  // order, a joint whose model matrix is not finite takes its parent's frame (a root, the
+  // identity); its children are recomputed from it and keep their own offsets.
+  for (int i = 0; i < n; ++i) {
+    const int32_t p = skeleton.parents[i];
+    if (is_finite(skinning_[i]) && is_finite(model_[i])) continue;
+    glm::mat4 model = p < 0 ? local_[i] : model_[p] * local_[i];
+    if (!is_finite(model)) {
+      model = p < 0 ? glm::mat4(1.0f) : model_[p];
+      ++held_joints_;
+    }
+    model_[i] = model;
+    skinning_[i] = model * skeleton.inverse_bind[i];
+    if (!is_finite(skinning_[i])) {
+      skinning_[i] = glm::mat4(1.0f);
+      ++held_joints_;
+    }
+  }
+  return held_joints_;
+}
+
 void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   const size_t n = static_cast<size_t>(skeleton.joint_count());
   local_.assign(n, glm::mat4(1.0f));
@@ -73,12 +107,14 @@ void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bo
   ScopedFlushDenormals flush;
   sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
+  hold_overflowed_joints(skeleton);
 }
 
 void Pose::evaluate_rest(const Skeleton& skeleton) {
   const int n = skeleton.joint_count();
   for (int i = 0; i < n; ++i) local_[i] = skeleton.rest_local[i];
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
+  hold_overflowed_joints(skeleton);
 }
 
 void Pose::evaluate_bind(const Skeleton& skeleton) {
@@ -93,6 +129,7 @@ void Pose::evaluate_bind(const Skeleton& skeleton) {
     local_[i] = p < 0 ? model_[i] : glm::inverse(model_[p]) * model_[i];
   }
   skinning_matrices(n, model_.data(), skeleton.inverse_bind.data(), skinning_.data());
+  hold_overflowed_joints(skeleton);
 }
 
 }  // namespace rig

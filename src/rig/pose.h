@@ -21,8 +21,13 @@ void local_to_model(const int32_t* parents, int count, const glm::mat4* local, g
 // model-space position. All pointers hold `count` matrices.
 void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning);
 
+// True when every element of the `count` matrices is finite (no infinity, no NaN); what a Pose
+// checks after each evaluation, at the cost of one multiply-add per element.
+bool all_finite(const glm::mat4* m, int count);
+
 // The per-rig pose state: local, model and skinning matrices plus the sampling cursor. reset()
-// allocates; the evaluate functions allocate nothing and leave all three arrays filled.
+// allocates; the evaluate functions allocate nothing and leave all three arrays filled, with
+// finite model and skinning matrices even when huge keys overflow (see held_joints).
 class Pose {
  public:
   // Sizes the buffers for `skeleton` and, if given, the cursor for `clip`; leaves the rest pose.
@@ -39,9 +44,17 @@ class Pose {
   const std::vector<glm::mat4>& local() const { return local_; }
   const std::vector<glm::mat4>& model() const { return model_; }
   const std::vector<glm::mat4>& skinning() const { return skinning_; }
+  // How many joints the last evaluation held at their parent's frame (or the identity) because
+  // their matrices overflowed to infinity or NaN; 0 for any ordinary rig.
+  int held_joints() const { return held_joints_; }
 
  private:
+  // After each evaluation: one branch-free finiteness pass over the skinning matrices, and only if
+  // it fails, the repair described at held_joints. Returns held_joints().
+  int hold_overflowed_joints(const Skeleton& skeleton);
+
   std::vector<glm::mat4> local_, model_, skinning_;
+  int held_joints_ = 0;
   SamplingCursor cursor_;
 };
 

@@ -5,6 +5,7 @@
 #include <gtest/gtest.h>
 
 #include "rig/clip_fixture.h"
+#include "rig/transform.h"
 #include "test_math.h"
 
 namespace {
@@ -60,6 +61,35 @@ TEST(Pose, EvaluateRotatesChildrenWithTheirParent) {
   pose.evaluate(s, c, 1.5f, true);
   const float h = std::sqrt(0.5f);
   EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1 + h, h, 0), 1e-5f));
+}
+
+TEST(Pose, JointsWhoseMatricesOverflowAreHeldAtTheirParent) {
+  // Two finite scales of 1e30 in a row multiply past the float range at joint 2.
+  rig::Skeleton s = fixture::chain(4);
+  const glm::mat4 huge = glm::scale(glm::mat4(1.0f), glm::vec3(1e30f));
+  s.rest_local[1] = s.rest_local[1] * huge;
+  s.rest_local[2] = s.rest_local[2] * huge;
+  rig::Pose pose;
+  pose.reset(s, nullptr);
+  EXPECT_EQ(pose.held_joints(), 1);
+  for (int i = 0; i < 4; ++i) {
+    EXPECT_TRUE(rig::is_finite(pose.model()[i])) << i;
+    EXPECT_TRUE(rig::is_finite(pose.skinning()[i])) << i;
+  }
+  EXPECT_EQ(pose.model()[2], pose.model()[1]);
+  // Its child is placed from the held frame and keeps its own offset.
+  EXPECT_EQ(pose.model()[3], pose.model()[1] * s.rest_local[3]);
+
+  // The same through a clip's keys, and an ordinary pose of the same skeleton holds nothing.
+  const rig::Skeleton plain = fixture::chain(4);
+  rig::Clip c = fixture::empty_clip(4, 1.0f);
+  fixture::key_scale(&c, 1, {0.0f, 1.0f}, {glm::vec3(1e30f), glm::vec3(1e30f)});
+  fixture::key_scale(&c, 2, {0.0f, 1.0f}, {glm::vec3(1e30f), glm::vec3(1e30f)});
+  pose.reset(plain, &c);
+  EXPECT_EQ(pose.held_joints(), 0);
+  pose.evaluate(plain, c, 0.5f, false);
+  EXPECT_EQ(pose.held_joints(), 1);
+  for (const glm::mat4& m : pose.skinning()) EXPECT_TRUE(rig::is_finite(m));
 }
 
 }  // namespace
