@@ -24,19 +24,27 @@ echo "== fuzz_scene, $seconds s"
   -print_final_stats=1 -artifact_prefix="$out/scene-crashes/" "$out/scene-corpus" 2>&1 | tail -n 12 || true
 
 # Seeds: each skinned model of the core issue, prefixed with its format's index in fuzz_import's
-# hint table (x fbx gltf glb md5mesh smd dae iqm).
+# hint table (kHints in fuzz/fuzz_import.cpp: the same formats in the same order).
+hints=(x fbx gltf glb md5mesh smd dae iqm)
 models=/usr/share/assimp/models
-seed() { { printf "\\$(printf '%03o' "$1")"; cat "$2"; } > "$out/import-seeds/$(basename "$2")"; }
-seed 0 "$models/X/Testwuson.X"; seed 0 "$models/X/BCN_Epileptic.X"; seed 0 "$models/X/anim_test.x"
-seed 1 "$models/FBX/animation_with_skeleton.fbx"; seed 1 "$models/FBX/huesitos.fbx"
-seed 2 "$models/glTF2/simple_skin/simple_skin.gltf"; seed 4 "$models/MD5/SimpleCube.md5mesh"
-seed 5 "$models/SMD/WusonSMD.smd"
-for f in ../shared/models/cesium_man.gltf ../shared/models/rigged_simple.gltf; do [ -f "$f" ] && seed 2 "$f"; done
+seed() {
+  local i
+  for i in "${!hints[@]}"; do [ "${hints[$i]}" = "$1" ] && break; done
+  { printf "\\$(printf '%03o' "$i")"; cat "$2"; } > "$out/import-seeds/$(basename "$2")"
+}
+seed x "$models/X/Testwuson.X"; seed x "$models/X/BCN_Epileptic.X"; seed x "$models/X/anim_test.x"
+seed fbx "$models/FBX/animation_with_skeleton.fbx"; seed fbx "$models/FBX/huesitos.fbx"
+seed gltf "$models/glTF2/simple_skin/simple_skin.gltf"; seed md5mesh "$models/MD5/SimpleCube.md5mesh"
+seed smd "$models/SMD/WusonSMD.smd"
+for f in ../shared/models/cesium_man.gltf ../shared/models/rigged_simple.gltf; do [ -f "$f" ] && seed gltf "$f"; done
 
 echo "== fuzz_import, $seconds s"
 "$build_dir/fuzz/fuzz_import" -fork=1 -ignore_crashes=1 -ignore_timeouts=1 -ignore_ooms=1 \
   -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 -max_len=200000 \
-  -artifact_prefix="$out/import-crashes/" "$out/import-corpus" "$out/import-seeds" 2>&1 | tail -n 6 || true
+  -artifact_prefix="$out/import-crashes/" "$out/import-corpus" "$out/import-seeds" > "$out/import.log" 2>&1 || true
+# Fork mode's status lines count the executions of all its jobs: the last one is the total.
+grep -E '^#[0-9]+' "$out/import.log" | tail -n 1
+tail -n 2 "$out/import.log"
 echo "import corpus: $(ls "$out/import-corpus" | wc -l) inputs"
 
 # Replay every kept input (crash-, leak-, timeout-, oom-): the first frame in Assimp's code or in
@@ -50,7 +58,9 @@ for kept in "$out"/import-crashes/*; do
   owner=$(printf '%s\n' "$frames" | grep -m1 -oE 'libassimp|/src/(io|rig)/')
   reason=$(printf '%s\n' "$report" | grep -m1 -E 'ERROR: |runtime error|deadly signal|ALARM|out-of-memory')
   if [ "$owner" = "libassimp" ]; then
-    echo "Assimp's own: $(basename "$kept"): $reason"
+    where=$(printf '%s\n' "$frames" | grep -m1 -oE 'in (Assimp|ODDLParser|o3dgc|p2t|irr)[A-Za-z0-9_:]*' || true)
+    format=${hints[$(( $(od -An -tu1 -N1 "$kept") % ${#hints[@]} ))]}
+    echo "Assimp's own, .$format: $(basename "$kept"): $reason ${where:+(first named frame: ${where#in })}"
     theirs=$((theirs + 1))
   else
     echo "rigscope's (or unattributed): $(basename "$kept"): $reason"
