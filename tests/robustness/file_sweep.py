@@ -15,6 +15,7 @@ import os
 import random
 import subprocess
 import sys
+import time
 
 SEED = 20261214  # the mutation corpus is the same on every run
 
@@ -57,6 +58,13 @@ def mutation_corpus(models, work):
 
 def reject_constant(value):
     raise ValueError("the report holds " + value)
+
+
+def timed_check(kind, cmd, path, limit):
+    """Returns (a failure sentence or None, the seconds the run took)."""
+    start = time.monotonic()
+    failure = check(kind, cmd, path, limit)
+    return failure, time.monotonic() - start
 
 
 def check(kind, cmd, path, limit):
@@ -107,13 +115,16 @@ def main():
             out = os.path.join(args.work, "render-%d.png" % len(jobs))
             jobs.append(("render", [args.rigscope, "render", path, "--output", out, "--resolution", "160,120"], path))
     failures = []
+    slowest = (0.0, "")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
-        for result in pool.map(lambda j: check(j[0], j[1], j[2], args.limit), jobs):
+        for job, (result, seconds) in zip(jobs, pool.map(lambda j: timed_check(j[0], j[1], j[2], args.limit), jobs)):
+            slowest = max(slowest, (seconds, "%s %s" % (job[0], job[2])))
             if result:
                 failures.append(result)
                 print(result, flush=True)
-    print("file sweep: %d files (%d mutants), %d runs, %d failures" %
-          (len(files), len(files) - len(files_under(args.folders)), len(jobs), len(failures)))
+    print("file sweep: %d files (%d mutants), %d runs, %d failures; slowest run %.1f s of the %g s allowed (%s)" %
+          (len(files), len(files) - len(files_under(args.folders)), len(jobs), len(failures), slowest[0],
+           args.limit, slowest[1]))
     return 1 if failures else 0
 
 
