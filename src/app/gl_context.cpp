@@ -1,7 +1,5 @@
 #include "app/gl_context.h"
 
-#include "app/address_sanitizer.h"
-
 #include <dlfcn.h>
 #include <link.h>
 
@@ -14,6 +12,8 @@
 
 #include <glad/gl.h>
 #include <GLFW/glfw3.h>
+
+#include "app/address_sanitizer.h"
 
 namespace app {
 

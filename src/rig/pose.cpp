@@ -80,16 +80,15 @@ int Pose::hold_overflowed_joints(const Skeleton& skeleton) {
     const int32_t p = skeleton.parents[i];
     if (is_finite(skinning_[i]) && is_finite(model_[i])) continue;
     glm::mat4 model = p < 0 ? local_[i] : model_[p] * local_[i];
-    if (!is_finite(model)) {
-      model = p < 0 ? glm::mat4(1.0f) : model_[p];
-      ++held_joints_;
-    }
+    bool held = !is_finite(model);
+    if (held) model = p < 0 ? glm::mat4(1.0f) : model_[p];
     model_[i] = model;
     skinning_[i] = model * skeleton.inverse_bind[i];
     if (!is_finite(skinning_[i])) {
       skinning_[i] = glm::mat4(1.0f);
-      ++held_joints_;
+      held = true;
     }
+    held_joints_ += held ? 1 : 0;
   }
   return held_joints_;
 }

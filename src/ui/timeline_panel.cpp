@@ -9,11 +9,25 @@
 
 namespace ui {
 
+namespace {
+
+// The pose held joints whose matrices overflowed (rig::Pose::held_joints): say so.
+void draw_held_joints(const app::EditorState& s) {
+  if (const int held = s.session.pose().held_joints())
+    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f),
+                       "%d joints overflowed the float range in this pose (huge keys or transforms): each is held at "
+                       "its parent",
+                       held);
+}
+
+}  // namespace
+
 void draw_timeline_panel(app::EditorState& s) {
   place_next(Slot::kTimeline);
   ImGui::Begin("Timeline");
   if (!s.session.loaded() || s.session.rig().clips.empty()) {
     ImGui::TextDisabled("No animation in this file: the rest pose is shown.");
+    if (s.session.loaded()) draw_held_joints(s);
     ImGui::End();
     return;
   }
@@ -83,10 +97,7 @@ void draw_timeline_panel(app::EditorState& s) {
   const double fps = c->ticks_per_second <= 120.0 ? c->ticks_per_second : 30.0;
   ImGui::Text("%.3f / %.3f s   frame %.1f / %.1f at %.4g fps   tick %.1f / %.6g   %zu keys on the selected joint",
               p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks, s.key_times.size());
-  if (const int held = s.session.pose().held_joints())
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f),
-                       "%d joints overflowed the float range at this time (huge keys): each is held at its parent",
-                       held);
+  draw_held_joints(s);
   ImGui::End();
 }
 
