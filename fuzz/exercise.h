@@ -13,7 +13,6 @@
 #include "rig/sampler.h"
 #include "rig/schemes.h"
 #include "rig/skinning.h"
-#include "rig/transform.h"
 
 namespace fuzz {
 
@@ -25,8 +24,9 @@ namespace fuzz {
 // Whatever the keys, a pose hands on finite model and skinning matrices (rig::Pose holds joints
 // that overflow).
 inline void check_finite(const rig::Pose& pose) {
-  for (size_t j = 0; j < pose.skinning().size(); ++j)
-    if (!rig::is_finite(pose.model()[j]) || !rig::is_finite(pose.skinning()[j])) fail("a pose matrix is not finite");
+  const int n = static_cast<int>(pose.skinning().size());
+  if (!rig::all_finite(pose.model().data(), n) || !rig::all_finite(pose.skinning().data(), n))
+    fail("a pose matrix is not finite");
 }
 
 inline void exercise(const rig::Rig& rig) {

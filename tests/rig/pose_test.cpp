@@ -1,5 +1,9 @@
 #include "rig/pose.h"
 
+#include <cmath>
+#include <limits>
+#include <vector>
+
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -61,6 +65,18 @@ TEST(Pose, EvaluateRotatesChildrenWithTheirParent) {
   pose.evaluate(s, c, 1.5f, true);
   const float h = std::sqrt(0.5f);
   EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1 + h, h, 0), 1e-5f));
+}
+
+TEST(AllFinite, FindsAnyInfinityOrNaNAndAcceptsHugeFiniteValues) {
+  std::vector<glm::mat4> m(5, glm::mat4(1.0f));
+  m[2][3][1] = 3e38f;  // the largest floats are finite, and x * 0 of them does not overflow
+  EXPECT_TRUE(rig::all_finite(m.data(), 5));
+  m[4][1][2] = std::numeric_limits<float>::infinity();
+  EXPECT_FALSE(rig::all_finite(m.data(), 5));
+  EXPECT_TRUE(rig::all_finite(m.data(), 4));  // only `count` matrices are read
+  m[4][1][2] = 0.0f;
+  m[0][0][0] = std::nanf("");
+  EXPECT_FALSE(rig::all_finite(m.data(), 5));
 }
 
 TEST(Pose, JointsWhoseMatricesOverflowAreHeldAtTheirParent) {
