@@ -1,7 +1,10 @@
 // rigscope's command line: subcommands parsed with CLI11.
 
+#include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <map>
+#include <string>
 
 #include <CLI/CLI.hpp>
 
@@ -27,6 +30,24 @@ const std::map<std::string, app::CameraView> kCameraNames = {{"three-quarter", a
                                                              {"side", app::CameraView::kSide},
                                                              {"top", app::CameraView::kTop}};
 
+// Accepts the names in `names` (any case) and stores their values. --help and the error for any
+// other word list the names alone: CLI11's own text would print the enum values, single bytes, as
+// characters (a 0 cut its message short).
+template <class T>
+CLI::Validator one_of(const std::map<std::string, T>& names) {
+  std::string shown;
+  for (const auto& entry : names) shown += (shown.empty() ? "" : ", ") + entry.first;
+  shown = "{" + shown + "}";
+  const CLI::Validator convert = CLI::CheckedTransformer(names, CLI::ignore_case);
+  return CLI::Validator(
+      [names, shown, convert](std::string& value) {
+        std::string lower = value;
+        std::transform(lower.begin(), lower.end(), lower.begin(), [](unsigned char c) { return std::tolower(c); });
+        return names.count(lower) ? convert(value) : "'" + value + "' is not one of " + shown;
+      },
+      shown);
+}
+
 // The options several subcommands share, defined once.
 void add_source(CLI::App* cmd, std::string* source) {
   cmd->add_option("FILE", *source, "Model file, demo:arm / demo:mannequin / demo:tentacle, or synthetic:VxJ")
@@ -34,12 +55,12 @@ void add_source(CLI::App* cmd, std::string* source) {
 }
 void add_scheme(CLI::App* cmd, rig::Scheme* scheme, const char* default_name) {
   cmd->add_option("--scheme", *scheme, "Weighting scheme: authored, nearest or two-bone")
-      ->transform(CLI::CheckedTransformer(kSchemeNames, CLI::ignore_case))
+      ->transform(one_of(kSchemeNames))
       ->default_str(default_name);
 }
 void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
   cmd->add_option("--candidates", *candidates, "Joints the computed schemes may bind to: bones or all")
-      ->transform(CLI::CheckedTransformer(kCandidateNames, CLI::ignore_case))
+      ->transform(one_of(kCandidateNames))
       ->default_str("bones");
 }
 
@@ -104,7 +125,7 @@ int main(int argc, char** argv) {
   add_scheme(render_cmd, &render.scheme, "authored");
   add_candidates(render_cmd, &render.candidates);
   render_cmd->add_option("--view", render.view, "What the mesh colour shows")
-      ->transform(CLI::CheckedTransformer(kViewNames, CLI::ignore_case))
+      ->transform(one_of(kViewNames))
       ->default_str("shaded");
   render_cmd->add_option("--joint", render.joint, "Selected joint (by name): the heatmap's joint, highlighted bones");
   render_cmd->add_option("--animation-index", render.animation_index, "Clip to pose (0-based)")->capture_default_str();
@@ -117,7 +138,7 @@ int main(int argc, char** argv) {
   render_cmd->add_flag("!--no-grid", render.grid, "Hide the ground grid");
   render_cmd->add_flag("!--show-zero-weight", render.dark_zero, "Heatmap: paint zero-weight vertices blue, not dark");
   render_cmd->add_option("--camera", render.camera, "Camera direction")
-      ->transform(CLI::CheckedTransformer(kCameraNames, CLI::ignore_case))
+      ->transform(one_of(kCameraNames))
       ->default_str("three-quarter");
 
   app::ExportArgs exporting;
