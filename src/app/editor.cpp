@@ -362,7 +362,10 @@ int run_editor(const EditorArgs& args) {
       std::vector<uint8_t> pixels;
       glReadBuffer(GL_BACK);
       render::read_pixels_top_down(fb_w, fb_h, &pixels);
-      if (!render::write_png(args.screenshot, fb_w, fb_h, pixels, &error)) {
+      std::string png;
+      error = render::encode_png(fb_w, fb_h, pixels, &png) ? write_file_atomically(args.screenshot, png)
+                                                           : "cannot encode '" + args.screenshot + "'";
+      if (!error.empty()) {
         std::fprintf(stderr, "rigscope: %s\n", error.c_str());
         return 2;
       }

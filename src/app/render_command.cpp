@@ -1,6 +1,7 @@
 #include <cstdio>
 #include <iostream>
 
+#include "app/atomic_file.h"
 #include "app/camera_view.h"
 #include "app/commands.h"
 #include "app/gl_context.h"
@@ -77,7 +78,9 @@ int run_render(const RenderArgs& args) {
   renderer.draw(rig.skeleton, session.pose().skinning(), session.pose().model(), options);
   std::vector<uint8_t> pixels;
   target.read_rgba(&pixels);
-  if (!render::write_png(args.output, args.width, args.height, pixels, &error)) return fail(error);
+  std::string png;
+  if (!render::encode_png(args.width, args.height, pixels, &png)) return fail("cannot encode '" + args.output + "'");
+  if (const std::string written = write_file_atomically(args.output, png); !written.empty()) return fail(written);
   std::cout << args.output << "\n";
   return kExitOk;
 }

@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cstdio>
-#include <filesystem>
 
 #include <glad/gl.h>
 #include <stb/stb_image_write.h>
@@ -76,22 +75,14 @@ void Offscreen::read_rgba(std::vector<uint8_t>* out) const {
   glBindFramebuffer(GL_READ_FRAMEBUFFER, 0);
 }
 
-bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string* error) {
-  const std::string tmp = path + ".tmp";
-  if (!stbi_write_png(tmp.c_str(), width, height, 4, rgba.data(), width * 4)) {
-    std::error_code ignored;
-    std::filesystem::remove(tmp, ignored);
-    *error = "cannot write '" + path + "'";
+bool encode_png(int width, int height, const std::vector<uint8_t>& rgba, std::string* png) {
+  png->clear();
+  if (width < 1 || height < 1 || rgba.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * 4)
     return false;
-  }
-  std::error_code ec;
-  std::filesystem::rename(tmp, path, ec);
-  if (ec) {
-    std::filesystem::remove(tmp, ec);
-    *error = "cannot rename into '" + path + "'";
-    return false;
-  }
-  return true;
+  auto append = [](void* context, void* data, int size) {
+    static_cast<std::string*>(context)->append(static_cast<const char*>(data), static_cast<size_t>(size));
+  };
+  return stbi_write_png_to_func(append, png, width, height, 4, rgba.data(), width * 4) != 0;
 }
 
 }  // namespace render

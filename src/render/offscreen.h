@@ -35,8 +35,9 @@ class Offscreen {
 // bottom into `out` (resized).
 void read_pixels_top_down(int width, int height, std::vector<uint8_t>* out);
 
-// Writes RGBA8 pixels (rows top to bottom) as a PNG through a temporary file renamed into place,
-// so an interrupted write leaves any earlier file whole. Returns false with a reason on failure.
-bool write_png(const std::string& path, int width, int height, const std::vector<uint8_t>& rgba, std::string* error);
+// Encodes width x height RGBA8 pixels (rows top to bottom) as the bytes of a PNG file into `png`.
+// Returns false (and leaves `png` empty) when the sizes do not match or stb cannot encode. The
+// app writes the bytes with app::write_file_atomically.
+bool encode_png(int width, int height, const std::vector<uint8_t>& rgba, std::string* png);
 
 }  // namespace render

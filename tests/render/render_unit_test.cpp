@@ -1,10 +1,12 @@
 // The render layer's pure parts, without a GL context: colours, overlay geometry, picking,
-// camera framing and shader log formatting.
+// camera framing, shader log formatting and PNG encoding.
 
 #include <gtest/gtest.h>
+#include <stb/stb_image.h>
 
 #include "render/bounds.h"
 #include "render/flat_geometry.h"
+#include "render/offscreen.h"
 #include "render/orbit_camera.h"
 #include "render/picking.h"
 #include "render/shader_source.h"
@@ -143,6 +145,22 @@ TEST(ShaderSource, LogLinesNameFileAndLine) {
   EXPECT_FALSE(render::read_text_file("/nonexistent/x.vert", &text, &error));
   EXPECT_NE(error.find("cannot open"), std::string::npos);
   EXPECT_FALSE(render::find_shader_dir().empty());
+}
+
+TEST(EncodePng, PixelsRoundTripAndMismatchedSizesAreRefused) {
+  const std::vector<uint8_t> rgba = {255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 0};  // 3 x 1
+  std::string png;
+  ASSERT_TRUE(render::encode_png(3, 1, rgba, &png));
+  int w = 0, h = 0, channels = 0;
+  uint8_t* back = stbi_load_from_memory(reinterpret_cast<const stbi_uc*>(png.data()), static_cast<int>(png.size()), &w,
+                                        &h, &channels, 4);
+  ASSERT_NE(back, nullptr);
+  EXPECT_EQ(w, 3);
+  EXPECT_EQ(h, 1);
+  EXPECT_EQ(std::vector<uint8_t>(back, back + 12), rgba);
+  stbi_image_free(back);
+  EXPECT_FALSE(render::encode_png(2, 2, rgba, &png));
+  EXPECT_TRUE(png.empty());
 }
 
 }  // namespace
