@@ -86,9 +86,6 @@ json weights_to_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates cand
     }
     meshes.push_back({{"name", mesh.name}, {"vertices", vertices}});
   }
-  json missing = json::array();
-  const char* parts[kMaxMissingParts];
-  for (int i = 0, n = missing_parts(r, parts); i < n; ++i) missing.push_back(parts[i]);
   return {{"source", r.source},
           {"scheme", rig::to_string(scheme)},
           {"candidates", candidates == rig::Candidates::kBones ? "bones" : "all"},

@@ -84,16 +84,14 @@ class Pool {
   bool stop_ = false;
 };
 
-}  // namespace
-
-namespace {
+// Set by run_parallel_for_serially; read before Pool::instance(), which would start the workers.
 std::atomic<bool> g_serial{false};
+
 }  // namespace
 
 void run_parallel_for_serially() { g_serial = true; }
 
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body) {
-  // g_serial is tested before Pool::instance(), which would start the workers.
   Pool* pool = g_serial ? nullptr : &Pool::instance();
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
   const unsigned parts =
