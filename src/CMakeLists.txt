@@ -32,6 +32,7 @@ add_library(rigscope_io STATIC
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp
   io/load.cpp
+  io/memory_output_io.cpp
   io/mesh_convert.cpp
   io/scene_convert.cpp
   io/skeleton_convert.cpp)
@@ -97,6 +98,8 @@ add_library(rigscope_app STATIC
   app/rig_source.cpp
   app/missing_parts.cpp
   app/atomic_file.cpp
+  app/output_file.cpp
+  app/temp_files.cpp
   app/weights_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_import rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)

@@ -26,7 +26,7 @@ struct WeightsArgs {
   std::string source;
   rig::Scheme scheme = rig::Scheme::kTwoBone;
   rig::Candidates candidates = rig::Candidates::kBones;
-  std::string output;  // JSON file; written to a temporary file first and renamed into place
+  std::string output;  // JSON file, "-" or a stream (see app/output_file.h); never one of the inputs
 };
 
 // `rigscope weights`: writes every vertex's weights under one scheme as JSON.
@@ -34,7 +34,7 @@ int run_weights(const WeightsArgs& args);
 
 struct RenderArgs {
   std::string source;
-  std::string output;  // PNG path; written to a temporary file first and renamed into place
+  std::string output;  // PNG file, "-" or a stream (see app/output_file.h); never one of the inputs
   int width = 800, height = 600;
   rig::Scheme scheme = rig::Scheme::kAuthored;
   rig::Candidates candidates = rig::Candidates::kBones;
@@ -58,10 +58,15 @@ struct ExportArgs {
 };
 
 // `rigscope export`: writes the rig (joints, meshes with authored weights, clips) through
-// Assimp's exporters. Exit 2 with one line when the format is unknown or the write fails.
+// Assimp's exporters into memory, then every file of the format through app::write_output (all
+// parts or none). Exit 2 with one line when the format is unknown, the output is one of the
+// inputs, or the write fails.
 int run_export(const ExportArgs& args);
 
 // Prints "rigscope: cannot load 'SOURCE': REASON" to stderr and returns kExitBadInput.
 int report_load_failure(const std::string& source, const std::string& reason);
+
+// Prints "rigscope: MESSAGE" to stderr and returns kExitBadInput.
+int fail(const std::string& message);
 
 }  // namespace app

@@ -1,7 +1,5 @@
 #include "app/editor.h"
 
-#include "app/atomic_file.h"
-
 #include <cmath>
 #include <cstdio>
 #include <algorithm>
@@ -18,6 +16,7 @@
 #include "app/camera_view.h"
 #include "app/editor_state.h"
 #include "app/gl_context.h"
+#include "app/output_file.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 #include "render/scene_renderer.h"
@@ -156,13 +155,14 @@ std::string settings_path() {
   return ec ? std::string() : base + "/rigscope/imgui.ini";
 }
 
-// Writes ImGui's layout to `path` (nothing when empty) through a temporary file renamed into
-// place; a failure is said on stderr once and otherwise ignored: the layout is a convenience.
-void save_settings(const std::string& path) {
+// Writes ImGui's layout to `path` (nothing when empty) through app::write_output, never over one
+// of the open model's files; a failure is said on stderr once and otherwise ignored: the layout
+// is a convenience.
+void save_settings(const std::string& path, const std::vector<std::string>& inputs) {
   if (path.empty()) return;
   size_t size = 0;
   const char* text = ImGui::SaveIniSettingsToMemory(&size);
-  const std::string error = write_file_atomically(path, std::string(text, size));
+  const std::string error = write_output(path, std::string(text, size), inputs);
   static bool said = false;
   if (!error.empty() && !said) {
     std::fprintf(stderr, "rigscope: the window layout is not saved: %s\n", error.c_str());
@@ -229,7 +229,7 @@ int run_editor(const EditorArgs& args) {
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   // The layout is read from the settings file once and written back through
-  // write_file_atomically, never by ImGui itself (which truncates the file in place).
+  // app::write_output, never by ImGui itself (which truncates the file in place).
   const std::string ini = args.frames > 0 ? std::string() : settings_path();
   ImGui::GetIO().IniFilename = nullptr;
   if (!ini.empty() && std::filesystem::exists(ini)) ImGui::LoadIniSettingsFromDisk(ini.c_str());
@@ -363,7 +363,7 @@ int run_editor(const EditorArgs& args) {
       glReadBuffer(GL_BACK);
       render::read_pixels_top_down(fb_w, fb_h, &pixels);
       std::string png;
-      error = render::encode_png(fb_w, fb_h, pixels, &png) ? write_file_atomically(args.screenshot, png)
+      error = render::encode_png(fb_w, fb_h, pixels, &png) ? write_output(args.screenshot, png, s.session.rig().source_files)
                                                            : "cannot encode '" + args.screenshot + "'";
       if (!error.empty()) {
         std::fprintf(stderr, "rigscope: %s\n", error.c_str());
@@ -372,14 +372,14 @@ int run_editor(const EditorArgs& args) {
     }
     glfwSwapBuffers(window);
     if (ImGui::GetIO().WantSaveIniSettings) {
-      save_settings(ini);
+      save_settings(ini, s.session.rig().source_files);
       ImGui::GetIO().WantSaveIniSettings = false;
     }
     if (args.on_frame && initial_applied) args.on_frame(frame);
     if (last_frame) break;
   }
   if (args.timing) print_timing(own_ms, submit_ms, total_ms);
-  save_settings(ini);
+  save_settings(ini, s.session.rig().source_files);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();

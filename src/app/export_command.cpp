@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/output_file.h"
 #include "app/rig_source.h"
 #include "io/export.h"
 
@@ -14,14 +15,17 @@ int run_export(const ExportArgs& args) {
                  args.output.c_str());
     return kExitBadInput;
   }
+  if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
+    return fail(refused);
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
-  const std::string error = io::export_rig(*loaded.rig, args.output, format);
-  if (!error.empty()) {
-    std::fprintf(stderr, "rigscope: cannot export to '%s': %s\n", args.output.c_str(), error.c_str());
-    return kExitBadInput;
-  }
-  std::cout << args.output << "\n";
+  std::vector<io::ExportedFile> exported;
+  if (const std::string error = io::export_rig(*loaded.rig, args.output, format, &exported); !error.empty())
+    return fail("cannot export to '" + args.output + "': " + error);
+  std::vector<FilePart> parts;
+  for (io::ExportedFile& f : exported) parts.push_back({std::move(f.path), std::move(f.bytes)});
+  if (const std::string error = write_output(parts, loaded.rig->source_files); !error.empty()) return fail(error);
+  if (args.output != "-") std::cout << args.output << "\n";
   return kExitOk;
 }
 

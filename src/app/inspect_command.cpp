@@ -13,6 +13,11 @@ int report_load_failure(const std::string& source, const std::string& reason) {
   return kExitBadInput;
 }
 
+int fail(const std::string& message) {
+  std::fprintf(stderr, "rigscope: %s\n", message.c_str());
+  return kExitBadInput;
+}
+
 int run_inspect(const InspectArgs& args) {
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);

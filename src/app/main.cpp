@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/editor.h"
 #include "app/rig_source.h"
+#include "app/temp_files.h"
 
 namespace {
 
@@ -78,6 +79,7 @@ bool parse_resolution(const std::string& text, int* w, int* h) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  app::install_temp_file_cleanup();
   CLI::App cli{"rigscope: inspect skeletal rigs, their animation and their skinning weights.\n"
                "Without a subcommand it opens the editor on FILE (default demo:arm)."};
   cli.require_subcommand(0, 1);

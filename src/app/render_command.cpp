@@ -1,10 +1,10 @@
 #include <cstdio>
 #include <iostream>
 
-#include "app/atomic_file.h"
 #include "app/camera_view.h"
 #include "app/commands.h"
 #include "app/gl_context.h"
+#include "app/output_file.h"
 #include "app/rig_session.h"
 #include "app/rig_source.h"
 #include "render/offscreen.h"
@@ -14,16 +14,9 @@
 
 namespace app {
 
-namespace {
-
-int fail(const std::string& message) {
-  std::fprintf(stderr, "rigscope: %s\n", message.c_str());
-  return kExitBadInput;
-}
-
-}  // namespace
-
 int run_render(const RenderArgs& args) {
+  if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
+    return fail(refused);
   io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
@@ -58,6 +51,7 @@ int run_render(const RenderArgs& args) {
   if (!target.create(args.width, args.height, &error)) return fail("cannot render: " + error);
 
   const rig::Rig& rig = session.rig();
+  const std::vector<std::string> inputs = rig.source_files;
   renderer.load(rig);
   for (size_t m = 0; m < rig.meshes.size(); ++m) {
     renderer.set_weights(m, session.packed()[m]);
@@ -80,8 +74,8 @@ int run_render(const RenderArgs& args) {
   target.read_rgba(&pixels);
   std::string png;
   if (!render::encode_png(args.width, args.height, pixels, &png)) return fail("cannot encode '" + args.output + "'");
-  if (const std::string written = write_file_atomically(args.output, png); !written.empty()) return fail(written);
-  std::cout << args.output << "\n";
+  if (const std::string written = write_output(args.output, png, inputs); !written.empty()) return fail(written);
+  if (args.output != "-") std::cout << args.output << "\n";
   return kExitOk;
 }
 

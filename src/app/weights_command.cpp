@@ -1,13 +1,15 @@
 #include <cstdio>
 
-#include "app/atomic_file.h"
 #include "app/commands.h"
+#include "app/output_file.h"
 #include "app/rig_json.h"
 #include "app/rig_source.h"
 
 namespace app {
 
 int run_weights(const WeightsArgs& args) {
+  if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
+    return fail(refused);
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
@@ -15,12 +17,8 @@ int run_weights(const WeightsArgs& args) {
   std::vector<rig::VertexWeights> weights;
   weights.reserve(r.meshes.size());
   for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(args.scheme, m, candidates));
-  const std::string error =
-      write_file_atomically(args.output, weights_to_json(r, args.scheme, args.candidates, weights).dump(1) + "\n");
-  if (!error.empty()) {
-    std::fprintf(stderr, "rigscope: %s\n", error.c_str());
-    return kExitBadInput;
-  }
+  const std::string json = weights_to_json(r, args.scheme, args.candidates, weights).dump(1) + "\n";
+  if (const std::string error = write_output(args.output, json, r.source_files); !error.empty()) return fail(error);
   return kExitOk;
 }
 

@@ -10,6 +10,8 @@
 #include <assimp/Exporter.hpp>
 #include <assimp/scene.h>
 
+#include "io/memory_output_io.h"
+
 namespace io {
 
 namespace {
@@ -149,16 +151,30 @@ std::string export_format_for(const std::string& path) {
   return {};
 }
 
-std::string export_rig(const rig::Rig& rig, const std::string& path, const std::string& format_id) {
+std::string export_rig(const rig::Rig& rig, const std::string& path, const std::string& format_id,
+                       std::vector<ExportedFile>* files) {
+  files->clear();
   try {
     const std::unique_ptr<aiScene> scene = build_scene(rig);
     Assimp::Exporter exporter;
+    auto* memory = new detail::MemoryOutputIOSystem();  // the exporter owns and deletes it
+    exporter.SetIOHandler(memory);
     if (exporter.Export(scene.get(), format_id, path) != AI_SUCCESS) {
       const std::string reason = exporter.GetErrorString();
       return reason.empty() ? "Assimp could not export as '" + format_id + "'" : reason;
     }
+    const auto& written = memory->files();
+    const auto main = std::find_if(written.begin(), written.end(), [&](const auto& f) { return f->path == path; });
+    if (main == written.end()) return "Assimp wrote no '" + path + "' when exporting as '" + format_id + "'";
+    files->push_back({path, std::move((*main)->bytes)});
+    for (const auto& f : written)
+      if (f->path != path) files->push_back({f->path, std::move(f->bytes)});
     return {};
+  } catch (const std::bad_alloc&) {
+    files->clear();
+    throw;  // the command reports it as "needs more memory than is available"
   } catch (const std::exception& e) {
+    files->clear();
     return std::string("export failed: ") + e.what();
   }
 }

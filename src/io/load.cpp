@@ -38,11 +38,12 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
   try {
     Assimp::Importer importer;
     // glTF files are looked at twice (Assimp, then the interpolation check): keep their bytes.
-    // Other formats read through Assimp's own IO, which was faster for the .X and SMD readers
-    // (measured: 2x slower through a memory stream). The importer owns and deletes the IO system.
+    // Other formats read through Assimp's own file streams, which was faster for the .X and SMD
+    // readers (measured: 2x slower through a memory stream). Every file opened is recorded. The
+    // importer owns and deletes the IO system.
     const bool gltf = detail::looks_like_gltf(path);
-    detail::CachingIOSystem* files = gltf ? new detail::CachingIOSystem(path) : nullptr;
-    if (files) importer.SetIOHandler(files);
+    auto* files = new detail::CachingIOSystem(path, gltf);
+    importer.SetIOHandler(files);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.preserve_fbx_pivots);
     // No post-processing: no aiProcess_LimitBoneWeights (rigscope reports truncation itself) and
@@ -54,6 +55,10 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       return result;
     }
     result = convert_scene(*scene, path);
+    if (result.ok()) {
+      files->record(path.c_str());  // the model itself, however the importer opened it
+      result.rig->source_files = files->opened();
+    }
     if (result.ok() && gltf) {
       detail::restore_gltf_interpolation(path, files->main_bytes(), &*result.rig);
       const std::string problem = rig::validate(*result.rig);

@@ -14,6 +14,10 @@ namespace rig {
 // Everything rigscope knows about a model after load. Nothing here refers back to the file.
 struct Rig {
   std::string source;  // the path it was loaded from, or "demo:NAME"
+  // Every file read to build it, as absolute paths: the model and what the importer opened beside
+  // it (a glTF's buffers and images, an .md5anim). Empty for demo and synthetic rigs. Outputs
+  // refuse to land on any of them (app/output_file.h).
+  std::vector<std::string> source_files;
   Skeleton skeleton;
   std::vector<Mesh> meshes;
   std::vector<Clip> clips;

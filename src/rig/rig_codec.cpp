@@ -8,7 +8,7 @@ namespace rig {
 
 namespace {
 
-constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '1'};
+constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '2'};
 
 template <class T>
 constexpr bool kRaw = std::is_trivially_copyable<T>::value && !std::is_same<T, bool>::value;
@@ -146,6 +146,7 @@ void visit_element(IO& io, T& s, std::enable_if_t<std::is_same<std::decay_t<T>, 
 template <class IO, class R>
 void visit_rig(IO& io, R& rig) {
   io.field(rig.source);
+  io.field(rig.source_files);
   visit_skeleton(io, rig.skeleton);
   io.field(rig.meshes);
   io.field(rig.clips);

@@ -6,6 +6,7 @@
 #include <unistd.h>
 
 #include <filesystem>
+#include <fstream>
 
 #include <gtest/gtest.h>
 
@@ -15,6 +16,14 @@
 #include "rig/skinning.h"
 
 namespace {
+
+// Exports into memory and writes the files as they come (the test owns the folder).
+std::string export_to_disk(const rig::Rig& rig, const std::string& path, const std::string& format) {
+  std::vector<io::ExportedFile> files;
+  const std::string error = io::export_rig(rig, path, format, &files);
+  for (const io::ExportedFile& f : files) std::ofstream(f.path, std::ios::binary) << f.bytes;
+  return error;
+}
 
 // Collada is left out: Assimp 5.2.5 reads back its own Collada export of an animated rig as
 // "Unable to resolve library reference 'spine_matrix-input'".
@@ -27,7 +36,7 @@ TEST_P(ExportRoundTrip, ReloadedRigPosesLikeTheOriginal) {
   const std::string path = testing::TempDir() + "/rigscope_export_" + std::to_string(getpid()) + "_" + demo + extension;
   const std::string format = io::export_format_for(path);
   ASSERT_FALSE(format.empty());
-  ASSERT_EQ(io::export_rig(original, path, format), "");
+  ASSERT_EQ(export_to_disk(original, path, format), "");
   const io::LoadResult loaded = io::load_rig(path);
   std::filesystem::remove(path);
   ASSERT_TRUE(loaded.ok()) << loaded.error;
@@ -67,12 +76,35 @@ INSTANTIATE_TEST_SUITE_P(Demos, ExportRoundTrip,
                            return std::string(p.param.first) + "_" + std::string(p.param.second + 1);
                          });
 
-TEST(Export, UnknownFormatsAndUnwritablePathsFail) {
+TEST(Export, UnknownFormatsFail) {
   rig::Rig arm;
   ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
   EXPECT_EQ(io::export_format_for("x.unknown"), "");
-  EXPECT_NE(io::export_rig(arm, testing::TempDir() + "/x.bin", "no-such-format"), "");
-  EXPECT_NE(io::export_rig(arm, "/nonexistent/dir/x.glb", "glb2"), "");
+  std::vector<io::ExportedFile> files;
+  EXPECT_NE(io::export_rig(arm, testing::TempDir() + "/x.bin", "no-such-format", &files), "");
+  EXPECT_TRUE(files.empty());
+}
+
+}  // namespace
+
+namespace {
+
+// A .gltf comes with its buffer: both are handed back, the buffer named beside the main file and
+// referenced by that name, and nothing is written to disk by the export itself.
+TEST(Export, GltfComesBackAsTwoFilesInMemory) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  const std::string dir = testing::TempDir() + "/rigscope_export_mem_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  std::vector<io::ExportedFile> files;
+  ASSERT_EQ(io::export_rig(arm, dir + "/arm.gltf", "gltf2", &files), "");
+  EXPECT_TRUE(std::filesystem::is_empty(dir));
+  ASSERT_EQ(files.size(), 2u);
+  EXPECT_EQ(files[0].path, dir + "/arm.gltf");
+  EXPECT_EQ(files[1].path, dir + "/arm.bin");
+  EXPECT_NE(files[0].bytes.find("\"arm.bin\""), std::string::npos);
+  EXPECT_FALSE(files[1].bytes.empty());
+  std::filesystem::remove_all(dir);
 }
 
 }  // namespace
