@@ -64,7 +64,10 @@ rigscope_test(app_tests
     app/inspect_report_test.cpp
     app/isolated_load_test.cpp
     app/missing_parts_test.cpp
+    app/output_cli_test.cpp
+    app/output_file_test.cpp
     app/playback_test.cpp
+    app/temp_files_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
   LIBS rigscope_app assimp::assimp)

@@ -16,51 +16,17 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/run_cli.h"
 #include "io/test_models.h"
 
 namespace {
 
-struct Outcome {
-  int exit_code = -1;
-  std::string out, err;
-};
-
-std::string slurp(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  std::ostringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
-
-std::string quote(const std::string& s) {
-  std::string q = "'";
-  for (char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return q + "'";
-}
-
-// Runs a shell command line, capturing stdout and stderr in temporary files.
-Outcome run(const std::string& command) {
-  // Unique names: ctest runs tests of this file in parallel processes.
-  static int serial = 0;
-  const std::string stem = testing::TempDir() + "/rigscope_cli_" + std::to_string(getpid()) + "_" + std::to_string(++serial);
-  const std::string out = stem + ".out", err = stem + ".err";
-  const int status = std::system((command + " >" + quote(out) + " 2>" + quote(err) + " </dev/null").c_str());
-  Outcome r;
-  r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-  r.out = slurp(out);
-  r.err = slurp(err);
-  std::filesystem::remove(out);
-  std::filesystem::remove(err);
-  return r;
-}
-
-Outcome rigscope(const std::string& args) { return run(quote(RIGSCOPE_EXE) + " " + args); }
-
-int count_lines(const std::string& s) {
-  int n = 0;
-  for (char c : s) n += c == '\n' ? 1 : 0;
-  return n;
-}
+using cli::count_lines;
+using cli::Outcome;
+using cli::quote;
+using cli::rigscope;
+using cli::run;
+using cli::slurp;
 
 // Reads "Meshes: N" and "Animations: N" from `assimp info FILE -r`.
 bool assimp_info_counts(const std::string& path, int* meshes, int* animations) {
