@@ -247,6 +247,30 @@ TEST(EditorFiles, TheOpenedFileIsNeverWritten) {
   std::filesystem::remove_all(dir);
 }
 
+// The editor's screenshot never lands on the model it opened: by path, symlink, hard link or
+// "dir/../M", it is refused with one line and exit 2, and the model stays as it was.
+TEST(EditorFiles, AScreenshotOverTheOpenedModelIsRefused) {
+  const std::string dir = testing::TempDir() + "/rigscope_editor_shot_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir + "/model");
+  const std::string model = dir + "/model/simple_skin.gltf";
+  std::filesystem::copy_file(std::string(RIGSCOPE_ASSIMP_MODELS) + "/glTF2/simple_skin/simple_skin.gltf", model);
+  std::filesystem::create_symlink(model, dir + "/link.gltf");
+  std::filesystem::create_hard_link(model, dir + "/hard.gltf");
+  std::ifstream before_in(model, std::ios::binary);
+  const std::string before((std::istreambuf_iterator<char>(before_in)), std::istreambuf_iterator<char>());
+  for (const std::string& shot : {model, dir + "/link.gltf", dir + "/hard.gltf", dir + "/model/../model/simple_skin.gltf"}) {
+    const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + model +
+                                             "' --frames=3 --screenshot='" + shot + "'");
+    EXPECT_EQ(code, 2) << shot;
+    EXPECT_EQ(err.rfind("rigscope: refusing to write over the input '", 0), 0u) << shot << ": " << err;
+    std::ifstream after_in(model, std::ios::binary);
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>()), before) << shot;
+  }
+  EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir + "/model"), {}), 1);
+  std::filesystem::remove_all(dir);
+}
+
 // 300 joints: the GPU must skin the tip (joint 299) where the CPU reference puts it.
 TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
   rig::Rig r;
