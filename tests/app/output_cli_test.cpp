@@ -117,6 +117,12 @@ TEST(OutputCli, StandardOutputTakesJsonAndPng) {
   const Outcome dash = rigscope("weights demo:arm --output=-");
   ASSERT_EQ(dash.exit_code, 0) << dash.err;
   EXPECT_EQ(nlohmann::json::parse(dash.out)["scheme"], "two-bone");
+  const Outcome glb = rigscope("export demo:arm --format=glb2 --output=-");
+  ASSERT_EQ(glb.exit_code, 0) << glb.err;
+  EXPECT_EQ(glb.out.substr(0, 4), "glTF");
+  const Outcome two_files = rigscope("export demo:arm --format=gltf2 --output=-");
+  EXPECT_EQ(two_files.exit_code, 2);
+  EXPECT_NE(two_files.err.find("several files"), std::string::npos) << two_files.err;
   // /dev/stdout into a pipe: written through, the pipe's reader gets all of it.
   const Outcome piped = run("{ " + quote(RIGSCOPE_EXE) + " weights demo:arm --output=/dev/stdout | wc -c; }");
   ASSERT_EQ(piped.exit_code, 0) << piped.err;
