@@ -270,7 +270,8 @@ TEST(OutputCli, SigintCancelsLongWorkCleanly) {
     ::execl(RIGSCOPE_EXE, RIGSCOPE_EXE, "weights", "synthetic:2000000x60", ("--output=" + out).c_str(), nullptr);
     ::_exit(127);
   }
-  std::this_thread::sleep_for(std::chrono::milliseconds(700));
+  // Long past start-up (the handlers are installed first thing), long before the end (~20 s).
+  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
   ::kill(child, SIGINT);
   const int status = wait_for(child);
   ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
