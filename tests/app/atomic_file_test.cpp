@@ -8,22 +8,16 @@
 
 #include <gtest/gtest.h>
 
+#include "app/scratch_dir.h"
+
 namespace {
+
+using scratch::entries;
+using scratch::fresh_dir;
 
 std::string read(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-}
-
-std::string fresh_dir(const char* name) {
-  const std::string dir = testing::TempDir() + "/rigscope_" + name + "_" + std::to_string(getpid());
-  std::filesystem::remove_all(dir);
-  std::filesystem::create_directories(dir);
-  return dir;
-}
-
-size_t entries(const std::string& dir) {
-  return static_cast<size_t>(std::distance(std::filesystem::directory_iterator(dir), {}));
 }
 
 TEST(AtomicFile, WritesAndReplacesWholeLeavingNoTemporaryFile) {

@@ -21,12 +21,7 @@
 
 namespace {
 
-using cli::count_lines;
-using cli::Outcome;
-using cli::quote;
-using cli::rigscope;
-using cli::run;
-using cli::slurp;
+using namespace cli;
 
 // Reads "Meshes: N" and "Animations: N" from `assimp info FILE -r`.
 bool assimp_info_counts(const std::string& path, int* meshes, int* animations) {

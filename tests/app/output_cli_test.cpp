@@ -18,28 +18,18 @@
 #include <nlohmann/json.hpp>
 
 #include "app/run_cli.h"
+#include "app/scratch_dir.h"
 
 namespace {
 
+using scratch::entries;
+using scratch::fresh_dir;
+
 namespace fs = std::filesystem;
-using cli::count_lines;
-using cli::Outcome;
-using cli::quote;
-using cli::rigscope;
-using cli::run;
-using cli::slurp;
+using namespace cli;
 
 const std::string kModels = RIGSCOPE_ASSIMP_MODELS;
 const std::string kShared = RIGSCOPE_SHARED_MODELS;
-
-std::string fresh_dir(const std::string& name) {
-  const std::string dir = testing::TempDir() + "/rigscope_outcli_" + name + "_" + std::to_string(getpid());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-size_t entries(const std::string& dir) { return static_cast<size_t>(std::distance(fs::directory_iterator(dir), {})); }
 
 void copy_into(const std::string& file, const std::string& dir) {
   fs::copy_file(file, dir + "/" + fs::path(file).filename().string(), fs::copy_options::overwrite_existing);
@@ -56,7 +46,7 @@ void expect_refused(const Outcome& r, const std::string& what) {
 TEST(OutputCli, NoCommandWritesOverItsInput) {
   const std::string model = kModels + "/glTF2/simple_skin/simple_skin.gltf";
   if (!fs::exists(model)) GTEST_SKIP() << model << " is not installed";
-  const std::string dir = fresh_dir("input");
+  const std::string dir = fresh_dir("outcli_input");
   fs::create_directories(dir + "/sub");
   copy_into(model, dir);
   const std::string m = dir + "/simple_skin.gltf";
@@ -76,7 +66,7 @@ TEST(OutputCli, NoCommandWritesOverItsInput) {
 TEST(OutputCli, FilesTheModelReferencesAreInputsToo) {
   const std::string gltf = kShared + "/interpolation_test.gltf", md5 = kModels + "/MD5/SimpleCube.md5mesh";
   if (!fs::exists(gltf) || !fs::exists(md5)) GTEST_SKIP() << "interpolation_test.gltf or SimpleCube.md5mesh is absent";
-  const std::string dir = fresh_dir("referenced");
+  const std::string dir = fresh_dir("outcli_referenced");
   copy_into(gltf, dir);
   copy_into(kShared + "/interpolation_test.bin", dir);
   copy_into(md5, dir);
@@ -99,7 +89,7 @@ TEST(OutputCli, FilesTheModelReferencesAreInputsToo) {
 
 TEST(OutputCli, ADeviceNodeIsWrittenThroughAndStaysADevice) {
   if (::geteuid() != 0) GTEST_SKIP() << "mknod needs root";
-  const std::string dir = fresh_dir("device");
+  const std::string dir = fresh_dir("outcli_device");
   const std::string node = dir + "/null";
   ASSERT_EQ(::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0);
   for (const std::string command : {"weights demo:arm", "export demo:arm --format=assbin"}) {
@@ -136,7 +126,7 @@ TEST(OutputCli, StandardOutputTakesJsonAndPng) {
 }
 
 TEST(OutputCli, AFifoWithAReaderIsWrittenThroughAndNoneIsNeverAHang) {
-  const std::string dir = fresh_dir("fifo");
+  const std::string dir = fresh_dir("outcli_fifo");
   const std::string fifo = dir + "/pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   const std::string got = dir + "/got";
@@ -165,7 +155,7 @@ TEST(OutputCli, AFullDiskAFileSizeLimitAndAFolderAreExitTwo) {
     EXPECT_EQ(r.exit_code, 2);
     EXPECT_EQ(r.err, "rigscope: cannot write '/dev/full': No space left on device\n");
   }
-  const std::string dir = fresh_dir("full");
+  const std::string dir = fresh_dir("outcli_full");
   const std::string out = dir + "/w.json";
   { std::ofstream(out) << "old"; }
   for (const std::string command : {"weights synthetic:20000x20", "export synthetic:20000x20 --format=assbin"}) {
@@ -214,7 +204,7 @@ int wait_for(pid_t child) {
 // kill -9 at points spread over a large export: the old output is whole (or the new one is,
 // when the rename came first), and the next export removes what the killed ones left.
 TEST(OutputCli, AnExportKilledAnywhereLeavesTheOldOutputWhole) {
-  const std::string dir = fresh_dir("kill");
+  const std::string dir = fresh_dir("outcli_kill");
   const std::string out = dir + "/rig.assbin";  // assbin holds its own path: one name throughout
   const std::vector<std::string> big = {"export", "synthetic:600000x60", "--output=" + out};
   ASSERT_EQ(rigscope("export synthetic:600000x60 --output=" + quote(out)).exit_code, 0);
@@ -243,7 +233,7 @@ TEST(OutputCli, AnExportKilledAnywhereLeavesTheOldOutputWhole) {
 }
 
 TEST(OutputCli, TwoConcurrentExportsLeaveOneCompleteFile) {
-  const std::string dir = fresh_dir("race");
+  const std::string dir = fresh_dir("outcli_race");
   const std::string out = dir + "/rig.assbin";
   ASSERT_EQ(rigscope("export synthetic:200000x60 --output=" + quote(out)).exit_code, 0);
   const std::string reference = slurp(out);
@@ -260,7 +250,7 @@ TEST(OutputCli, TwoConcurrentExportsLeaveOneCompleteFile) {
 // SIGINT during long work: the command stops at once with one line, dies of the signal (so the
 // shell sees an interrupt), and leaves no output and no temporary file.
 TEST(OutputCli, SigintCancelsLongWorkCleanly) {
-  const std::string dir = fresh_dir("sigint");
+  const std::string dir = fresh_dir("outcli_sigint");
   const std::string out = dir + "/w.json";
   const std::string err = dir + "/err";
   const pid_t child = ::fork();

@@ -22,8 +22,12 @@
 #include <gtest/gtest.h>
 
 #include "app/temp_files.h"
+#include "app/scratch_dir.h"
 
 namespace {
+
+using scratch::entries;
+using scratch::fresh_dir;
 
 namespace fs = std::filesystem;
 
@@ -34,17 +38,8 @@ std::string read(const std::string& path) {
 
 void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
 
-std::string fresh_dir(const char* name) {
-  const std::string dir = testing::TempDir() + "/rigscope_out_" + name + "_" + std::to_string(getpid());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-size_t entries(const std::string& dir) { return static_cast<size_t>(std::distance(fs::directory_iterator(dir), {})); }
-
 TEST(OutputFile, RefusesTheInputByPathLinkHardLinkAndDotDot) {
-  const std::string dir = fresh_dir("input");
+  const std::string dir = fresh_dir("out_input");
   fs::create_directories(dir + "/sub");
   const std::string model = dir + "/model.gltf", buffer = dir + "/model.bin";
   put(model, "model");
@@ -68,7 +63,7 @@ TEST(OutputFile, RefusesTheInputByPathLinkHardLinkAndDotDot) {
 }
 
 TEST(OutputFile, AWriteThroughASymlinkKeepsTheLink) {
-  const std::string dir = fresh_dir("symlink");
+  const std::string dir = fresh_dir("out_symlink");
   put(dir + "/target.json", "old");
   fs::create_symlink(dir + "/target.json", dir + "/link.json");
   EXPECT_EQ(app::write_output(dir + "/link.json", "new", {}), "");
@@ -80,7 +75,7 @@ TEST(OutputFile, AWriteThroughASymlinkKeepsTheLink) {
 
 TEST(OutputFile, ACharacterDeviceIsWrittenThroughAndSurvives) {
   if (::geteuid() != 0) GTEST_SKIP() << "mknod needs root";
-  const std::string dir = fresh_dir("device");
+  const std::string dir = fresh_dir("out_device");
   const std::string node = dir + "/null";
   ASSERT_EQ(::mknod(node.c_str(), S_IFCHR | 0666, makedev(1, 3)), 0) << std::strerror(errno);
   EXPECT_EQ(app::write_output(node, std::string(1 << 20, 'x'), {}), "");
@@ -101,7 +96,7 @@ TEST(OutputFile, DevFullIsAFailedWriteWithItsReason) {
 }
 
 TEST(OutputFile, AFifoWithAReaderGetsEveryByteAndOneWithoutIsRefusedAtOnce) {
-  const std::string dir = fresh_dir("fifo");
+  const std::string dir = fresh_dir("out_fifo");
   const std::string fifo = dir + "/pipe";
   ASSERT_EQ(::mkfifo(fifo.c_str(), 0600), 0);
   EXPECT_NE(app::write_output(fifo, "nobody reads", {}).find("nothing reads"), std::string::npos);
@@ -125,7 +120,7 @@ TEST(OutputFile, AFifoWithAReaderGetsEveryByteAndOneWithoutIsRefusedAtOnce) {
 }
 
 TEST(OutputFile, AListeningSocketGetsTheBytes) {
-  const std::string dir = fresh_dir("socket");
+  const std::string dir = fresh_dir("out_socket");
   const std::string path = dir + "/s";
   const int server = ::socket(AF_UNIX, SOCK_STREAM, 0);
   sockaddr_un address{};
@@ -148,7 +143,7 @@ TEST(OutputFile, AListeningSocketGetsTheBytes) {
 }
 
 TEST(OutputFile, FoldersAndStreamsForSeveralPartsAreRefused) {
-  const std::string dir = fresh_dir("folder");
+  const std::string dir = fresh_dir("out_folder");
   EXPECT_NE(app::write_output(dir, "x", {}).find("it is a folder"), std::string::npos);
   EXPECT_NE(app::write_output({{"/dev/null", "a"}, {dir + "/b.bin", "b"}}, {}).find("several files"), std::string::npos);
   EXPECT_EQ(entries(dir), 0u);
@@ -157,7 +152,7 @@ TEST(OutputFile, FoldersAndStreamsForSeveralPartsAreRefused) {
 
 // All parts or none: a sibling that cannot be written leaves the old main file whole.
 TEST(OutputFile, SeveralPartsAreWrittenAllOrNone) {
-  const std::string dir = fresh_dir("parts");
+  const std::string dir = fresh_dir("out_parts");
   put(dir + "/a.gltf", "old gltf");
   EXPECT_NE(app::write_output({{dir + "/a.gltf", "new gltf"}, {dir + "/missing/a.bin", "bin"}}, {}), "");
   EXPECT_EQ(read(dir + "/a.gltf"), "old gltf");
@@ -172,7 +167,7 @@ TEST(OutputFile, SeveralPartsAreWrittenAllOrNone) {
 // A file size limit (a full disk for this process): the write fails with its reason, the old
 // file stays, no temporary file is left. Run in a child: the limit is process-wide.
 TEST(OutputFile, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
-  const std::string dir = fresh_dir("fsize");
+  const std::string dir = fresh_dir("out_fsize");
   const std::string path = dir + "/w.json";
   put(path, "old contents");
   const pid_t child = ::fork();
@@ -193,7 +188,7 @@ TEST(OutputFile, AFileSizeLimitFailsTheWriteAndKeepsTheOldFile) {
 }
 
 TEST(OutputFile, ANewFileGetsTheUsualModeAndAReplacedOneKeepsItsOwn) {
-  const std::string dir = fresh_dir("mode");
+  const std::string dir = fresh_dir("out_mode");
   const mode_t mask = ::umask(022);
   EXPECT_EQ(app::write_output(dir + "/new.json", "x", {}), "");
   put(dir + "/private.json", "y");

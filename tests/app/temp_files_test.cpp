@@ -14,19 +14,14 @@
 #include <gtest/gtest.h>
 
 #include "app/atomic_file.h"
+#include "app/scratch_dir.h"
 
 namespace {
 
+using scratch::entries;
+using scratch::fresh_dir;
+
 namespace fs = std::filesystem;
-
-std::string fresh_dir(const char* name) {
-  const std::string dir = testing::TempDir() + "/rigscope_temp_" + name + "_" + std::to_string(getpid());
-  fs::remove_all(dir);
-  fs::create_directories(dir);
-  return dir;
-}
-
-size_t entries(const std::string& dir) { return static_cast<size_t>(std::distance(fs::directory_iterator(dir), {})); }
 
 // A process id that names no live process: a child that has exited and been reaped.
 pid_t dead_pid() {
@@ -38,7 +33,7 @@ pid_t dead_pid() {
 }
 
 TEST(TempFiles, NamesHoldTheMarkerAndTheWritersPid) {
-  const std::string dir = fresh_dir("name");
+  const std::string dir = fresh_dir("temp_name");
   std::string temp, error;
   const int fd = app::create_temp_beside(dir + "/out.json", &temp, &error);
   ASSERT_GE(fd, 0) << error;
@@ -50,7 +45,7 @@ TEST(TempFiles, NamesHoldTheMarkerAndTheWritersPid) {
 }
 
 TEST(TempFiles, StaleOnesOfDeadWritersAreRemovedAndLiveOnesKept) {
-  const std::string dir = fresh_dir("stale");
+  const std::string dir = fresh_dir("temp_stale");
   const std::string out = dir + "/out.json";
   const std::string stale = out + app::kTempMarker + std::to_string(dead_pid()) + "-AbC123";
   const std::string live = out + app::kTempMarker + std::to_string(getppid()) + "-XyZ789";
@@ -73,7 +68,7 @@ class TempFilesOnSignal : public ::testing::TestWithParam<int> {};
 // that signal.
 TEST_P(TempFilesOnSignal, RemovesTheTemporaryFileAndDiesOfTheSignal) {
   const int sig = GetParam();
-  const std::string dir = fresh_dir("signal");
+  const std::string dir = fresh_dir("temp_signal");
   const pid_t child = ::fork();
   if (child == 0) {
     app::install_temp_file_cleanup();
