@@ -54,6 +54,7 @@ rigscope_test(io_tests
     io/load_test.cpp
     io/reference_pose_test.cpp
     io/test_models.cpp
+    io/unit_scale_test.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)
 
 rigscope_test(app_tests
