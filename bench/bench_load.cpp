@@ -21,6 +21,7 @@ void assimp_alone(benchmark::State& state, std::string path) {
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (!scene) state.SkipWithError("Assimp refused the file");
     benchmark::DoNotOptimize(scene);

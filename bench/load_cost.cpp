@@ -42,6 +42,7 @@ int main(int argc, char** argv) {
     Assimp::Importer importer;
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
     return report(importer.ReadFile(argv[2], 0) != nullptr);
   }
   if (std::strcmp(argv[1], "rigscope") == 0) {

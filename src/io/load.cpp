@@ -45,6 +45,11 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
     if (files) importer.SetIOHandler(files);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.preserve_fbx_pivots);
+    // A file with a skeleton but no mesh (BVH, animation-only Collada) gets no mesh invented by
+    // Assimp's SkeletonMeshBuilder: its pyramids are not the file's, and their vertices already
+    // carry the root node's transform (the Collada unit) while the mesh hangs under that node,
+    // so in a centimetre file they posed to another size than their bind pose.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
     // No post-processing: no aiProcess_LimitBoneWeights (rigscope reports truncation itself) and
     // no triangulation or vertex joining, so vertex indices match the file's weights.
     const aiScene* scene = importer.ReadFile(path, 0);

@@ -23,9 +23,9 @@ struct LoadResult {
 };
 
 // Reads `path` with Assimp (no post-processing, so that every weight is kept; Collada joints by
-// their human names) and converts the scene once into a rig. Fails with a reason when the file
-// cannot be opened, Assimp refuses it, or the converted data is inconsistent; problems that still
-// leave a usable rig become warnings on it. Never throws.
+// their human names; no mesh made up for a file that has none) and converts the scene once into
+// a rig. Fails with a reason when the file cannot be opened, Assimp refuses it, or the converted
+// data is inconsistent; problems that still leave a usable rig become warnings on it. Never throws.
 LoadResult load_rig(const std::string& path, const LoadOptions& options = {});
 
 }  // namespace io

@@ -18,7 +18,8 @@
 namespace reference {
 
 // Imports `path` with the settings rigscope uses (no post-processing, Collada names, FBX pivots
-// folded unless `preserve_fbx_pivots`). Returns null when Assimp refuses it.
+// folded unless `preserve_fbx_pivots`, no invented skeleton mesh). Returns null when Assimp
+// refuses it.
 const aiScene* import(Assimp::Importer* importer, const std::string& path, bool preserve_fbx_pivots = false);
 
 // Global transform of every node at `time_s` of animation `anim` (null: the rest pose), keyed by

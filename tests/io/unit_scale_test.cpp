@@ -216,6 +216,55 @@ INSTANTIATE_TEST_SUITE_P(Units, UnitScaleCollada, ::testing::Values("0.01", "0.0
   return name;
 });
 
+const std::string kSkeletonBar = std::string(RIGSCOPE_TEST_ASSETS) + "/skeleton_bar.dae";
+
+// Joint frames of every clip of `moved` at kFractions are those of `base` under `transform`
+// (model = transform * base model), within kRelative of `size`.
+void expect_mapped_joints(const rig::Rig& base, const rig::Rig& moved, const glm::mat4& transform, float size) {
+  ASSERT_EQ(moved.skeleton.joint_count(), base.skeleton.joint_count());
+  ASSERT_EQ(moved.clips.size(), base.clips.size());
+  const glm::mat4 back = glm::inverse(transform);
+  rig::Pose pb, pm;
+  for (size_t c = 0; c < base.clips.size(); ++c) {
+    pb.reset(base.skeleton, &base.clips[c]);
+    pm.reset(moved.skeleton, &moved.clips[c]);
+    for (float fraction : kFractions) {
+      const float t = fraction * base.clips[c].duration_s;
+      pb.evaluate(base.skeleton, base.clips[c], t, false);
+      pm.evaluate(moved.skeleton, moved.clips[c], t, false);
+      for (int j = 0; j < base.skeleton.joint_count(); ++j)
+        EXPECT_TRUE(testing_math::near_mat4(back * pm.model()[j], pb.model()[j], kRelative * size))
+            << "joint '" << base.skeleton.names[j] << "' in clip " << c << " at " << t << " s";
+    }
+  }
+}
+
+// An animation-only Collada file: a skeleton and clips, no skin. Left to itself Assimp invents a
+// mesh of pyramids for it (SkeletonMeshBuilder) whose vertices already carry the root's unit
+// scale although the mesh hangs under the root, and whose offsets multiply the node transforms in
+// reverse order, so that in centimetres its bind and posed meshes disagree in size (the reported
+// "100 times"). The loader asks Assimp for no such mesh; what is left, the skeleton, scales with
+// the unit.
+TEST_P(UnitScaleCollada, SkeletonWithoutMeshScalesByTheUnitAndGetsNoInventedMesh) {
+  if (!fs::is_regular_file(kSkeletonBar)) GTEST_SKIP() << kSkeletonBar << " is not there";
+  const std::string meter = GetParam();
+  const std::string text = with_unit(read_text(kSkeletonBar), meter);
+  ASSERT_FALSE(text.empty()) << "no <unit meter=...> in " << kSkeletonBar;
+  TempFolder dir("skeleton_dae");
+  const std::string path = dir.path + "/skeleton_bar.dae";
+  write_text(path, text);
+
+  const io::LoadResult base = io::load_rig(kSkeletonBar);
+  const io::LoadResult scaled = io::load_rig(path);
+  ASSERT_TRUE(base.ok()) << base.error;
+  ASSERT_TRUE(scaled.ok()) << scaled.error;
+  EXPECT_TRUE(base.rig->meshes.empty()) << "a mesh Assimp made up was taken as the file's";
+  EXPECT_TRUE(scaled.rig->meshes.empty()) << "a mesh Assimp made up was taken as the file's";
+  expect_clips_start_at_bind(*scaled.rig);  // vacuous without a mesh; the invented one failed it
+  ASSERT_EQ(base.rig->clips.size(), 2u);
+  expect_mapped_joints(*base.rig, *scaled.rig, glm::scale(glm::mat4(1.0f), glm::vec3(std::stof(meter))), 3.0f);
+}
+
 // ---- glTF: a transformed node above the skin's root -------------------------------------------
 
 struct GltfCase {
