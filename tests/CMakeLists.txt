@@ -28,6 +28,7 @@ rigscope_test(rig_tests
     rig/denormals_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
+    rig/parallel_for_test.cpp
     rig/pose_alloc_test.cpp
     rig/pose_test.cpp
     rig/rig_codec_test.cpp

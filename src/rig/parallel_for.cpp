@@ -5,7 +5,9 @@
 #include <algorithm>
 #include <atomic>
 #include <condition_variable>
+#include <exception>
 #include <mutex>
+#include <system_error>
 #include <thread>
 #include <vector>
 
@@ -26,7 +28,9 @@ class Pool {
   // worker threads, and a mutex may have been held at the fork, so it must not use the pool.
   bool usable() const { return ::getpid() == owner_; }
 
-  // Runs job(i) for i in [1, parts) on the workers and job(0) on the caller.
+  // Runs job(i) for i in [1, parts) on the workers and job(0) on the caller. When a part
+  // throws, the parts not yet started are skipped, the started ones are waited for (they use
+  // `job`, which lives in the caller's frame), and the first exception is rethrown here.
   void run(unsigned parts, const std::function<void(unsigned)>& job) {
     std::unique_lock<std::mutex> lock(call_mutex_);  // one parallel_for at a time
     {
@@ -35,19 +39,37 @@ class Pool {
       parts_ = parts;
       next_ = 1;
       pending_ = parts - 1;
+      error_ = nullptr;
       ++generation_;
     }
     wake_.notify_all();
-    job(0);
+    try {
+      job(0);
+    } catch (...) {
+      keep_first_error(std::current_exception());
+    }
     std::unique_lock<std::mutex> wait_lock(mutex_);
     done_.wait(wait_lock, [&] { return pending_ == 0; });
     job_ = nullptr;
+    std::exception_ptr error = std::move(error_);
+    error_ = nullptr;
+    wait_lock.unlock();
+    if (error) std::rethrow_exception(error);
   }
 
  private:
   Pool() {
     const unsigned n = std::max(1u, std::thread::hardware_concurrency());
-    for (unsigned i = 1; i < n; ++i) workers_.emplace_back([this] { loop(); });
+    workers_.reserve(n - 1);
+    for (unsigned i = 1; i < n; ++i) {
+      // A thread the system refuses (no address space left for its stack, too many threads)
+      // leaves a smaller pool, not an exception out of every parallel_for.
+      try {
+        workers_.emplace_back([this] { loop(); });
+      } catch (const std::system_error&) {
+        break;
+      }
+    }
   }
   ~Pool() {
     {
@@ -68,11 +90,24 @@ class Pool {
         const unsigned part = next_++;
         const std::function<void(unsigned)>* job = job_;
         lock.unlock();
-        (*job)(part);
+        // An exception leaving a std::thread's function would end the process: it goes back
+        // to the caller of run() instead.
+        try {
+          (*job)(part);
+        } catch (...) {
+          keep_first_error(std::current_exception());
+        }
         lock.lock();
         if (--pending_ == 0) done_.notify_one();
       }
     }
+  }
+  // Records `e` unless an earlier part failed first, and hands out no further parts.
+  void keep_first_error(std::exception_ptr e) {
+    std::lock_guard<std::mutex> guard(mutex_);
+    if (!error_) error_ = std::move(e);
+    pending_ -= parts_ - next_;  // the parts nobody took will never report done
+    next_ = parts_;
   }
 
   pid_t owner_ = ::getpid();
@@ -81,6 +116,7 @@ class Pool {
   std::condition_variable wake_, done_;
   const std::function<void(unsigned)>* job_ = nullptr;
   unsigned parts_ = 0, next_ = 0, pending_ = 0, generation_ = 0;
+  std::exception_ptr error_;  // the first exception of the running call
   bool stop_ = false;
 };
 
