@@ -92,4 +92,63 @@ json weights_to_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates cand
           {"meshes", meshes}};
 }
 
+namespace {
+
+// A scalar as dump() writes it (strings escaped, floats as their shortest round trip). Only
+// scalars: their destruction never allocates.
+std::string scalar(const json& value) { return value.dump(); }
+
+}  // namespace
+
+std::string weights_json_text(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
+                              const std::vector<rig::VertexWeights>& weights) {
+  // The layout of dump(1): one space of indent per level, keys in sorted order, "[]" for an
+  // empty array.
+  std::vector<std::string> names;
+  names.reserve(r.skeleton.names.size());
+  for (const std::string& name : r.skeleton.names) names.push_back(scalar(name));
+  std::string out = "{\n \"candidates\": ";
+  out += scalar(candidates == rig::Candidates::kBones ? "bones" : "all");
+  out += ",\n \"meshes\": ";
+  if (r.meshes.empty()) out += "[]";
+  for (size_t m = 0; m < r.meshes.size(); ++m) {
+    const rig::Mesh& mesh = r.meshes[m];
+    const rig::VertexWeights& w = weights[m];
+    out += m == 0 ? "[\n  {\n   \"name\": " : ",\n  {\n   \"name\": ";
+    out += scalar(mesh.name);
+    out += ",\n   \"vertices\": ";
+    const size_t n = mesh.vertex_count();
+    if (n == 0) out += "[]";
+    for (size_t v = 0; v < n; ++v) {
+      out += v == 0 ? "[\n    {\n     \"influences\": " : ",\n    {\n     \"influences\": ";
+      if (w.begin(v) == w.end(v)) out += "[]";
+      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+        out += i == w.begin(v) ? "[\n      {\n       \"joint\": " : ",\n      {\n       \"joint\": ";
+        out += names[i->joint];
+        out += ",\n       \"weight\": ";
+        out += scalar(i->weight);
+        out += "\n      }";
+      }
+      if (w.begin(v) != w.end(v)) out += "\n     ]";
+      const glm::vec3& p = mesh.positions[v];
+      out += ",\n     \"position\": [\n      ";
+      out += scalar(p.x);
+      out += ",\n      ";
+      out += scalar(p.y);
+      out += ",\n      ";
+      out += scalar(p.z);
+      out += "\n     ]\n    }";
+    }
+    if (n > 0) out += "\n   ]";
+    out += "\n  }";
+  }
+  if (!r.meshes.empty()) out += "\n ]";
+  out += ",\n \"scheme\": ";
+  out += scalar(rig::to_string(scheme));
+  out += ",\n \"source\": ";
+  out += scalar(r.source);
+  out += "\n}";
+  return out;
+}
+
 }  // namespace app

@@ -15,8 +15,9 @@ int run_weights(const WeightsArgs& args) {
   std::vector<rig::VertexWeights> weights;
   weights.reserve(r.meshes.size());
   for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(args.scheme, m, candidates));
-  const std::string error =
-      write_file_atomically(args.output, weights_to_json(r, args.scheme, args.candidates, weights).dump(1) + "\n");
+  std::string text = weights_json_text(r, args.scheme, args.candidates, weights);
+  text += '\n';
+  const std::string error = write_file_atomically(args.output, text);
   if (!error.empty()) {
     std::fprintf(stderr, "rigscope: %s\n", error.c_str());
     return kExitBadInput;

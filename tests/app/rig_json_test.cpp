@@ -1,0 +1,66 @@
+// The weights file's text: written straight into a string, it must be the text of the JSON value
+// (weights_to_json(...).dump(1)) byte for byte, on ordinary rigs and on the odd ones.
+
+#include "app/rig_json.h"
+
+#include <cmath>
+#include <limits>
+
+#include <gtest/gtest.h>
+
+#include "app/rig_source.h"
+
+namespace {
+
+std::vector<rig::VertexWeights> weights_of(const rig::Rig& r, rig::Scheme scheme) {
+  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, rig::Candidates::kBones);
+  std::vector<rig::VertexWeights> out;
+  for (const rig::Mesh& m : r.meshes) out.push_back(rig::compute_weights(scheme, m, candidates));
+  return out;
+}
+
+void expect_same_text(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
+                      const std::vector<rig::VertexWeights>& w) {
+  EXPECT_EQ(app::weights_json_text(r, scheme, candidates, w), app::weights_to_json(r, scheme, candidates, w).dump(1));
+}
+
+TEST(WeightsJsonText, IsTheJsonValuesTextForEveryDemoAndScheme) {
+  for (const char* source : {"demo:arm", "demo:mannequin", "demo:tentacle", "synthetic:2000x9"}) {
+    const io::LoadResult loaded = app::load_source(source);
+    ASSERT_TRUE(loaded.ok()) << loaded.error;
+    for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone})
+      for (rig::Candidates c : {rig::Candidates::kBones, rig::Candidates::kAllJoints}) {
+        SCOPED_TRACE(std::string(source) + " " + rig::to_string(scheme));
+        expect_same_text(*loaded.rig, scheme, c, weights_of(*loaded.rig, scheme));
+      }
+  }
+}
+
+// No meshes; a mesh without vertices; vertices without influences; names to escape; weights and
+// positions that are not finite (both print null) or need many digits.
+TEST(WeightsJsonText, IsTheJsonValuesTextForEmptyAndOddRigs) {
+  rig::Rig r;
+  r.source = "C:\\models\\\"odd\"\nname\t\x01";
+  r.skeleton.names = {"root", "j\"1\"", "\xc3\xa9l\xc3\xa8ve"};
+  expect_same_text(r, rig::Scheme::kAuthored, rig::Candidates::kBones, {});
+
+  rig::Mesh empty;
+  empty.name = "";
+  rig::Mesh odd;
+  odd.name = "odd \"mesh\"";
+  odd.positions = {{0.1f, -0.0f, 1e-30f},
+                   {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 3.0f},
+                   {1.0f / 3.0f, 123456789.0f, std::numeric_limits<float>::denorm_min()}};
+  rig::WeightsBuilder b;
+  b.add(0, 1, 0.1f);
+  b.add(0, 2, 0.9f);
+  b.add(2, 0, std::numeric_limits<float>::quiet_NaN());  // vertex 1 has none
+  odd.authored = b.build(odd.positions.size());
+  r.meshes = {empty, odd};
+  const std::vector<rig::VertexWeights> w = {empty.authored, odd.authored};
+  expect_same_text(r, rig::Scheme::kAuthored, rig::Candidates::kAllJoints, w);
+  r.meshes = {odd, empty};
+  expect_same_text(r, rig::Scheme::kNearest, rig::Candidates::kBones, {odd.authored, empty.authored});
+}
+
+}  // namespace
