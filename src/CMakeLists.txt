@@ -96,6 +96,7 @@ add_library(rigscope_app STATIC
   app/rig_session.cpp
   app/rig_source.cpp
   app/missing_parts.cpp
+  app/size_limits.cpp
   app/atomic_file.cpp
   app/weights_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_import rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads

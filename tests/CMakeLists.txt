@@ -67,6 +67,7 @@ rigscope_test(app_tests
     app/missing_parts_test.cpp
     app/playback_test.cpp
     app/rig_json_test.cpp
+    app/size_limits_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
   LIBS rigscope_app assimp::assimp)

@@ -11,6 +11,7 @@
 #include "app/commands.h"
 #include "app/editor.h"
 #include "app/rig_source.h"
+#include "app/size_limits.h"
 
 namespace {
 
@@ -62,17 +63,6 @@ void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
   cmd->add_option("--candidates", *candidates, "Joints the computed schemes may bind to: bones or all")
       ->transform(one_of(kCandidateNames))
       ->default_str("bones");
-}
-
-// Parses "W,H" with both in 1..16384.
-bool parse_resolution(const std::string& text, int* w, int* h) {
-  int a = 0, b = 0;
-  char extra = 0;
-  if (std::sscanf(text.c_str(), "%d,%d%c", &a, &b, &extra) != 2 || a < 1 || b < 1 || a > 16384 || b > 16384)
-    return false;
-  *w = a;
-  *h = b;
-  return true;
 }
 
 }  // namespace
@@ -162,16 +152,18 @@ int main(int argc, char** argv) {
   if (*weights_cmd) return app::run_weights(weights);
   if (*export_cmd) return app::run_export(exporting);
   if (*render_cmd) {
-    if (!parse_resolution(resolution, &render.width, &render.height)) {
-      std::fprintf(stderr, "rigscope: --resolution takes W,H with each from 1 to 16384, not '%s'\n", resolution.c_str());
+    if (const std::string error = app::parse_image_size("--resolution", resolution, &render.width, &render.height);
+        !error.empty()) {
+      std::fprintf(stderr, "rigscope: %s\n", error.c_str());
       return app::kExitBadInput;
     }
     render.animation_index_set = render_cmd->count("--animation-index") > 0;
     return app::run_render(render);
   }
   if (*inspect_cmd) return app::run_inspect(inspect);
-  if (!parse_resolution(window_size, &editor.width, &editor.height)) {
-    std::fprintf(stderr, "rigscope: --window-size takes W,H with each from 1 to 16384, not '%s'\n", window_size.c_str());
+  if (const std::string error = app::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
+      !error.empty()) {
+    std::fprintf(stderr, "rigscope: %s\n", error.c_str());
     return app::kExitBadInput;
   }
   return app::run_editor(editor);

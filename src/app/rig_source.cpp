@@ -1,7 +1,6 @@
 #include "app/rig_source.h"
 
-#include <cstdio>
-
+#include "app/size_limits.h"
 #include "rig/demo_rig.h"
 #include "rig/synthetic_rig.h"
 
@@ -11,17 +10,12 @@ io::LoadResult load_source(const std::string& source, const io::LoadOptions& opt
   const std::string synthetic = "synthetic:";
   if (source.compare(0, synthetic.size(), synthetic) == 0) {
     io::LoadResult result;
-    unsigned long vertices = 0;
-    int joints = 0;
-    char extra = 0;
-    if (std::sscanf(source.c_str() + synthetic.size(), "%lux%d%c", &vertices, &joints, &extra) != 2 || vertices < 1 ||
-        vertices > 20000000 || joints < 2 || joints > 100000) {
-      result.error = "a synthetic rig is named synthetic:VERTICESxJOINTS (1..20000000 x 2..100000)";
-      return result;
-    }
+    SyntheticSize size;
+    result.error = parse_synthetic_size(source.substr(synthetic.size()), &size);
+    if (!result.error.empty()) return result;
     rig::SyntheticRigSpec spec;
-    spec.vertices = vertices;
-    spec.joints = joints;
+    spec.vertices = size.vertices;
+    spec.joints = size.joints;
     result.rig = rig::make_synthetic_rig(spec);
     return result;
   }

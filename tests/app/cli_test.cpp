@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
@@ -200,6 +201,38 @@ TEST(Cli, RenderRefusesBadArgumentsAndAMissingDisplayWithOneLine) {
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
+}
+
+// A size over a documented limit is refused before any work: exit 2 and one line that names the
+// limits, at once (the same commands ran for minutes, or until memory ran out, before the limits).
+TEST(Cli, SizesOverTheLimitsAreRefusedAtOnceWithOneLine) {
+  const std::string out = testing::TempDir() + "/rigscope_refused_" + std::to_string(getpid());
+  const std::string load = "rigscope: cannot load 'synthetic:";
+  const std::pair<std::string, std::string> cases[] = {
+      {"inspect synthetic:20000000x100000", load + "20000000x100000': 20000000 vertices is over"},
+      {"weights synthetic:20000000x2 --output=" + out, load + "20000000x2': 20000000 vertices"},
+      {"export synthetic:1000000x2 --output=" + out + ".glb",
+       load + "1000000x2': 1000000 vertices on 1 bone is over the limit of 16384 per bone"},
+      {"render synthetic:1000x100000 --output=" + out, load + "1000x100000': 100000 joints"},
+      {"render demo:arm --resolution=16384,16384 --output=" + out, "rigscope: --resolution takes W,H with each side"},
+      {"demo:arm --frames=1 --window-size=16384,16384 --screenshot=" + out, "rigscope: --window-size takes W,H"},
+  };
+  for (const auto& [args, start] : cases) {
+    const auto t0 = std::chrono::steady_clock::now();
+    const Outcome r = rigscope(args);
+    const double s = std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
+    EXPECT_EQ(r.err.rfind(start, 0), 0u) << args << ": " << r.err;
+    const bool names_limits = r.err.find("1..1000000 vertices, 2..4096 joints and at most 16384 vertices per bone") !=
+                                  std::string::npos ||
+                              r.err.find("1..16384 pixels and W x H at most 67108864 pixels") != std::string::npos;
+    EXPECT_TRUE(names_limits) << r.err;
+    EXPECT_LT(s, 5.0) << args;  // nothing was built: a refused size costs a process start
+    EXPECT_TRUE(r.out.empty()) << args;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
+    EXPECT_FALSE(std::filesystem::exists(out + ".glb")) << args;
+  }
 }
 
 TEST(Cli, MissingFileAndUnknownDemo) {

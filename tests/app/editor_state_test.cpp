@@ -41,15 +41,15 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
 TEST(EditorState, ALoadRequestedDuringAnotherIsRefusedWithAMessage) {
   app::EditorState s;
   load(&s, "demo:arm");
-  app::request_load(&s, "synthetic:1500000x65");  // takes a while to build
+  app::request_load(&s, "synthetic:1000000x65");  // takes a while to build
   ASSERT_TRUE(s.loader.busy());
   app::request_load(&s, "demo:mannequin");
-  EXPECT_NE(s.status.find("still loading (synthetic:1500000x65)"), std::string::npos) << s.status;
+  EXPECT_NE(s.status.find("still loading (synthetic:1000000x65)"), std::string::npos) << s.status;
   EXPECT_EQ(s.session.rig().source, "demo:arm");
   std::optional<io::LoadResult> done;
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   app::apply_load_result(&s, std::move(*done), s.loader.source());
-  EXPECT_EQ(s.session.rig().vertex_count() > 1000000, true);
+  EXPECT_GT(s.session.rig().vertex_count(), 900000u);
   app::request_load(&s, "demo:mannequin");  // idle again: starts
   EXPECT_TRUE(s.loader.busy());
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
