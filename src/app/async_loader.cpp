@@ -1,5 +1,7 @@
 #include "app/async_loader.h"
 
+#include <new>
+
 #include "app/rig_source.h"
 
 namespace app {
@@ -13,7 +15,16 @@ bool AsyncLoader::start(const std::string& source) {
   source_ = source;
   busy_ = true;
   started_ = std::chrono::steady_clock::now();
-  future_ = std::async(std::launch::async, [source] { return load_source(source); });
+  future_ = std::async(std::launch::async, [source] {
+    // Out of memory is a failed load like any other: the editor says so and keeps its model.
+    try {
+      return load_source(source);
+    } catch (const std::bad_alloc&) {
+      io::LoadResult failed;
+      failed.error = "needs more memory than is available";
+      return failed;
+    }
+  });
   return true;
 }
 

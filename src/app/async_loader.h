@@ -15,7 +15,8 @@ class AsyncLoader {
  public:
   ~AsyncLoader();
   // Starts loading `source` (a path or demo:NAME). Returns false, and starts nothing, while an
-  // earlier load is still running: the caller says so to the user.
+  // earlier load is still running: the caller says so to the user. A load that runs out of
+  // memory finishes as a failure, "needs more memory than is available".
   bool start(const std::string& source);
   bool busy() const { return busy_; }
   const std::string& source() const { return source_; }

@@ -4,6 +4,7 @@
 #include <cctype>
 #include <cstdio>
 #include <map>
+#include <new>
 #include <string>
 
 #include <CLI/CLI.hpp>
@@ -149,22 +150,29 @@ int main(int argc, char** argv) {
     return app::kExitBadInput;
   }
 
-  if (*weights_cmd) return app::run_weights(weights);
-  if (*export_cmd) return app::run_export(exporting);
-  if (*render_cmd) {
-    if (const std::string error = app::parse_image_size("--resolution", resolution, &render.width, &render.height);
+  // Running out of memory anywhere in a command (on a worker of rig::parallel_for too, which
+  // hands the exception back) is one line and exit 2, never an abort.
+  try {
+    if (*weights_cmd) return app::run_weights(weights);
+    if (*export_cmd) return app::run_export(exporting);
+    if (*render_cmd) {
+      if (const std::string error = app::parse_image_size("--resolution", resolution, &render.width, &render.height);
+          !error.empty()) {
+        std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+        return app::kExitBadInput;
+      }
+      render.animation_index_set = render_cmd->count("--animation-index") > 0;
+      return app::run_render(render);
+    }
+    if (*inspect_cmd) return app::run_inspect(inspect);
+    if (const std::string error = app::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
         !error.empty()) {
       std::fprintf(stderr, "rigscope: %s\n", error.c_str());
       return app::kExitBadInput;
     }
-    render.animation_index_set = render_cmd->count("--animation-index") > 0;
-    return app::run_render(render);
-  }
-  if (*inspect_cmd) return app::run_inspect(inspect);
-  if (const std::string error = app::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
-      !error.empty()) {
-    std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+    return app::run_editor(editor);
+  } catch (const std::bad_alloc&) {
+    std::fprintf(stderr, "rigscope: needs more memory than is available\n");
     return app::kExitBadInput;
   }
-  return app::run_editor(editor);
 }

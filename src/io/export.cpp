@@ -4,6 +4,7 @@
 #include <cctype>
 #include <exception>
 #include <memory>
+#include <new>
 #include <type_traits>
 #include <vector>
 
@@ -158,6 +159,8 @@ std::string export_rig(const rig::Rig& rig, const std::string& path, const std::
       return reason.empty() ? "Assimp could not export as '" + format_id + "'" : reason;
     }
     return {};
+  } catch (const std::bad_alloc&) {
+    return "needs more memory than is available";  // the CLI's wording for every allocation failure
   } catch (const std::exception& e) {
     return std::string("export failed: ") + e.what();
   }

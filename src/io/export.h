@@ -13,7 +13,7 @@ namespace io {
 // identity node) with its authored weights as bones whose offset matrices are the inverse binds,
 // and every clip with its keys in ticks. Interpolation modes other than linear are not kept
 // (Assimp cannot hold them). Returns an empty string, or why it failed (unknown format, write
-// error). Never throws.
+// error, "needs more memory than is available" when an allocation failed). Never throws.
 std::string export_rig(const rig::Rig& rig, const std::string& path, const std::string& format_id);
 
 // The Assimp export format for a file name's extension (".glb" -> "glb2", ".gltf" -> "gltf2",

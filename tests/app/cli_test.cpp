@@ -17,6 +17,7 @@
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
 
+#include "app/address_sanitizer.h"
 #include "io/test_models.h"
 
 namespace {
@@ -232,6 +233,26 @@ TEST(Cli, SizesOverTheLimitsAreRefusedAtOnceWithOneLine) {
     EXPECT_TRUE(r.out.empty()) << args;
     EXPECT_FALSE(std::filesystem::exists(out)) << args;
     EXPECT_FALSE(std::filesystem::exists(out + ".glb")) << args;
+  }
+}
+
+// Running out of memory inside a command is exit 2 and one line, never an abort: rigs within
+// the limits, under an address space (ulimit -v, in KiB) too small for what the command builds
+// (the weights of 1,000,000 vertices take about 700 MB, inspecting 4096 joints about 180 MB)
+// but large enough for the executable to start and inspect a small rig.
+TEST(Cli, RunningOutOfMemoryIsExitTwoWithOneLine) {
+  if (RIGSCOPE_ADDRESS_SANITIZER) GTEST_SKIP() << "AddressSanitizer's shadow memory needs more address space";
+  const std::string limit = "ulimit -v 120000 && ";
+  const Outcome small = run(limit + quote(RIGSCOPE_EXE) + " inspect demo:mannequin --json");
+  ASSERT_EQ(small.exit_code, 0) << small.err;
+  const std::string out = testing::TempDir() + "/rigscope_no_memory_" + std::to_string(getpid()) + ".json";
+  for (const std::string& args : {"weights synthetic:1000000x65 --scheme=authored --output=" + quote(out),
+                                  std::string("inspect synthetic:1000000x4096 --json")}) {
+    const Outcome r = run(limit + quote(RIGSCOPE_EXE) + " " + args);
+    EXPECT_EQ(r.exit_code, 2) << args;
+    EXPECT_EQ(r.err, "rigscope: needs more memory than is available\n") << args;
+    EXPECT_TRUE(r.out.empty()) << args;
+    EXPECT_FALSE(std::filesystem::exists(out)) << args;
   }
 }
 
