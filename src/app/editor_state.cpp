@@ -10,7 +10,8 @@ namespace app {
 void apply_load_result(EditorState* s, io::LoadResult result, const std::string& source) {
   if (!result.ok()) {
     s->error = "cannot load '" + source + "': " + result.error;
-    s->status = "kept the current model";
+    // Only a model that is there can have been kept; without one the Scene panel says so itself.
+    s->status = s->session.loaded() ? "kept the current model, '" + s->session.rig().source + "'" : std::string();
     return;
   }
   s->session.reset(std::move(*result.rig));

@@ -65,8 +65,10 @@ struct EditorState {
 };
 
 // Applies a finished load: on success the new rig replaces the old (selection, playback and
-// picking reset, camera reframed, scheme statistics recomputed); on failure the old rig stays
-// and `error` says why. Allocates; called once per load.
+// picking reset, camera reframed, scheme statistics recomputed); on failure the old rig stays,
+// `error` says why ("cannot load 'SOURCE': REASON") and `status` names the model kept, or is
+// empty when there is none (the Scene panel then says that no model is loaded). Allocates;
+// called once per load.
 void apply_load_result(EditorState* state, io::LoadResult result, const std::string& source);
 
 // Starts loading `source` in the background (a drop or the File panel): while another load is

@@ -1,4 +1,5 @@
 #include <cstdio>
+#include <string>
 
 #include <imgui.h>
 
@@ -9,16 +10,34 @@
 
 namespace ui {
 
+namespace {
+
+// Shows `text` whole, wrapped at the panel's right edge. Not TextWrapped("%s", ...): ImGui 1.86
+// formats through a 3 KiB buffer and would cut a longer reason (a long path, an importer's
+// message) short.
+void show_wrapped(const std::string& text) {
+  ImGui::PushTextWrapPos(0.0f);
+  ImGui::TextUnformatted(text.data(), text.data() + text.size());
+  ImGui::PopTextWrapPos();
+}
+
+}  // namespace
+
 void draw_scene_panel(app::EditorState& s) {
   place_next(Slot::kScene);
   ImGui::Begin("Scene");
   if (s.loader.busy()) {
     static const char kSpinner[] = "|/-\\";
     const int frame = static_cast<int>(s.loader.elapsed_s() * 8.0f) % 4;
-    ImGui::Text("%c loading %s (%.1f s)", kSpinner[frame], s.loader.source().c_str(), s.loader.elapsed_s());
+    ImGui::Text("%c loading (%.1f s)", kSpinner[frame], s.loader.elapsed_s());
+    show_wrapped(s.loader.source());
   }
-  if (!s.error.empty()) ImGui::TextColored(ImVec4(1.0f, 0.4f, 0.35f, 1.0f), "%s", s.error.c_str());
-  if (!s.status.empty()) ImGui::TextWrapped("%s", s.status.c_str());
+  if (!s.error.empty()) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.4f, 0.35f, 1.0f));
+    show_wrapped(s.error);
+    ImGui::PopStyleColor();
+  }
+  if (!s.status.empty()) show_wrapped(s.status);
   if (!s.session.loaded()) {
     ImGui::TextDisabled("No model loaded.");
     ImGui::End();

@@ -36,6 +36,24 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   EXPECT_TRUE(s.error.empty());
 }
 
+// The messages of a failed load: the reason whole, and "kept" only when a model is there to keep
+// (the Scene panel says "No model loaded." itself when there is none).
+TEST(EditorState, AFailedLoadSaysItKeptTheModelOnlyWhenThereIsOne) {
+  app::EditorState s;
+  app::apply_load_result(&s, app::load_source("/nonexistent/rig.fbx"), "/nonexistent/rig.fbx");
+  EXPECT_FALSE(s.session.loaded());
+  EXPECT_EQ(s.error, "cannot load '/nonexistent/rig.fbx': no such file");
+  EXPECT_EQ(s.status, "");
+  load(&s, "demo:arm");
+  EXPECT_EQ(s.error, "");
+  EXPECT_EQ(s.status, "loaded 'demo:arm'");
+  app::apply_load_result(&s, app::load_source("synthetic:0x2"), "synthetic:0x2");
+  EXPECT_TRUE(s.session.loaded());
+  const std::string reason = "cannot load 'synthetic:0x2': a rig needs at least 1 vertex: synthetic:VERTICESxJOINTS";
+  EXPECT_EQ(s.error.rfind(reason, 0), 0u) << s.error;
+  EXPECT_EQ(s.status, "kept the current model, 'demo:arm'");
+}
+
 // A second load requested while one runs (a file dropped during a load) starts nothing, says so,
 // and leaves both the current rig and the running load alone.
 TEST(EditorState, ALoadRequestedDuringAnotherIsRefusedWithAMessage) {

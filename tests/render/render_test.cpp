@@ -223,6 +223,47 @@ TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   }
 }
 
+// A failed load's reason wraps inside the Scene panel (the left column, 330 pixels wide) and is
+// drawn whole: in a narrow window, the red text of a long missing path takes as many lines as its
+// characters (ImGui's font is 7 pixels a character) need at that width, and nothing red lies
+// right of the panel. Before, it was one line cut at the panel's edge.
+TEST(EditorErrors, AFailedLoadsLongReasonWrapsInsideTheScenePanel) {
+  std::string path = "/nonexistent";
+  while (path.size() < 400) path += "/a_folder_with_a_long_name_" + std::to_string(path.size());
+  path += "/rig.fbx";
+  const std::string shot = testing::TempDir() + "/rigscope_editor_error_" + std::to_string(getpid()) + ".png";
+  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + path +
+                                           "' --frames=5 --window-size=900,700 --screenshot='" + shot + "'");
+  EXPECT_EQ(code, 2) << err;  // the first model failed
+  Image img;
+  int channels = 0;
+  uint8_t* data = stbi_load(shot.c_str(), &img.width, &img.height, &channels, 4);
+  ASSERT_NE(data, nullptr) << err;
+  img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
+  stbi_image_free(data);
+  std::filesystem::remove(shot);
+  ASSERT_EQ(img.width, 900);
+  // The error's colour is (255, 102, 89); anti-aliased edges are darker, so look for its hue.
+  auto error_red = [](const glm::ivec3& c) { return c.r > 150 && c.r > 2 * c.g && c.g > c.b && c.b > 30; };
+  int lines = 0, red_outside = 0;
+  bool in_line = false;
+  for (int y = 0; y < img.height; ++y) {
+    bool row = false;
+    for (int x = 0; x < img.width; ++x) {
+      if (!error_red(img.at(x, y))) continue;
+      if (x < 330) row = true;
+      else ++red_outside;
+    }
+    if (row && !in_line) ++lines;
+    in_line = row;
+  }
+  const std::string reason = "cannot load '" + path + "': no such file";
+  const int needed = static_cast<int>((reason.size() * 7 + 329) / 330);
+  EXPECT_GE(lines, needed) << "the reason of " << reason.size() << " characters is cut";
+  EXPECT_LE(lines, needed + 3);  // wrapped at the panel's width, not much narrower
+  EXPECT_EQ(red_outside, 0);
+}
+
 // The editor reads the model and writes only what it is asked to (here a screenshot), beside
 // nothing of the model's.
 TEST(EditorFiles, TheOpenedFileIsNeverWritten) {
