@@ -97,6 +97,7 @@ add_library(rigscope_app STATIC
   app/rig_session.cpp
   app/rig_source.cpp
   app/missing_parts.cpp
+  app/size_limits.cpp
   app/atomic_file.cpp
   app/output_file.cpp
   app/temp_files.cpp

@@ -28,6 +28,7 @@ rigscope_test(rig_tests
     rig/denormals_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
+    rig/parallel_for_test.cpp
     rig/pose_alloc_test.cpp
     rig/pose_test.cpp
     rig/rig_codec_test.cpp
@@ -68,6 +69,8 @@ rigscope_test(app_tests
     app/output_cli_test.cpp
     app/output_file_test.cpp
     app/playback_test.cpp
+    app/rig_json_test.cpp
+    app/size_limits_test.cpp
     app/temp_files_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp

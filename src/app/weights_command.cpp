@@ -17,8 +17,9 @@ int run_weights(const WeightsArgs& args) {
   std::vector<rig::VertexWeights> weights;
   weights.reserve(r.meshes.size());
   for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(args.scheme, m, candidates));
-  const std::string json = weights_to_json(r, args.scheme, args.candidates, weights).dump(1) + "\n";
-  if (const std::string error = write_output(args.output, json, r.source_files); !error.empty()) return fail(error);
+  std::string text = weights_json_text(r, args.scheme, args.candidates, weights);
+  text += '\n';
+  if (const std::string error = write_output(args.output, text, r.source_files); !error.empty()) return fail(error);
   return kExitOk;
 }
 

@@ -36,20 +36,38 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   EXPECT_TRUE(s.error.empty());
 }
 
+// The messages of a failed load: the reason whole, and "kept" only when a model is there to keep
+// (the Scene panel says "No model loaded." itself when there is none).
+TEST(EditorState, AFailedLoadSaysItKeptTheModelOnlyWhenThereIsOne) {
+  app::EditorState s;
+  app::apply_load_result(&s, app::load_source("/nonexistent/rig.fbx"), "/nonexistent/rig.fbx");
+  EXPECT_FALSE(s.session.loaded());
+  EXPECT_EQ(s.error, "cannot load '/nonexistent/rig.fbx': no such file");
+  EXPECT_EQ(s.status, "");
+  load(&s, "demo:arm");
+  EXPECT_EQ(s.error, "");
+  EXPECT_EQ(s.status, "loaded 'demo:arm'");
+  app::apply_load_result(&s, app::load_source("synthetic:0x2"), "synthetic:0x2");
+  EXPECT_TRUE(s.session.loaded());
+  const std::string reason = "cannot load 'synthetic:0x2': a rig needs at least 1 vertex: synthetic:VERTICESxJOINTS";
+  EXPECT_EQ(s.error.rfind(reason, 0), 0u) << s.error;
+  EXPECT_EQ(s.status, "kept the current model, 'demo:arm'");
+}
+
 // A second load requested while one runs (a file dropped during a load) starts nothing, says so,
 // and leaves both the current rig and the running load alone.
 TEST(EditorState, ALoadRequestedDuringAnotherIsRefusedWithAMessage) {
   app::EditorState s;
   load(&s, "demo:arm");
-  app::request_load(&s, "synthetic:1500000x65");  // takes a while to build
+  app::request_load(&s, "synthetic:1000000x65");  // takes a while to build
   ASSERT_TRUE(s.loader.busy());
   app::request_load(&s, "demo:mannequin");
-  EXPECT_NE(s.status.find("still loading (synthetic:1500000x65)"), std::string::npos) << s.status;
+  EXPECT_NE(s.status.find("still loading (synthetic:1000000x65)"), std::string::npos) << s.status;
   EXPECT_EQ(s.session.rig().source, "demo:arm");
   std::optional<io::LoadResult> done;
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   app::apply_load_result(&s, std::move(*done), s.loader.source());
-  EXPECT_EQ(s.session.rig().vertex_count() > 1000000, true);
+  EXPECT_GT(s.session.rig().vertex_count(), 900000u);
   app::request_load(&s, "demo:mannequin");  // idle again: starts
   EXPECT_TRUE(s.loader.busy());
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));

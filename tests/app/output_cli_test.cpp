@@ -247,6 +247,15 @@ TEST(OutputCli, TwoConcurrentExportsLeaveOneCompleteFile) {
   fs::remove_all(dir);
 }
 
+// True once `pid` catches SIGINT (its SigCgt mask in /proc has bit 1 set): rigscope installs its
+// handlers first thing in main, so from then on it is at work.
+bool catches_sigint(pid_t pid) {
+  std::ifstream status("/proc/" + std::to_string(pid) + "/status");
+  for (std::string line; std::getline(status, line);)
+    if (line.rfind("SigCgt:", 0) == 0) return (std::stoull(line.substr(7), nullptr, 16) >> (SIGINT - 1)) & 1;
+  return false;
+}
+
 // SIGINT during long work: the command stops at once with one line, dies of the signal (so the
 // shell sees an interrupt), and leaves no output and no temporary file.
 TEST(OutputCli, SigintCancelsLongWorkCleanly) {
@@ -257,14 +266,15 @@ TEST(OutputCli, SigintCancelsLongWorkCleanly) {
   if (child == 0) {
     const int fd = ::open(err.c_str(), O_WRONLY | O_CREAT, 0600);
     ::dup2(fd, 2);
-    ::execl(RIGSCOPE_EXE, RIGSCOPE_EXE, "weights", "synthetic:2000000x60", ("--output=" + out).c_str(), nullptr);
+    // The largest synthetic rig: seconds of building and weighting in this process.
+    ::execl(RIGSCOPE_EXE, RIGSCOPE_EXE, "weights", "synthetic:1000000x64", ("--output=" + out).c_str(), nullptr);
     ::_exit(127);
   }
-  // Long past start-up (the handlers are installed first thing), long before the end (~20 s).
-  std::this_thread::sleep_for(std::chrono::milliseconds(2000));
+  for (int i = 0; i < 2000 && !catches_sigint(child); ++i) std::this_thread::sleep_for(std::chrono::milliseconds(5));
+  std::this_thread::sleep_for(std::chrono::milliseconds(300));
   ::kill(child, SIGINT);
   const int status = wait_for(child);
-  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status);
+  ASSERT_TRUE(WIFSIGNALED(status)) << "exit " << WEXITSTATUS(status) << ": it ended before the interrupt";
   EXPECT_EQ(WTERMSIG(status), SIGINT);
   EXPECT_EQ(slurp(err), "rigscope: interrupted (SIGINT)\n");
   EXPECT_EQ(entries(dir), 1u);  // the stderr file only
