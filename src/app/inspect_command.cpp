@@ -23,7 +23,8 @@ int run_inspect(const InspectArgs& args) {
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const InspectReport report = make_inspect_report(*loaded.rig, args.candidates);
   if (args.json) {
-    std::cout << to_json(report).dump(2) << "\n";
+    // Names that are not UTF-8 (some files carry Latin-1) print as U+FFFD instead of throwing.
+    std::cout << to_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";
   } else {
     std::cout << format_text(report);
   }

@@ -70,33 +70,12 @@ json to_json(const InspectReport& report) {
           {"warnings", warnings}};
 }
 
-json weights_to_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
-                     const std::vector<rig::VertexWeights>& weights) {
-  json meshes = json::array();
-  for (size_t m = 0; m < r.meshes.size(); ++m) {
-    const rig::Mesh& mesh = r.meshes[m];
-    const rig::VertexWeights& w = weights[m];
-    json vertices = json::array();
-    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-      json inf = json::array();
-      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i)
-        inf.push_back({{"joint", r.skeleton.names[i->joint]}, {"weight", i->weight}});
-      const glm::vec3& p = mesh.positions[v];
-      vertices.push_back({{"position", {p.x, p.y, p.z}}, {"influences", inf}});
-    }
-    meshes.push_back({{"name", mesh.name}, {"vertices", vertices}});
-  }
-  return {{"source", r.source},
-          {"scheme", rig::to_string(scheme)},
-          {"candidates", candidates == rig::Candidates::kBones ? "bones" : "all"},
-          {"meshes", meshes}};
-}
-
 namespace {
 
-// A scalar as dump() writes it (strings escaped, floats as their shortest round trip). Only
-// scalars: their destruction never allocates.
-std::string scalar(const json& value) { return value.dump(); }
+// A scalar as dump() writes it (strings escaped, floats as their shortest round trip; bytes that
+// are not UTF-8, as in names from some files, become U+FFFD). Only scalars: their destruction
+// never allocates.
+std::string scalar(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
 
 }  // namespace
 

@@ -19,13 +19,11 @@ namespace app {
 nlohmann::json to_json(const InspectReport& report);
 
 // Every mesh's vertices with their bind position (model space) and influences as
-// {"joint": name, "weight": w}; `weights` holds one entry per mesh of `rig`. As a value: it
-// takes about ten times the memory of its text, see weights_json_text.
-nlohmann::json weights_to_json(const rig::Rig& rig, rig::Scheme scheme, rig::Candidates candidates,
-                               const std::vector<rig::VertexWeights>& weights);
-
-// The text weights_to_json(...).dump(1) gives, byte for byte, written straight into one string
-// (about 300 bytes a vertex) without the JSON value. Throws std::bad_alloc when memory runs out
+// {"joint": name, "weight": w}, with "source", "scheme" and "candidates"; `weights` holds one
+// entry per mesh of `rig`. The text is what nlohmann::json's dump(1) gives for that value, byte
+// for byte (non-finite numbers as null, bytes that are not UTF-8 as U+FFFD), written straight
+// into one string (about 300 bytes a vertex): as a JSON value it would take about ten times the
+// memory. Throws std::bad_alloc when memory runs out
 // and then frees what it built without allocating: a nlohmann::json array or object allocates
 // while it is destroyed, which ends the process when it happens during that exception.
 std::string weights_json_text(const rig::Rig& rig, rig::Scheme scheme, rig::Candidates candidates,

@@ -247,4 +247,20 @@ TEST(Cli, WeightsOutputIsReplacedWholeAndUnwritablePathsFail) {
   EXPECT_EQ(count_lines(r.err), 1);
 }
 
+// A name that is not UTF-8 (an OBJ written with Latin-1) is printed with U+FFFD in its place:
+// the JSON of inspect and weights stays valid, and nothing aborts.
+TEST(Cli, NamesThatAreNotUtf8PrintAsReplacementCharacters) {
+  const std::string obj = testing::TempDir() + "/rigscope_latin1_" + std::to_string(getpid()) + ".obj";
+  { std::ofstream(obj) << "o caf\xe9\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n"; }
+  const Outcome inspect = rigscope("inspect --json " + quote(obj));
+  ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
+  EXPECT_NE(inspect.out.find("caf\xef\xbf\xbd"), std::string::npos) << inspect.out;
+  EXPECT_NO_THROW(nlohmann::json::parse(inspect.out));
+  const Outcome weights = rigscope("weights --scheme authored --output=- " + quote(obj));
+  ASSERT_EQ(weights.exit_code, 0) << weights.err;
+  EXPECT_NE(weights.out.find("caf\xef\xbf\xbd"), std::string::npos);
+  EXPECT_NO_THROW(nlohmann::json::parse(weights.out));
+  std::filesystem::remove(obj);
+}
+
 }  // namespace

@@ -1,5 +1,5 @@
 // The weights file's text: written straight into a string, it must be the text of the JSON value
-// (weights_to_json(...).dump(1)) byte for byte, on ordinary rigs and on the odd ones.
+// (a nlohmann::json value's dump(1), built here) byte for byte, on ordinary rigs and on the odd ones.
 
 #include "app/rig_json.h"
 
@@ -19,9 +19,32 @@ std::vector<rig::VertexWeights> weights_of(const rig::Rig& r, rig::Scheme scheme
   return out;
 }
 
+// The weights as a nlohmann::json value, built the plain way: the reference for the text.
+nlohmann::json reference_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
+                     const std::vector<rig::VertexWeights>& weights) {
+  nlohmann::json meshes = nlohmann::json::array();
+  for (size_t m = 0; m < r.meshes.size(); ++m) {
+    const rig::Mesh& mesh = r.meshes[m];
+    const rig::VertexWeights& w = weights[m];
+    nlohmann::json vertices = nlohmann::json::array();
+    for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+      nlohmann::json inf = nlohmann::json::array();
+      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i)
+        inf.push_back({{"joint", r.skeleton.names[i->joint]}, {"weight", i->weight}});
+      const glm::vec3& p = mesh.positions[v];
+      vertices.push_back({{"position", {p.x, p.y, p.z}}, {"influences", inf}});
+    }
+    meshes.push_back({{"name", mesh.name}, {"vertices", vertices}});
+  }
+  return {{"source", r.source},
+          {"scheme", rig::to_string(scheme)},
+          {"candidates", candidates == rig::Candidates::kBones ? "bones" : "all"},
+          {"meshes", meshes}};
+}
+
 void expect_same_text(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
                       const std::vector<rig::VertexWeights>& w) {
-  EXPECT_EQ(app::weights_json_text(r, scheme, candidates, w), app::weights_to_json(r, scheme, candidates, w).dump(1));
+  EXPECT_EQ(app::weights_json_text(r, scheme, candidates, w), reference_json(r, scheme, candidates, w).dump(1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 TEST(WeightsJsonText, IsTheJsonValuesTextForEveryDemoAndScheme) {
@@ -47,7 +70,7 @@ TEST(WeightsJsonText, IsTheJsonValuesTextForEmptyAndOddRigs) {
   rig::Mesh empty;
   empty.name = "";
   rig::Mesh odd;
-  odd.name = "odd \"mesh\"";
+  odd.name = "odd \"mesh\" caf\xe9";  // Latin-1: not UTF-8
   odd.positions = {{0.1f, -0.0f, 1e-30f},
                    {std::numeric_limits<float>::quiet_NaN(), std::numeric_limits<float>::infinity(), 3.0f},
                    {1.0f / 3.0f, 123456789.0f, std::numeric_limits<float>::denorm_min()}};
