@@ -255,11 +255,11 @@ TEST(Cli, NamesThatAreNotUtf8PrintAsReplacementCharacters) {
   const Outcome inspect = rigscope("inspect --json " + quote(obj));
   ASSERT_EQ(inspect.exit_code, 0) << inspect.err;
   EXPECT_NE(inspect.out.find("caf\xef\xbf\xbd"), std::string::npos) << inspect.out;
-  EXPECT_NO_THROW(nlohmann::json::parse(inspect.out));
+  EXPECT_TRUE(nlohmann::json::accept(inspect.out));
   const Outcome weights = rigscope("weights --scheme authored --output=- " + quote(obj));
   ASSERT_EQ(weights.exit_code, 0) << weights.err;
   EXPECT_NE(weights.out.find("caf\xef\xbf\xbd"), std::string::npos);
-  EXPECT_NO_THROW(nlohmann::json::parse(weights.out));
+  EXPECT_TRUE(nlohmann::json::accept(weights.out));
   std::filesystem::remove(obj);
 }
 
