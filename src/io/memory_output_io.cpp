@@ -9,7 +9,8 @@ namespace io::detail {
 
 namespace {
 
-// Appends (or overwrites at the cursor, after a Seek back) into a MemoryFile owned elsewhere.
+// Writes at its cursor (appending, or overwriting after a Seek back) into a MemoryFile owned
+// elsewhere.
 class MemoryOutputStream : public Assimp::IOStream {
  public:
   MemoryOutputStream(MemoryFile* file, size_t cursor) : file_(file), cursor_(cursor) {}
@@ -24,8 +25,9 @@ class MemoryOutputStream : public Assimp::IOStream {
     return count;
   }
   aiReturn Seek(size_t offset, aiOrigin origin) override {
+    // As on a disk file, the cursor may pass the end: the glb writer skips its header, writes
+    // the chunks, then seeks back to fill it in. A write there fills the gap with zeros.
     const size_t base = origin == aiOrigin_SET ? 0 : origin == aiOrigin_CUR ? cursor_ : file_->bytes.size();
-    if (base + offset > file_->bytes.size()) return aiReturn_FAILURE;
     cursor_ = base + offset;
     return aiReturn_SUCCESS;
   }
