@@ -68,4 +68,53 @@ int dominant_joint(const VertexWeights& w, size_t v) {
   return best;
 }
 
+VertexWeights combine_repeated_joints(const VertexWeights& w) {
+  VertexWeights out;
+  out.offsets.assign(w.vertex_count() + 1, 0);
+  out.influences.reserve(w.influences.size());
+  for (size_t v = 0; v < w.vertex_count(); ++v) {
+    const size_t first = out.influences.size();
+    for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
+      auto same = std::find_if(out.influences.begin() + static_cast<std::ptrdiff_t>(first), out.influences.end(),
+                               [i](const Influence& o) { return o.joint == i->joint; });
+      if (same == out.influences.end()) {
+        out.influences.push_back(*i);
+      } else {
+        same->weight += i->weight;
+      }
+    }
+    out.offsets[v + 1] = static_cast<uint32_t>(out.influences.size());
+  }
+  sort_influences(&out);
+  return out;
+}
+
+VertexWeights keep_largest_influences(const VertexWeights& w, int max_influences, size_t* cut) {
+  const size_t keep = static_cast<size_t>(std::max(max_influences, 1));
+  VertexWeights out;
+  out.offsets.assign(w.vertex_count() + 1, 0);
+  out.influences.reserve(w.influences.size());
+  size_t lost = 0;
+  std::vector<Influence> row;
+  for (size_t v = 0; v < w.vertex_count(); ++v) {
+    row.assign(w.begin(v), w.end(v));
+    std::stable_sort(row.begin(), row.end(), [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    if (row.size() > keep) {
+      ++lost;
+      float all = 0.0f, kept = 0.0f;
+      for (size_t k = 0; k < row.size(); ++k) {
+        all += row[k].weight;
+        if (k < keep) kept += row[k].weight;
+      }
+      row.resize(keep);
+      if (kept > 0.0f)
+        for (Influence& i : row) i.weight *= all / kept;
+    }
+    out.influences.insert(out.influences.end(), row.begin(), row.end());
+    out.offsets[v + 1] = static_cast<uint32_t>(out.influences.size());
+  }
+  if (cut) *cut = lost;
+  return out;
+}
+
 }  // namespace rig

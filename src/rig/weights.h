@@ -55,4 +55,16 @@ std::string validate(const VertexWeights& weights, size_t vertex_count, int join
 // Returns the joint with the largest weight of vertex v, or -1 when it has no influence.
 int dominant_joint(const VertexWeights& weights, size_t v);
 
+// Returns `weights` with each vertex's influences of one joint summed into one (at the place of
+// the first), ordered by decreasing weight. Skinning is linear in the weights, so the pose is the
+// same; formats that keep one weight per vertex and bone need it.
+VertexWeights combine_repeated_joints(const VertexWeights& weights);
+
+// Returns `weights` with each vertex holding at most `max_influences` (>= 1) influences: its
+// largest (the earlier of equal ones), in decreasing order, scaled so that the vertex's sum of
+// weights stays what it was (when the kept ones sum to more than 0). For formats that hold a
+// fixed number per vertex (glTF through Assimp holds 4). `*cut`, when given, gets the number of
+// vertices that lost influences.
+VertexWeights keep_largest_influences(const VertexWeights& weights, int max_influences, size_t* cut = nullptr);
+
 }  // namespace rig
