@@ -29,6 +29,7 @@ add_library(rigscope_io STATIC
   io/caching_io.cpp
   io/clip_convert.cpp
   io/export.cpp
+  io/export_names.cpp
   io/gltf_bytes.cpp
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp
