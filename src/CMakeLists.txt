@@ -30,6 +30,8 @@ add_library(rigscope_io STATIC
   io/clip_convert.cpp
   io/export.cpp
   io/export_names.cpp
+  io/fbx_records.cpp
+  io/fbx_repair.cpp
   io/gltf_bytes.cpp
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp

@@ -49,6 +49,7 @@ rigscope_test(io_tests
     io/bind_skinning_test.cpp
     io/export_names_test.cpp
     io/export_test.cpp
+    io/fbx_repair_test.cpp
     io/gltf_bytes_test.cpp
     io/gltf_interpolation_test.cpp
     io/degenerate_scene_test.cpp
