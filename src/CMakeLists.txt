@@ -28,6 +28,7 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigs
 add_library(rigscope_io STATIC
   io/caching_io.cpp
   io/clip_convert.cpp
+  io/collada_repair.cpp
   io/export.cpp
   io/export_names.cpp
   io/fbx_records.cpp

@@ -47,6 +47,7 @@ rigscope_test(io_tests
   SOURCES
     io/assimp_reference.cpp
     io/bind_skinning_test.cpp
+    io/collada_repair_test.cpp
     io/export_names_test.cpp
     io/export_test.cpp
     io/fbx_repair_test.cpp
