@@ -46,6 +46,9 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
     importer.SetIOHandler(files);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
     importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, options.preserve_fbx_pivots);
+    // Keep FBX curves that hold a node at its rest value: dropping them drops the clip of a bind
+    // pose (and the joints only such a curve animates) altogether.
+    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_OPTIMIZE_EMPTY_ANIMATION_CURVES, false);
     // No post-processing: no aiProcess_LimitBoneWeights (rigscope reports truncation itself) and
     // no triangulation or vertex joining, so vertex indices match the file's weights.
     const aiScene* scene = importer.ReadFile(path, 0);

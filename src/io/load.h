@@ -23,7 +23,9 @@ struct LoadResult {
 };
 
 // Reads `path` with Assimp (no post-processing, so that every weight is kept; Collada joints by
-// their human names) and converts the scene once into a rig. Fails with a reason when the file
+// their human names; FBX curves that hold a node at rest kept, so a bind-pose clip is not lost)
+// and converts the scene once into a rig; a joint whose node carries io::kOriginalNameKey takes
+// that name (rigscope's assbin exports keep names they had to make unique there). Fails with a reason when the file
 // cannot be opened, Assimp refuses it, or the converted data is inconsistent; problems that still
 // leave a usable rig become warnings on it. Never throws.
 LoadResult load_rig(const std::string& path, const LoadOptions& options = {});

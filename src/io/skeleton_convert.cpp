@@ -7,6 +7,7 @@
 
 #include "io/assimp_util.h"
 #include "io/convert_context.h"
+#include "io/export_names.h"
 
 namespace io::detail {
 
@@ -25,6 +26,14 @@ float max_abs_difference(const glm::mat4& a, const glm::mat4& b) {
 }
 
 float max_abs(const glm::mat4& a) { return max_abs_difference(a, glm::mat4(0.0f)); }
+
+// The joint's own name when rigscope's export had to make it unique and the format kept it as
+// node metadata (io::kOriginalNameKey); otherwise the node's name.
+std::string joint_name(const aiNode& node) {
+  aiString own;
+  if (node.mMetaData && node.mMetaData->Get(kOriginalNameKey, own)) return to_string(own);
+  return to_string(node.mName);
+}
 
 }  // namespace
 
@@ -126,8 +135,10 @@ void build_skeleton(ConvertContext* ctx) {
     if (!needed[i]) continue;
     NodeInfo& n = ctx->nodes[i];
     const int parent = n.parent >= 0 ? ctx->nodes[n.parent].joint : -1;
+    // Bound by the node's name, shown by the joint's own.
     n.joint = add_joint(to_string(n.node->mName), parent, to_glm(n.node->mTransformation),
                         static_cast<uint8_t>(bone[i] ? rig::kJointIsBone : 0));
+    s.names[static_cast<size_t>(n.joint)] = joint_name(*n.node);
   }
   for (const std::string& name : synthetic)
     add_joint(name, -1, glm::mat4(1.0f), rig::kJointIsBone | rig::kJointSynthetic);

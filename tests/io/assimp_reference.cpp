@@ -10,6 +10,7 @@ namespace reference {
 const aiScene* import(Assimp::Importer* importer, const std::string& path, bool preserve_fbx_pivots) {
   importer->SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
   importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, preserve_fbx_pivots);
+  importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_OPTIMIZE_EMPTY_ANIMATION_CURVES, false);  // as io::load_rig
   return importer->ReadFile(path, 0);
 }
 

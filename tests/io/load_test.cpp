@@ -12,6 +12,7 @@
 #include "io/constructed_scene.h"
 
 #include "io/assimp_reference.h"
+#include "io/export_names.h"
 #include "io/load.h"
 #include "io/scene_convert.h"
 #include "io/test_models.h"
@@ -140,6 +141,26 @@ TEST_F(ConstructedScene, ConvertsAndWarns) {
   EXPECT_EQ(c.translation_times_s[t.first], 0.0f);  // sorted
   EXPECT_NEAR(c.translation_times_s[t.first + 1], 2.0f, 1e-6f);
   EXPECT_EQ(c.translation_values[t.first].x, 1.0f);
+}
+
+// An export that had to make "hand" unique as "arm_1" (io::export_names) and kept its own name as
+// node metadata (assbin) reads back with that name, still bound and animated by "arm_1".
+TEST_F(ConstructedScene, AJointTakesBackTheNameItsExportMadeUnique) {
+  aiNode* hand = scene->mRootNode->mChildren[0]->mChildren[0];
+  hand->mName = "arm_1";
+  hand->mMetaData = aiMetadata::Alloc(1);
+  hand->mMetaData->Set(0, io::kOriginalNameKey, aiString("arm"));
+  scene->mMeshes[0]->mBones[1]->mName = "arm_1";
+  scene->mAnimations[0]->mChannels[0]->mNodeName = "arm_1";
+  const io::LoadResult r = io::convert_scene(*scene, "constructed");
+  ASSERT_TRUE(r.ok()) << r.error;
+  const rig::Rig& rig = *r.rig;
+  ASSERT_EQ(rig.skeleton.joint_count(), 4);
+  EXPECT_EQ(rig.skeleton.names[1], "arm");
+  EXPECT_EQ(rig.skeleton.names[2], "arm");
+  EXPECT_TRUE(rig.skeleton.is_bone(2));
+  EXPECT_EQ(rig.meshes[0].authored.begin(1)->joint, 2u);
+  EXPECT_EQ(rig.clips[0].joints[2].translation.count, 2u);
 }
 
 // The mesh hangs under a node moved 5 units up: positions must come out in model space and the
