@@ -49,6 +49,7 @@ rigscope_test(io_tests
     io/bind_skinning_test.cpp
     io/collada_repair_test.cpp
     io/export_names_test.cpp
+    io/export_round_trip_test.cpp
     io/export_test.cpp
     io/fbx_repair_test.cpp
     io/gltf_bytes_test.cpp
@@ -57,6 +58,7 @@ rigscope_test(io_tests
     io/gltf_samplers_test.cpp
     io/load_test.cpp
     io/reference_pose_test.cpp
+    io/rig_compare.cpp
     io/test_models.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)
 

@@ -1,80 +1,132 @@
-// Exported rigs read back through Assimp and rigscope's loader give the same rig: geometry,
-// weights, joints and poses through the clip.
+// What export_rig hands back: formats it does not know, and the files of a .gltf. Every model
+// read back in every format is export_round_trip_test.cpp.
 
 #include "io/export.h"
 
 #include <unistd.h>
 
+#include <algorithm>
 #include <filesystem>
 #include <fstream>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
+#include "io/export_names.h"
 #include "io/load.h"
+#include "io/rig_compare.h"
 #include "rig/demo_rig.h"
-#include "rig/pose.h"
-#include "rig/skinning.h"
 
 namespace {
 
-// Exports into memory and writes the files as they come (the test owns the folder).
-std::string export_to_disk(const rig::Rig& rig, const std::string& path, const std::string& format) {
-  std::vector<io::ExportedFile> files;
-  const std::string error = io::export_rig(rig, path, format, &files);
-  for (const io::ExportedFile& f : files) std::ofstream(f.path, std::ios::binary) << f.bytes;
-  return error;
+// One animation channel of a .dae as Assimp's Collada writer lays it out: a <source> of key
+// times (TIME, in seconds by the Collada spec) and one of 4x4 matrices (16 floats per key).
+struct DaeChannel {
+  std::string node;
+  std::vector<double> times;
+  size_t output_floats = 0;
+};
+
+// The text of attribute `name` of the tag starting at `at`, or "".
+std::string attribute(const std::string& xml, size_t at, const std::string& name) {
+  const size_t close = xml.find('>', at);
+  const size_t found = xml.find(" " + name + "=\"", at);
+  if (found == std::string::npos || found > close) return {};
+  const size_t begin = found + name.size() + 3;
+  return xml.substr(begin, xml.find('"', begin) - begin);
 }
 
-// Collada is left out: Assimp 5.2.5 reads back its own Collada export of an animated rig as
-// "Unable to resolve library reference 'spine_matrix-input'".
-class ExportRoundTrip : public ::testing::TestWithParam<std::pair<const char*, const char*>> {};
+// Every <float_array> whose id ends in "_matrix-input-array" or "_matrix-output-array", paired
+// by node: a minimal reading of the XML, enough for the writer's own layout.
+std::vector<DaeChannel> dae_channels(const std::string& xml) {
+  std::vector<DaeChannel> out;
+  const std::string input = "_matrix-input-array", output = "_matrix-output-array";
+  for (size_t at = xml.find("<float_array"); at != std::string::npos; at = xml.find("<float_array", at + 1)) {
+    const std::string id = attribute(xml, at, "id");
+    const size_t text = xml.find('>', at) + 1;
+    std::istringstream values(xml.substr(text, xml.find("</float_array>", text) - text));
+    std::vector<double> numbers;
+    for (double v; values >> v;) numbers.push_back(v);
+    const bool is_input = id.size() > input.size() && id.compare(id.size() - input.size(), input.size(), input) == 0;
+    const bool is_output = id.size() > output.size() && id.compare(id.size() - output.size(), output.size(), output) == 0;
+    if (!is_input && !is_output) continue;
+    const std::string node = id.substr(0, id.size() - (is_input ? input.size() : output.size()));
+    if (is_input) out.push_back({node, numbers, 0});
+    if (is_output && !out.empty() && out.back().node == node) out.back().output_floats = numbers.size();
+    EXPECT_EQ(attribute(xml, at, "count"), std::to_string(numbers.size())) << id;
+  }
+  return out;
+}
 
-TEST_P(ExportRoundTrip, ReloadedRigPosesLikeTheOriginal) {
-  const auto [demo, extension] = GetParam();
-  rig::Rig original;
-  ASSERT_TRUE(rig::make_demo_rig(demo, &original));
-  const std::string path = testing::TempDir() + "/rigscope_export_" + std::to_string(getpid()) + "_" + demo + extension;
-  const std::string format = io::export_format_for(path);
-  ASSERT_FALSE(format.empty());
-  ASSERT_EQ(export_to_disk(original, path, format), "");
-  const io::LoadResult loaded = io::load_rig(path);
-  std::filesystem::remove(path);
-  ASSERT_TRUE(loaded.ok()) << loaded.error;
-  const rig::Rig& back = *loaded.rig;
-  ASSERT_EQ(back.meshes.size(), original.meshes.size());
-  ASSERT_EQ(back.clips.size(), original.clips.size());
-  EXPECT_NEAR(back.clips[0].duration_s, original.clips[0].duration_s, 1e-4f);
-  const rig::Mesh& a = original.meshes[0];
-  const rig::Mesh& b = back.meshes[0];
-  ASSERT_EQ(b.vertex_count(), a.vertex_count());
-  ASSERT_EQ(b.triangle_count(), a.triangle_count());
-  for (size_t v = 0; v < a.vertex_count(); ++v) ASSERT_LE(glm::length(a.positions[v] - b.positions[v]), 1e-5f) << v;
-
-  // Skinned through the clip, the reloaded mesh lands where the original does.
-  rig::Pose pa, pb;
-  pa.reset(original.skeleton, &original.clips[0]);
-  pb.reset(back.skeleton, &back.clips[0]);
-  std::vector<glm::vec3> sa(a.vertex_count()), sb(b.vertex_count());
-  for (float t : {0.0f, 0.37f, 0.8f}) {
-    pa.evaluate(original.skeleton, original.clips[0], t, false);
-    pb.evaluate(back.skeleton, back.clips[0], t, false);
-    rig::skin_linear_blend(pa.skinning().data(), original.skeleton.joint_count(), a.authored, a.positions.data(),
-                           nullptr, a.vertex_count(), sa.data(), nullptr);
-    rig::skin_linear_blend(pb.skinning().data(), back.skeleton.joint_count(), b.authored, b.positions.data(), nullptr,
-                           b.vertex_count(), sb.data(), nullptr);
-    float worst = 0.0f;
-    for (size_t v = 0; v < sa.size(); ++v) worst = std::max(worst, glm::length(sa[v] - sb[v]));
-    EXPECT_LE(worst, 1e-4f) << demo << extension << " at " << t << " s";
+// Collada key times are seconds, every channel has as many matrices as times, and every
+// sampler's INPUT names a source that the file has. Assimp 5.2.5's writer wrote the aiNodeAnim
+// tick values unconverted (CesiumMan's 2 s clip read back as 2000 s) and left out the sources of
+// a channel whose translation, rotation and scale key counts differ while still writing its
+// sampler, so its own reader refused the file ("Unable to resolve library reference
+// 'spine_matrix-input'"); export_rig bakes every clip to shared key times in seconds.
+TEST(Export, ColladaKeyTimesAreSecondsWithOneMatrixEach) {
+  std::vector<rig::Rig> rigs(2);
+  ASSERT_TRUE(rig::make_demo_rig("arm", &rigs[0]));
+  ASSERT_TRUE(rig::make_demo_rig("mannequin", &rigs[1]));
+  const io::LoadResult cesium = io::load_rig(std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf");
+  if (cesium.ok()) rigs.push_back(*cesium.rig);
+  for (const rig::Rig& r : rigs) {
+    std::vector<io::ExportedFile> files;
+    ASSERT_EQ(io::export_rig(r, testing::TempDir() + "/rig.dae", "collada", &files), "") << r.source;
+    ASSERT_EQ(files.size(), 1u);
+    const std::string& xml = files[0].bytes;
+    const std::vector<DaeChannel> channels = dae_channels(xml);
+    ASSERT_EQ(r.clips.size(), 1u) << r.source;
+    EXPECT_GE(channels.size(), static_cast<size_t>(std::max(2, r.clips[0].channel_count()))) << r.source;
+    for (const DaeChannel& c : channels) {
+      ASSERT_FALSE(c.times.empty()) << r.source << " " << c.node;
+      EXPECT_NEAR(c.times.front(), 0.0, 1e-6) << r.source << " " << c.node;
+      EXPECT_NEAR(c.times.back(), r.clips[0].duration_s, 1e-6) << r.source << " " << c.node;
+      EXPECT_TRUE(std::is_sorted(c.times.begin(), c.times.end())) << r.source << " " << c.node;
+      EXPECT_EQ(c.output_floats, 16 * c.times.size()) << r.source << " " << c.node;
+    }
+    for (size_t at = xml.find("semantic=\"INPUT\""); at != std::string::npos;
+         at = xml.find("semantic=\"INPUT\"", at + 1)) {
+      const std::string source = attribute(xml, xml.rfind('<', at), "source");
+      ASSERT_FALSE(source.empty());
+      EXPECT_NE(xml.find("<source id=\"" + source.substr(1) + "\""), std::string::npos) << source;
+    }
   }
 }
 
-INSTANTIATE_TEST_SUITE_P(Demos, ExportRoundTrip,
-                         ::testing::Values(std::make_pair("arm", ".glb"), std::make_pair("arm", ".assbin"),
-                                           std::make_pair("mannequin", ".glb"),
-                                           std::make_pair("tentacle", ".glb")),
-                         [](const auto& p) {
-                           return std::string(p.param.first) + "_" + std::string(p.param.second + 1);
-                         });
+// Joint names that are empty, repeated or meet the scene's own node and material names, and a
+// clip named like the mesh (which broke the glTF writer: "two objects with the same ID exist"),
+// go out under unique names. assbin gives the joints their own names back; the other formats
+// give the unique ones (see export_round_trip_test.cpp), and the rig is the same otherwise.
+TEST(Export, CollidingNamesGoOutUniqueAndComeBackWhereTheFormatKeepsThem) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  arm.skeleton.names = {"mesh_0", "", "twin", "twin", "material_0"};
+  arm.clips[0].name = arm.meshes[0].name;
+  const std::string dir = testing::TempDir() + "/rigscope_export_names_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  const std::pair<const char*, io::IdRules> formats[] = {
+      {"glb", io::IdRules::kGltf}, {"gltf", io::IdRules::kGltf}, {"dae", io::IdRules::kCollada},
+      {"fbx", io::IdRules::kPlain}, {"assbin", io::IdRules::kPlain}};
+  for (const auto& [extension, rules] : formats) {
+    const std::string path = dir + "/arm." + extension;
+    std::vector<io::ExportedFile> files;
+    std::vector<std::string> notes;
+    ASSERT_EQ(io::export_rig(arm, path, io::export_format_for(path), &files, &notes), "") << extension;
+    ASSERT_FALSE(notes.empty()) << extension;
+    EXPECT_NE(notes[0].find("joint names are empty or taken and made unique ('' -> 'joint_1', 'twin' -> 'twin_1'"),
+              std::string::npos)
+        << notes[0];
+    for (const io::ExportedFile& f : files) std::ofstream(f.path, std::ios::binary) << f.bytes;
+    const io::LoadResult back = io::load_rig(path);
+    ASSERT_TRUE(back.ok()) << extension << ": " << back.error;
+    const io::ExportNames names = io::export_names(arm, rules);
+    rig_compare::Expectations expect;
+    expect.joint_names = std::string(extension) == "assbin" ? arm.skeleton.names : names.joints;
+    EXPECT_EQ(rig_compare::compare(arm, *back.rig, expect).problem, "") << extension;
+  }
+  std::filesystem::remove_all(dir);
+}
 
 TEST(Export, UnknownFormatsFail) {
   rig::Rig arm;
