@@ -20,11 +20,14 @@ int run_export(const ExportArgs& args) {
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   std::vector<io::ExportedFile> exported;
-  if (const std::string error = io::export_rig(*loaded.rig, args.output, format, &exported); !error.empty())
+  std::vector<std::string> notes;
+  if (const std::string error = io::export_rig(*loaded.rig, args.output, format, &exported, &notes); !error.empty())
     return fail("cannot export to '" + args.output + "': " + error);
   std::vector<FilePart> parts;
   for (io::ExportedFile& f : exported) parts.push_back({std::move(f.path), std::move(f.bytes)});
   if (const std::string error = write_output(parts, loaded.rig->source_files); !error.empty()) return fail(error);
+  // What the format could not hold as given (names made unique, influences cut), after the write.
+  for (const std::string& note : notes) std::fprintf(stderr, "rigscope: note: %s\n", note.c_str());
   if (args.output != "-") std::cout << args.output << "\n";
   return kExitOk;
 }
