@@ -14,16 +14,19 @@
 //   the 4 largest and glTF cases pose the original with the same cut;
 // - its scene binds bones and channels to nodes by name, so joint names that are empty or taken
 //   are made unique on export (io::export_names). Only assbin carries the joint's own name back
-//   (as node metadata, which its writer and reader keep); Assimp's glTF, Collada and FBX writers
-//   drop node metadata, so there the read-back joint has its exported name, and that is the name
-//   it is matched by (with its parent, see rig_compare.h).
+//   (as node metadata, which its writer and reader keep). Assimp's glTF, Collada and FBX writers
+//   drop node metadata, and a file holding a repeated name twice could not be read back bound
+//   right anyway: those writers find a bone's node by its name, and their readers name bones and
+//   channels after their nodes' names. So there the read-back joint has its exported name, and
+//   that is the name it is matched by (with its parent, see rig_compare.h).
 // A model file that is absent skips; one that is present but does not load fails.
 
 #include <unistd.h>
 
-#include <chrono>
 #include <filesystem>
 #include <fstream>
+#include <iomanip>
+#include <sstream>
 
 #include <gtest/gtest.h>
 
@@ -176,8 +179,12 @@ TEST_P(ExportRoundTrip, ReadBackRigMatches) {
   expect.max_influences = format.max_influences;
   const rig_compare::Result r = rig_compare::compare(original, *loaded.rig, expect);
   EXPECT_EQ(r.problem, "");
-  RecordProperty("worst_vertex_share_of_diagonal", std::to_string(r.worst_vertex));
-  RecordProperty("worst_duration_s", std::to_string(r.worst_duration_s));
+  // The margins, for the XML report (--gtest_output=xml).
+  std::ostringstream vertex, duration;
+  vertex << std::setprecision(3) << r.worst_vertex;
+  duration << std::setprecision(3) << r.worst_duration_s;
+  RecordProperty("worst_vertex_share_of_diagonal", vertex.str());
+  RecordProperty("worst_duration_s", duration.str());
 }
 
 INSTANTIATE_TEST_SUITE_P(Models, ExportRoundTrip,
