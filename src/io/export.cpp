@@ -6,6 +6,7 @@
 #include <memory>
 #include <vector>
 
+#include <assimp/material.h>
 #include <assimp/scene.h>
 #include <assimp/Exporter.hpp>
 
@@ -123,7 +124,7 @@ size_t build_mesh(const rig::Mesh& src, const rig::Skeleton& s, const FormatNeed
                   const std::vector<int>& unweighted_bones, aiMesh* mesh) {
   const int joints = s.joint_count();
   mesh->mName = src.name;
-  mesh->mMaterialIndex = 0;
+  mesh->mMaterialIndex = 0;  // set by the caller
   mesh->mPrimitiveTypes = aiPrimitiveType_TRIANGLE;
   const unsigned n = static_cast<unsigned>(src.vertex_count());
   mesh->mNumVertices = n;
@@ -194,8 +195,18 @@ std::unique_ptr<aiScene> build_scene(const rig::Rig& r, const FormatNeeds& f, co
     if (!children[j].empty()) parent->addChildren(static_cast<unsigned>(children[j].size()), children[j].data());
   }
 
-  scene->mNumMaterials = 1;
-  scene->mMaterials = new aiMaterial* [1] { new aiMaterial() };
+  // One material per mesh, with the mesh's colour when the file gave one (as diffuse and as
+  // glTF's base colour, which its writer prefers); writers want one even without meshes.
+  scene->mNumMaterials = static_cast<unsigned>(std::max<size_t>(r.meshes.size(), 1));
+  scene->mMaterials = new aiMaterial*[scene->mNumMaterials];
+  for (unsigned m = 0; m < scene->mNumMaterials; ++m) {
+    scene->mMaterials[m] = new aiMaterial();
+    if (m >= r.meshes.size() || !r.meshes[m].has_color) continue;
+    const glm::vec4& c = r.meshes[m].color;
+    const aiColor4D color(c.r, c.g, c.b, c.a);
+    scene->mMaterials[m]->AddProperty(&color, 1, AI_MATKEY_COLOR_DIFFUSE);
+    scene->mMaterials[m]->AddProperty(&color, 1, AI_MATKEY_BASE_COLOR);
+  }
   std::vector<uint8_t> weighted(static_cast<size_t>(joints), 0);
   for (const rig::Mesh& m : r.meshes)
     for (const rig::Influence& i : m.authored.influences)
@@ -209,6 +220,7 @@ std::unique_ptr<aiScene> build_scene(const rig::Rig& r, const FormatNeeds& f, co
   for (size_t m = 0; m < r.meshes.size(); ++m) {
     scene->mMeshes[m] = new aiMesh();
     cut += build_mesh(r.meshes[m], s, f, names, m == 0 ? unweighted_bones : std::vector<int>{}, scene->mMeshes[m]);
+    scene->mMeshes[m]->mMaterialIndex = static_cast<unsigned>(m);
   }
   if (cut > 0)
     notes->push_back(std::to_string(cut) + (cut == 1 ? " vertex has" : " vertices have") + " more than " +

@@ -20,7 +20,8 @@ struct ExportedFile {
 // decides how the files reach it (app/output_file.h writes them checked, all or none). `files`
 // gets the main file first (its path is `path`), then any sibling the format needs. The rig goes
 // out as the joint tree with rest transforms, every mesh (model space, under an identity node)
-// with its authored weights as bones whose offset matrices are the inverse binds, and every clip.
+// with its colour and its authored weights as bones whose offset matrices are the inverse binds,
+// and every clip.
 // What the formats' Assimp 5.2.5 writers need is done here, so that the file reads back as the
 // same rig (same joints, clip durations and posed vertices):
 // - names: joint names that are empty or taken, and under glTF clip names that clash with an

@@ -1,5 +1,6 @@
 #include "io/export_names.h"
 
+#include <algorithm>
 #include <cctype>
 #include <cstring>
 #include <functional>
@@ -9,9 +10,14 @@ namespace io {
 
 namespace {
 
-// Ids the glTF writer creates before any node or clip of ours: the one material, the skin and
-// the scene; "anim" is what it calls a clip without a name.
-const char* const kGltfFixedIds[] = {"material_0", "skin", "defaultScene", "anim"};
+// Ids the glTF writer creates before any node or clip of ours besides the materials
+// ("material_M", one per mesh): the skin and the scene; "anim" is what it calls a clip without a
+// name.
+const char* const kGltfFixedIds[] = {"skin", "defaultScene", "anim"};
+
+std::string material_id(size_t m) {
+  return "material_" + std::to_string(m);
+}
 
 // Suffixes the glTF writer appends to a name to make an id (Asset::FindUniqueID's second
 // argument); a plain "_N" is its counter and the channel index of a clip.
@@ -106,7 +112,9 @@ ExportNames export_names(const rig::Rig& rig, IdRules rules) {
   const rig::Skeleton& s = rig.skeleton;
   const auto key_of = [rules](const std::string& n) { return rules == IdRules::kCollada ? collada_id(n) : n; };
   std::unordered_set<std::string> node_keys;
-  const auto reserved = [rules](const std::string& n) { return rules == IdRules::kGltf && n == kGltfFixedIds[0]; };
+  std::unordered_set<std::string> materials;
+  for (size_t m = 0; m < std::max<size_t>(rig.meshes.size(), 1); ++m) materials.insert(material_id(m));
+  const auto reserved = [&](const std::string& n) { return rules == IdRules::kGltf && materials.count(n) > 0; };
 
   names.joints = settle(
       s.names, '_', [](size_t j) { return "joint_" + std::to_string(j); }, key_of, &node_keys, reserved);
@@ -127,6 +135,7 @@ ExportNames export_names(const rig::Rig& rig, IdRules rules) {
   // Every name the glTF writer has made an id of, or derived ids from, before it creates the
   // clips, which it does without making their ids unique.
   std::unordered_set<std::string> used(std::begin(kGltfFixedIds), std::end(kGltfFixedIds));
+  used.insert(materials.begin(), materials.end());
   used.insert(names.joints.begin(), names.joints.end());
   used.insert(helpers.begin(), helpers.end());
   for (const rig::Mesh& m : rig.meshes) used.insert(m.name);

@@ -14,7 +14,7 @@ namespace io {
 // Which id rules an export format's Assimp writer imposes beyond unique node names.
 enum class IdRules {
   kPlain,    // node names unique as strings (FBX, assbin)
-  kGltf,     // also: no node named like the material ("material_0"); clip names unique among
+  kGltf,     // also: no node named like a material ("material_M"); clip names unique among
              // every id written before them (nodes, meshes, the skin, buffer views, accessors)
   kCollada,  // node names unique as Collada ids (Assimp turns a name into an xsd:ID by
              // replacing characters, so "a b" and "a_b" can meet)

@@ -56,13 +56,17 @@ TEST(ExportNames, SceneNodesGiveWayToJoints) {
   EXPECT_EQ(n.mesh_nodes, Names({"mesh_0_1", "mesh_1"}));
 }
 
-TEST(ExportNames, GltfReservesTheMaterialAndMakesClipIdsUnique) {
+TEST(ExportNames, GltfReservesMaterialIdsAndMakesClipIdsUnique) {
   const rig::Rig r =
       rig_with({"material_0", "arm"}, {"", "walk", "walk", "walk_1", "arm", "body_accessor", "", "run"}, {"body"});
   const io::ExportNames n = io::export_names(r, io::IdRules::kGltf);
   EXPECT_EQ(n.joints, Names({"material_0_1", "arm"}));
   // walk_1 would be the id of channel 1 of "walk"; body_accessor one of the mesh's accessors.
   EXPECT_EQ(n.clips, Names({"clip_0", "walk", "walk-1", "walk_1-1", "arm-1", "body_accessor-1", "clip_6", "run"}));
+  // One material per mesh: with two meshes "material_1" is an id too.
+  EXPECT_EQ(io::export_names(rig_with({"material_1"}, {}, {"body"}), io::IdRules::kGltf).joints, Names({"material_1"}));
+  EXPECT_EQ(io::export_names(rig_with({"material_1"}, {}, {"a", "b"}), io::IdRules::kGltf).joints,
+            Names({"material_1_1"}));
   // Other formats keep clip names, and do not reserve the material's id.
   const io::ExportNames plain = io::export_names(r, io::IdRules::kPlain);
   EXPECT_EQ(plain.joints, r.skeleton.names);

@@ -147,6 +147,13 @@ Result compare(const rig::Rig& original, const rig::Rig& back, const Expectation
         return result;
       }
     }
+    if (ma.has_color) {
+      const float d = glm::length(ma.color - mb.color);
+      if (!mb.has_color || !(d <= 1e-5f)) {
+        result.problem = "mesh " + std::to_string(m) + " has lost its colour (off by " + std::to_string(d) + ")";
+        return result;
+      }
+    }
     weights_a.push_back(expect.max_influences > 0 ? rig::keep_largest_influences(ma.authored, expect.max_influences)
                                                   : ma.authored);
     weights_b.push_back(mb.authored);

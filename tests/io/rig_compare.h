@@ -34,7 +34,8 @@ struct Result {
 //   told apart by their parents; `back` may have more joints (a scene root, a mesh holder), but
 //   each matched joint's nearest matched ancestor must be its original parent's match;
 // - `back` has as many clips, each as long within the tolerance (by index);
-// - `back` has as many meshes with as many triangles (by index). Vertices are matched through
+// - `back` has as many meshes with as many triangles (by index), each with the original's colour
+//   (RGBA within 1e-5) where it has one. Vertices are matched through
 //   the triangles (corner k of one is corner k of the other), since some writers and readers
 //   merge identical vertices (glTF) or give every corner its own (Collada, FBX); matched bind
 //   positions must agree;
