@@ -78,12 +78,8 @@ void fill_keys(const rig::Track& track, const std::vector<float>& times, const s
   }
 }
 
-aiVector3D to_ai(const glm::vec3& v) {
-  return aiVector3D(v.x, v.y, v.z);
-}
-aiQuaternion to_ai(const glm::quat& q) {
-  return aiQuaternion(q.w, q.x, q.y, q.z);
-}
+aiVector3D to_ai(const glm::vec3& v) { return aiVector3D(v.x, v.y, v.z); }
+aiQuaternion to_ai(const glm::quat& q) { return aiQuaternion(q.w, q.x, q.y, q.z); }
 
 aiAnimation* build_animation(const rig::Clip& clip, const rig::Skeleton& s, const FormatNeeds& f,
                              const ExportNames& names, size_t index) {
@@ -117,9 +113,9 @@ aiAnimation* build_animation(const rig::Clip& clip, const rig::Skeleton& s, cons
 }
 
 // One mesh with a bone per joint that weighs any of its vertices (a joint listed twice for one
-// vertex weighs it once, with the sum); `unweighted_bones` (joints the
-// file calls bones but no vertex of any mesh weighs) go out as bones without weights, so that
-// they stay bones. Returns the number of vertices whose influences were cut to the format's limit.
+// vertex weighs it once, with the sum); `unweighted_bones` (joints the file calls bones but no
+// vertex of any mesh weighs) go out as bones without weights, so that they stay bones. Returns
+// the number of vertices whose influences were cut to the format's limit.
 size_t build_mesh(const rig::Mesh& src, const rig::Skeleton& s, const FormatNeeds& f, const ExportNames& names,
                   const std::vector<int>& unweighted_bones, aiMesh* mesh) {
   const int joints = s.joint_count();

@@ -138,7 +138,7 @@ ExportNames export_names(const rig::Rig& rig, IdRules rules) {
   used.insert(materials.begin(), materials.end());
   used.insert(names.joints.begin(), names.joints.end());
   used.insert(helpers.begin(), helpers.end());
-  for (const rig::Mesh& m : rig.meshes) used.insert(m.name);
+  for (const rig::Mesh& m : rig.meshes) used.insert(m.name.empty() ? "mesh" : m.name);  // the writer's fallback
   std::unordered_set<std::string> clip_keys, clips;
   const auto clash = [&](const std::string& n) { return used.count(n) > 0 || derived_from(n, used, clips); };
   // One clip at a time, so that each is checked against the ids of the clips written before it.
