@@ -13,15 +13,14 @@
 #include "app/isolated_load.h"
 #include "io/load.h"
 #include "io/test_models.h"
+#include "io/import_settings.h"
 
 namespace {
 
 void assimp_alone(benchmark::State& state, std::string path) {
   for (auto _ : state) {
     Assimp::Importer importer;
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    io::detail::apply_import_settings(&importer, false);
     const aiScene* scene = importer.ReadFile(path, 0);
     if (!scene) state.SkipWithError("Assimp refused the file");
     benchmark::DoNotOptimize(scene);

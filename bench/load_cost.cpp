@@ -11,6 +11,7 @@
 #include <assimp/scene.h>
 
 #include "io/load.h"
+#include "io/import_settings.h"
 
 namespace {
 
@@ -40,9 +41,7 @@ int main(int argc, char** argv) {
   }
   if (std::strcmp(argv[1], "assimp") == 0) {
     Assimp::Importer importer;
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-    importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+    io::detail::apply_import_settings(&importer, false);
     return report(importer.ReadFile(argv[2], 0) != nullptr);
   }
   if (std::strcmp(argv[1], "rigscope") == 0) {

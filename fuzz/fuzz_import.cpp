@@ -11,6 +11,7 @@
 
 #include "exercise.h"
 #include "io/scene_convert.h"
+#include "io/import_settings.h"
 
 namespace {
 
@@ -24,9 +25,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size < 1) return 0;
   const char* hint = kHints[data[0] % (sizeof kHints / sizeof kHints[0])];
   Assimp::Importer importer;
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, false);
-  importer.SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  io::detail::apply_import_settings(&importer, false);
   const aiScene* scene = importer.ReadFileFromMemory(data + 1, size - 1, 0, hint);
   if (!scene) return 0;
   const io::LoadResult r = io::convert_scene(*scene, "fuzz");

@@ -3,6 +3,7 @@ add_library(rigscope_rig STATIC
   rig/clip.cpp
   rig/demo_rig.cpp
   rig/diagnostics.cpp
+  rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp
   rig/packed_weights.cpp
@@ -27,10 +28,15 @@ target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigs
 add_library(rigscope_io STATIC
   io/caching_io.cpp
   io/clip_convert.cpp
+  io/collada_repair.cpp
   io/export.cpp
+  io/export_names.cpp
+  io/fbx_records.cpp
+  io/fbx_repair.cpp
   io/gltf_bytes.cpp
   io/gltf_interpolation.cpp
   io/gltf_samplers.cpp
+  io/import_settings.cpp
   io/load.cpp
   io/memory_output_io.cpp
   io/mesh_convert.cpp

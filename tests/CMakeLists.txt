@@ -26,6 +26,7 @@ rigscope_test(rig_tests
     rig/clip_test.cpp
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
+    rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
     rig/parallel_for_test.cpp
@@ -47,13 +48,18 @@ rigscope_test(io_tests
   SOURCES
     io/assimp_reference.cpp
     io/bind_skinning_test.cpp
+    io/collada_repair_test.cpp
+    io/export_names_test.cpp
+    io/export_round_trip_test.cpp
     io/export_test.cpp
+    io/fbx_repair_test.cpp
     io/gltf_bytes_test.cpp
     io/gltf_interpolation_test.cpp
     io/degenerate_scene_test.cpp
     io/gltf_samplers_test.cpp
     io/load_test.cpp
     io/reference_pose_test.cpp
+    io/rig_compare.cpp
     io/test_models.cpp
     io/unit_scale_test.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)

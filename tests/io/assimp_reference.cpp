@@ -1,4 +1,5 @@
 #include "io/assimp_reference.h"
+#include "io/import_settings.h"
 
 #include <algorithm>
 #include <cmath>
@@ -8,9 +9,7 @@
 namespace reference {
 
 const aiScene* import(Assimp::Importer* importer, const std::string& path, bool preserve_fbx_pivots) {
-  importer->SetPropertyBool(AI_CONFIG_IMPORT_COLLADA_USE_COLLADA_NAMES, true);
-  importer->SetPropertyBool(AI_CONFIG_IMPORT_FBX_PRESERVE_PIVOTS, preserve_fbx_pivots);
-  importer->SetPropertyBool(AI_CONFIG_IMPORT_NO_SKELETON_MESHES, true);
+  io::detail::apply_import_settings(importer, preserve_fbx_pivots);  // as io::load_rig
   return importer->ReadFile(path, 0);
 }
 
