@@ -107,6 +107,7 @@ add_library(rigscope_app STATIC
   app/atomic_file.cpp
   app/output_file.cpp
   app/temp_files.cpp
+  app/vertex_pick.cpp
   app/weights_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_import rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)

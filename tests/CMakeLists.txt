@@ -78,6 +78,7 @@ rigscope_test(app_tests
     app/rig_json_test.cpp
     app/size_limits_test.cpp
     app/temp_files_test.cpp
+    app/vertex_pick_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
   LIBS rigscope_app assimp::assimp)

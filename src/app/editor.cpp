@@ -17,11 +17,11 @@
 #include "app/editor_state.h"
 #include "app/gl_context.h"
 #include "app/output_file.h"
+#include "app/vertex_pick.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
-#include "rig/skinning.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 
@@ -68,23 +68,9 @@ void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
       return;
     }
   }
-  // The nearest vertex of the current pose: skin on the CPU (on click only).
-  int best_mesh = -1, best_vertex = -1;
-  float best_depth = 2.0f;
-  for (size_t m = 0; m < r.meshes.size(); ++m) {
-    const rig::Mesh& mesh = r.meshes[m];
-    e.pick_scratch.resize(mesh.vertex_count());
-    rig::skin_linear_blend(s.session.pose().skinning().data(), r.skeleton.joint_count(), s.session.weights()[m],
-                           mesh.positions.data(), nullptr, mesh.vertex_count(), e.pick_scratch.data(), nullptr);
-    float depth = 0.0f;
-    const int v = render::pick_vertex(e.pick_scratch.data(), e.pick_scratch.size(), vp, viewport, pixel, 10.0f, &depth);
-    if (v >= 0 && depth < best_depth) {
-      best_depth = depth;
-      best_mesh = static_cast<int>(m);
-      best_vertex = v;
-    }
-  }
-  if (best_mesh >= 0) pick_vertex(&s, best_mesh, best_vertex);
+  // The nearest vertex of the current pose as drawn: skinned on the CPU, on click only.
+  const VertexHit hit = pick_posed_vertex(s.session, vp, viewport, pixel, 10.0f, &e.pick_scratch);
+  if (hit.mesh >= 0) pick_vertex(&s, hit.mesh, hit.vertex);
 }
 
 // `area` is the 3D view's rectangle in window pixels; mouse positions are taken relative to it.
