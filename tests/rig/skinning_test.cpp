@@ -1,11 +1,14 @@
 #include "rig/skinning.h"
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
 
+#include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/synthetic_rig.h"
 #include "test_math.h"
@@ -115,6 +118,115 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
       EXPECT_EQ(only, p2) << what;
     }
   }
+}
+
+// Every kernel skin_packed can run against the general skinner, positions and normals, on the
+// posed meshes of `r` at a few clip times. `general` holds each mesh's weights for the general
+// skinner; the packed ones come from them through pack_weights.
+void expect_kernels_agree(const rig::Rig& r, const std::vector<rig::VertexWeights>& general, float tolerance,
+                          const std::string& what) {
+  rig::Pose pose;
+  pose.reset(r.skeleton, r.clips.empty() ? nullptr : &r.clips[0]);
+  for (float t : {0.0f, 0.31f, 0.77f}) {
+    if (r.clips.empty()) {
+      pose.evaluate_rest(r.skeleton);
+    } else {
+      pose.evaluate(r.skeleton, r.clips[0], t * r.clips[0].duration_s, true);
+    }
+    for (size_t m = 0; m < r.meshes.size(); ++m) {
+      const rig::Mesh& mesh = r.meshes[m];
+      const size_t n = mesh.vertex_count();
+      rig::PackedWeights packed;
+      rig::pack_weights(general[m], &packed);
+      std::vector<glm::vec3> p1(n), n1(n);
+      rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), general[m], mesh.positions.data(),
+                             mesh.normals.data(), n, p1.data(), n1.data());
+      // The model's size sets the scale of float rounding in the positions.
+      float size = 0.0f;
+      for (const glm::vec3& p : p1) size = std::max(size, glm::length(p));
+      for (rig::SkinKernel k : {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2}) {
+        std::vector<glm::vec3> p2(n), n2(n);
+        const rig::SkinKernel ran = rig::skin_packed_with(k, pose.skinning().data(), packed, mesh.positions.data(),
+                                                          mesh.normals.data(), n, p2.data(), n2.data());
+        const std::string where = what + " mesh " + std::to_string(m) + " t " + std::to_string(t) + " kernel " +
+                                  std::to_string(static_cast<int>(ran));
+        for (size_t v = 0; v < n; ++v) {
+          ASSERT_TRUE(testing_math::near_vec3(p1[v], p2[v], tolerance * std::max(size, 1.0f)))
+              << where << " vertex " << v;
+          ASSERT_TRUE(testing_math::near_vec3(n1[v], n2[v], tolerance)) << where << " vertex " << v;
+        }
+      }
+    }
+  }
+}
+
+std::vector<rig::VertexWeights> authored_weights(const rig::Rig& r) {
+  std::vector<rig::VertexWeights> w;
+  for (const rig::Mesh& m : r.meshes) w.push_back(m.authored);
+  return w;
+}
+
+TEST(SkinPacked, EveryKernelAgreesWithTheGeneralSkinnerOnTheDemoRigs) {
+  for (const std::string& name : rig::demo_rig_names()) {
+    rig::Rig r;
+    ASSERT_TRUE(rig::make_demo_rig(name, &r)) << name;
+    expect_kernels_agree(r, authored_weights(r), 1e-5f, name);
+  }
+}
+
+TEST(SkinPacked, EveryKernelAgreesWithTheGeneralSkinnerForOneToFourInfluences) {
+  for (int influences = 1; influences <= 4; ++influences) {
+    for (size_t vertices : {size_t{1}, size_t{2}, size_t{3}, size_t{37}, size_t{5000}}) {
+      rig::SyntheticRigSpec spec;
+      spec.vertices = vertices;
+      spec.joints = 33;
+      spec.influences = influences;
+      spec.seed = static_cast<uint32_t>(vertices * 7 + static_cast<size_t>(influences));
+      const rig::Rig r = rig::make_synthetic_rig(spec);
+      expect_kernels_agree(r, authored_weights(r), 1e-5f,
+                           std::to_string(influences) + " influences, " + std::to_string(vertices) + " vertices");
+    }
+  }
+}
+
+// With more than 4 influences the packed kernels skin the top 4, renormalised, as the GPU does:
+// exactly what the general skinner gives for those 4 alone.
+TEST(SkinPacked, MoreThanFourInfluencesSkinAsTheirTopFour) {
+  rig::SyntheticRigSpec spec;
+  spec.vertices = 2001;
+  spec.joints = 40;
+  const rig::Rig r = rig::make_synthetic_rig(spec);
+  const rig::Mesh& m = r.meshes[0];
+  rig::WeightsBuilder b;
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    for (const rig::Influence* i = m.authored.begin(v); i != m.authored.end(v); ++i)
+      b.add(static_cast<uint32_t>(v), i->joint, i->weight);
+    // Three more small influences on joints far along the chain.
+    for (uint32_t k = 0; k < 3; ++k)
+      b.add(static_cast<uint32_t>(v), (static_cast<uint32_t>(v) + 13 * k + 5) % 40, 0.01f * (k + 1));
+  }
+  const rig::VertexWeights many = b.build(m.vertex_count());
+  rig::PackedWeights packed;
+  rig::pack_weights(many, &packed);
+  ASSERT_GT(packed.truncated_vertices, m.vertex_count() / 2);
+  rig::WeightsBuilder top;
+  for (size_t v = 0; v < m.vertex_count(); ++v)
+    for (int k = 0; k < rig::kGpuInfluences; ++k)
+      if (packed.weights[v][k] > 0.0f) top.add(static_cast<uint32_t>(v), packed.joints[v][k], packed.weights[v][k]);
+  rig::Rig cut = r;
+  cut.meshes[0].authored = top.build(m.vertex_count());
+  expect_kernels_agree(cut, {cut.meshes[0].authored}, 1e-5f, "top 4 of 7");
+  // And the general skinner on all 7 does differ: the fast path is not a substitute for it there.
+  rig::Pose pose;
+  pose.reset(r.skeleton, &r.clips[0]);
+  pose.evaluate(r.skeleton, r.clips[0], 0.5f, true);
+  std::vector<glm::vec3> all(m.vertex_count()), four(m.vertex_count());
+  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), many, m.positions.data(), nullptr,
+                         m.vertex_count(), all.data(), nullptr);
+  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), nullptr, m.vertex_count(), four.data(), nullptr);
+  float largest = 0.0f;
+  for (size_t v = 0; v < m.vertex_count(); ++v) largest = std::max(largest, glm::length(all[v] - four[v]));
+  EXPECT_GT(largest, 1e-3f);
 }
 
 }  // namespace
