@@ -7,6 +7,8 @@ namespace app {
 render::Bounds framing_bounds(const rig::Rig& rig, const rig::Pose& pose, std::vector<glm::vec3>* scratch) {
   render::Bounds b = render::mesh_bounds(rig);
   for (const glm::mat4& m : pose.model()) b.add(glm::vec3(m[3]));
+  // The general skinner, not skin_packed: the authored weights have no packed form kept (the
+  // session packs the scheme shown), and framing runs on load and on request, not per frame.
   for (const rig::Mesh& mesh : rig.meshes) {
     scratch->resize(mesh.vertex_count());
     rig::skin_linear_blend(pose.skinning().data(), rig.skeleton.joint_count(), mesh.authored, mesh.positions.data(),

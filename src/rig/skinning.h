@@ -1,5 +1,7 @@
 #pragma once
-// CPU linear blend skinning: the reference for tests, vertex picking and export.
+// CPU linear blend skinning: the general skinner (any influence count; the reference for tests,
+// and camera framing from the authored weights) and the packed top-4 one the editor's vertex
+// pick uses, so that it picks what the GPU draws.
 
 #include <cstddef>
 #include <cstdint>
@@ -25,7 +27,8 @@ void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexW
 // Linear blend skinning from the packed top-4 weights (rig::pack_weights), the form the GPU uses:
 // no variable-length lists, so the loop is branch-free and vectorises. Weights must sum to 1 or
 // be all 0 (pack_weights gives that); an all-zero vertex keeps its bind position. Normals are
-// transformed as in skin_linear_blend; both may be null.
+// transformed as in skin_linear_blend; both may be null. Runs best_skin_kernel(), which detects
+// the CPU once per process.
 void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
                  const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
 
