@@ -141,13 +141,16 @@ TEST(VertexPick, PicksWhatTheGeneralSkinnerPickedOnDemoAndSyntheticRigs) {
 
 class VertexPickModel : public testing::TestWithParam<test_models::Model> {};
 
-TEST_P(VertexPickModel, PicksWhatTheGeneralSkinnerPickedWhereNoVertexHasMoreThanFour) {
+TEST_P(VertexPickModel, PicksWhatTheGeneralSkinnerPickedWithAtMostFourInfluences) {
   const test_models::Model& model = GetParam();
   if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not on this machine";
   io::LoadResult loaded = app::load_source(model.path);
   ASSERT_TRUE(loaded.ok()) << model.path;
   app::RigSession s = posed_session(*loaded.rig);
-  if (over_four(s) > 0) GTEST_SKIP() << "vertices with more than 4 influences are drawn from their top 4";
+  // Where the file has vertices with more than 4 influences, the GPU draws them from their top 4
+  // and the pick follows it (the next test): compare under the nearest scheme (one each) there.
+  if (over_four(s) > 0) s.set_scheme(rig::Scheme::kNearest);
+  ASSERT_EQ(over_four(s), 0u) << model.label;
   expect_same_picks(s, model.label);
 }
 
