@@ -337,7 +337,7 @@ int run_editor(const EditorArgs& args) {
     options.show_bones = s.show_bones;
     options.xray = s.xray;
     options.wireframe = s.wireframe;
-    options.selected_joint = s.session.selected_joint();
+    options.selected_joint = s.selected_joint();
     if (s.session.loaded()) {
       e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
     } else {

@@ -15,7 +15,7 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
     return;
   }
   s->session.reset(std::move(*result.rig));
-  s->session.set_selected_joint(-1);
+  select_joint(s, -1);
   s->report = make_inspect_report(s->session.rig(), s->session.candidates());
   s->playback = Playback{};
   s->picked = PickedVertex{};
@@ -37,7 +37,11 @@ void request_load(EditorState* s, const std::string& source) {
   }
 }
 
-void select_joint(EditorState* s, int joint) { s->session.set_selected_joint(joint); }
+void select_joint(EditorState* s, int joint) {
+  s->session.set_heatmap_joint(joint);
+  // The session validates the index against its rig; the selection is whatever it accepted.
+  s->selected_joint_ = s->session.heatmap_joint();
+}
 
 void switch_scheme(EditorState* s, rig::Scheme scheme) {
   const double ms = s->session.set_scheme(scheme);
@@ -92,7 +96,7 @@ void pick_vertex(EditorState* s, int mesh, int vertex) {
 }
 
 void refresh_curves(EditorState* s) {
-  const int joint = s->session.selected_joint(), clip = s->session.clip();
+  const int joint = s->selected_joint(), clip = s->session.clip();
   if (joint == s->curves_joint && clip == s->curves_clip) return;
   s->curves_joint = joint;
   s->curves_clip = clip;
@@ -111,7 +115,7 @@ void refresh_curves(EditorState* s) {
 }
 
 void refresh_key_times(EditorState* s) {
-  const int joint = s->session.selected_joint(), clip = s->session.clip();
+  const int joint = s->selected_joint(), clip = s->session.clip();
   if (joint == s->key_times_joint && clip == s->key_times_clip) return;
   s->key_times_joint = joint;
   s->key_times_clip = clip;
@@ -121,7 +125,7 @@ void refresh_key_times(EditorState* s) {
 void selected_key_times(const EditorState& s, std::vector<float>* out) {
   out->clear();
   const rig::Clip* c = s.session.current_clip();
-  const int joint = s.session.selected_joint();
+  const int joint = s.selected_joint();
   if (!c || joint < 0) return;
   const rig::JointChannels& j = c->joints[static_cast<size_t>(joint)];
   auto add = [&](const rig::Track& t, const std::vector<float>& times) {

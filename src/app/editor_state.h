@@ -41,7 +41,12 @@ struct EditorState {
   bool show_grid = true;
   bool bind_pose = false;
 
+  // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
+  // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.
   PickedVertex picked;
+  // The selected joint's index into the rig's skeleton, or -1 when none is selected (also after a
+  // load).
+  int selected_joint() const { return selected_joint_; }
   std::string skeleton_filter;
 
   // Loading and messages.
@@ -62,6 +67,10 @@ struct EditorState {
   static constexpr int kCurveSamples = 128;
   std::vector<float> curves;
   int curves_joint = -2, curves_clip = -2;
+
+ private:
+  friend void select_joint(EditorState* state, int joint);
+  int selected_joint_ = -1;
 };
 
 // Applies a finished load: on success the new rig replaces the old (selection, playback and
@@ -75,7 +84,9 @@ void apply_load_result(EditorState* state, io::LoadResult result, const std::str
 // running nothing starts and `status` says so; the current rig stays either way.
 void request_load(EditorState* state, const std::string& source);
 
-// Selects a joint (-1 clears) everywhere at once: heatmap, gizmos, inspector, skeleton tree.
+// Selects joint index `joint` everywhere at once: the selection the panels read, the session's
+// heatmap joint, and through them the gizmos, inspector and skeleton tree. -1 clears the
+// selection; an index outside the loaded rig, or any index while no rig is loaded, clears it too.
 void select_joint(EditorState* state, int joint);
 
 // Switches the scheme and records how long the recomputation took in `status`.

@@ -36,7 +36,7 @@ int run_render(const RenderArgs& args) {
   session.set_view_mode(args.view);
   session.set_dark_zero_weight(args.dark_zero);
   session.reset(std::move(*loaded.rig));
-  session.set_selected_joint(joint);
+  session.set_heatmap_joint(joint);
   session.set_clip(clip_count == 0 ? -1 : args.animation_index);
   session.evaluate(args.animation_time_s, false, args.bind_pose);
 
@@ -67,7 +67,7 @@ int run_render(const RenderArgs& args) {
   options.show_bones = args.bones;
   options.xray = args.xray;
   options.wireframe = args.wireframe;
-  options.selected_joint = session.selected_joint();
+  options.selected_joint = joint;  // --joint: the heatmap's joint is also the highlighted bone
   target.bind();
   renderer.draw(rig.skeleton, session.pose().skinning(), session.pose().model(), options);
   std::vector<uint8_t> pixels;

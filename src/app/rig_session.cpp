@@ -55,7 +55,7 @@ void RigSession::set_view_mode(render::ViewMode mode) {
   if (loaded_) recolor();
 }
 
-void RigSession::set_selected_joint(int joint) {
+void RigSession::set_heatmap_joint(int joint) {
   color_options_.selected_joint = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
   if (loaded_) recolor();
 }

@@ -1,7 +1,8 @@
 #pragma once
 // The loaded rig and everything derived from it for display: the weights of the chosen scheme,
-// their packed GPU form, per-vertex colours for the view mode, the pose, and the selection.
-// Shared by the editor and the headless renderer; no GL, so it is tested without a window.
+// their packed GPU form, per-vertex colours for the view mode and the pose. Shared by the editor
+// and the headless renderer; no GL, so it is tested without a window. What the user selected is
+// editor state (app::EditorState); the session only knows which joint the heatmap paints.
 
 #include <cstdint>
 #include <vector>
@@ -35,12 +36,16 @@ class RigSession {
   const rig::CandidateSet& candidate_set() const { return candidate_set_; }
   double last_compute_ms() const { return last_compute_ms_; }
 
-  // View mode, selection and the heatmap's zero-weight toggle; each recolours the meshes.
+  // View mode, the joint whose weights the heatmap paints and the heatmap's zero-weight toggle;
+  // each recolours the meshes. The heatmap joint is a joint index: -1 paints every vertex as
+  // weight 0, and an index outside the rig (or any index before a rig is loaded) is taken as -1.
+  // reset() keeps it when the new rig has that joint and clears it otherwise; the editor sets it
+  // from its selection (app::select_joint), `rigscope render` from --joint.
   void set_view_mode(render::ViewMode mode);
-  void set_selected_joint(int joint);  // -1 clears; out-of-range values clear too
+  void set_heatmap_joint(int joint);
   void set_dark_zero_weight(bool dark);
   render::ViewMode view_mode() const { return color_options_.mode; }
-  int selected_joint() const { return color_options_.selected_joint; }
+  int heatmap_joint() const { return color_options_.selected_joint; }
   bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
 
   // Chooses the clip to play (-1 or out of range: none, the rest pose) and resets its cursor.

@@ -56,7 +56,7 @@ void matrix(const char* label, const glm::mat4& m) {
 void draw_joint_inspector_panel(app::EditorState& s) {
   place_next(Slot::kJoint);
   ImGui::Begin("Joint");
-  const int j = s.session.selected_joint();
+  const int j = s.selected_joint();
   if (!s.session.loaded() || j < 0) {
     ImGui::TextDisabled("Select a joint in the viewport or the Skeleton panel.");
     ImGui::End();

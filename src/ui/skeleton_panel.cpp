@@ -17,7 +17,7 @@ void draw_skeleton_panel(app::EditorState& s) {
   const rig::Skeleton& sk = s.session.rig().skeleton;
   ImGui::SetNextItemWidth(-1.0f);
   ImGui::InputTextWithHint("##filter", "filter joints by name", &s.skeleton_filter);
-  const int selected = s.session.selected_joint();
+  const int selected = s.selected_joint();
   ImGui::BeginChild("tree");
   if (!s.skeleton_filter.empty()) {
     for (int j = 0; j < sk.joint_count(); ++j) {

@@ -26,7 +26,7 @@ void draw_vertex_inspector_panel(app::EditorState& s) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const int j = static_cast<int>(row.joint);
-      if (ImGui::Selectable(r.skeleton.names[row.joint].c_str(), j == s.session.selected_joint(),
+      if (ImGui::Selectable(r.skeleton.names[row.joint].c_str(), j == s.selected_joint(),
                             ImGuiSelectableFlags_SpanAllColumns))
         app::select_joint(&s, j);
       for (int k = 0; k < 3; ++k) {

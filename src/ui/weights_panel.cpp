@@ -35,7 +35,7 @@ void draw_weights_panel(app::EditorState& s) {
   bool dark = s.session.dark_zero_weight();
   if (s.session.view_mode() == render::ViewMode::kHeatmap) {
     if (ImGui::Checkbox("zero weight drawn dark", &dark)) s.session.set_dark_zero_weight(dark);
-    if (s.session.selected_joint() < 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "select a joint to see its weights");
+    if (s.selected_joint() < 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "select a joint to see its weights");
   }
   if (s.session.view_mode() == render::ViewMode::kInfluences)
     ImGui::TextUnformatted("1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey");

@@ -28,11 +28,11 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   app::select_joint(&s, 2);
   app::apply_load_result(&s, app::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
   EXPECT_EQ(s.session.rig().source, "demo:arm");
-  EXPECT_EQ(s.session.selected_joint(), 2);
+  EXPECT_EQ(s.selected_joint(), 2);
   EXPECT_NE(s.error.find("no such file"), std::string::npos);
   app::apply_load_result(&s, app::load_source("demo:mannequin"), "demo:mannequin");
   EXPECT_EQ(s.session.rig().source, "demo:mannequin");
-  EXPECT_EQ(s.session.selected_joint(), -1);
+  EXPECT_EQ(s.selected_joint(), -1);
   EXPECT_TRUE(s.error.empty());
 }
 
@@ -94,9 +94,9 @@ TEST(EditorState, SelectionIsOneValueForEveryPanel) {
   app::EditorState s;
   load(&s, "demo:arm");
   app::select_joint(&s, 3);
-  EXPECT_EQ(s.session.selected_joint(), 3);
+  EXPECT_EQ(s.selected_joint(), 3);
   app::select_joint(&s, 99);  // out of range clears
-  EXPECT_EQ(s.session.selected_joint(), -1);
+  EXPECT_EQ(s.selected_joint(), -1);
 }
 
 TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
