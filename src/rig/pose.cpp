@@ -3,6 +3,7 @@
 #include <cmath>
 
 #include "rig/denormals.h"
+#include "rig/detail/sampling_cursor.h"
 #include "rig/mat4_product.h"
 #include "rig/transform.h"
 
@@ -93,18 +94,26 @@ int Pose::hold_overflowed_joints(const Skeleton& skeleton) {
   return held_joints_;
 }
 
+Pose::Pose() = default;
+Pose::~Pose() = default;
+Pose::Pose(Pose&&) noexcept = default;
+Pose& Pose::operator=(Pose&&) noexcept = default;
+
 void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   const size_t n = static_cast<size_t>(skeleton.joint_count());
   local_.assign(n, glm::mat4(1.0f));
   model_.assign(n, glm::mat4(1.0f));
   skinning_.assign(n, glm::mat4(1.0f));
-  if (clip) cursor_.reset(*clip, skeleton);
+  if (clip) {
+    if (!cursor_) cursor_ = std::make_unique<detail::SamplingCursor>();
+    cursor_->reset(*clip, skeleton);
+  }
   evaluate_rest(skeleton);
 }
 
 void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
   ScopedFlushDenormals flush;
-  sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
+  detail::sample_clip(clip, skeleton, clip_time(clip, time_s, loop), cursor_.get(), &local_);
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
   hold_overflowed_joints(skeleton);
 }

@@ -2,6 +2,7 @@
 // From local joint transforms to model-space matrices and skinning matrices (ozz's
 // LocalToModelJob), with buffers allocated once per rig and reused every frame.
 
+#include <memory>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -11,6 +12,10 @@
 #include "rig/skeleton.h"
 
 namespace rig {
+
+namespace detail {
+struct SamplingCursor;  // the sampling cache, private to Pose (rig/detail/sampling_cursor.h)
+}
 
 // model[i] = model[parent[i]] * local[i], roots take local as is; one forward pass, which is
 // valid because parents precede children. All pointers hold `count` matrices; `model` may not
@@ -25,12 +30,19 @@ void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inver
 // checks after each evaluation, at the cost of one multiply-add per element.
 bool all_finite(const glm::mat4* m, int count);
 
-// The per-rig pose state: local, model and skinning matrices plus the sampling cursor. reset()
-// allocates; the evaluate functions allocate nothing and leave all three arrays filled, with
-// finite model and skinning matrices even when huge keys overflow (see held_joints).
+// The per-rig pose state: local, model and skinning matrices plus a private sampling cache for
+// the clip given to reset(). reset() allocates; the evaluate functions allocate nothing and leave
+// all three arrays filled, with finite model and skinning matrices even when huge keys overflow
+// (see held_joints). Movable, not copyable; a moved-from Pose must be reset before evaluate().
 class Pose {
  public:
-  // Sizes the buffers for `skeleton` and, if given, the cursor for `clip`; leaves the rest pose.
+  Pose();
+  ~Pose();
+  Pose(Pose&&) noexcept;
+  Pose& operator=(Pose&&) noexcept;
+
+  // Sizes the buffers for `skeleton` and, if given, the sampling cache for `clip`; leaves the
+  // rest pose. Allocates.
   void reset(const Skeleton& skeleton, const Clip* clip);
   // Samples `clip` at playback time `time_s` (looped or clamped, see clip_time). The clip must be
   // the one given to reset().
@@ -55,7 +67,7 @@ class Pose {
 
   std::vector<glm::mat4> local_, model_, skinning_;
   int held_joints_ = 0;
-  SamplingCursor cursor_;
+  std::unique_ptr<detail::SamplingCursor> cursor_;  // allocated by the first reset() with a clip
 };
 
 }  // namespace rig

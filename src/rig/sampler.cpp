@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rig/detail/sampling_cursor.h"
 #include "rig/key_search.h"
 #include "rig/slerp_series.h"
 
@@ -19,7 +20,7 @@ float clip_time(const Clip& clip, float time_s, bool loop) {
   return std::clamp(time_s, 0.0f, d);
 }
 
-void SamplingCursor::reset(const Clip& clip, const Skeleton& skeleton) {
+void detail::SamplingCursor::reset(const Clip& clip, const Skeleton& skeleton) {
   translation.assign(clip.joints.size(), 0);
   rotation.assign(clip.joints.size(), 0);
   scale.assign(clip.joints.size(), 0);
@@ -247,8 +248,8 @@ Transform sample_joint(const Clip& clip, const Skeleton& skeleton, int j, float 
 
 }  // namespace
 
-void sample_clip(const Clip& clip, const Skeleton& skeleton, float time_s, SamplingCursor* cursor,
-                 std::vector<glm::mat4>* local) {
+void detail::sample_clip(const Clip& clip, const Skeleton& skeleton, float time_s, SamplingCursor* cursor,
+                         std::vector<glm::mat4>* local) {
   const int n = skeleton.joint_count();
   glm::mat4* out = local->data();
   auto general = [&](int j) {

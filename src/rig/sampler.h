@@ -1,6 +1,7 @@
 #pragma once
 // Sampling a clip at a time: per joint and channel, find the keys around the time, the factor
-// between them and the interpolated value; optionally report every step for the inspector.
+// between them and the interpolated value, reported step by step for the inspector. Playback
+// samples through rig::Pose, whose cache and fast path are private (rig/detail/).
 
 #include <cstdint>
 #include <vector>
@@ -8,7 +9,6 @@
 #include <glm/glm.hpp>
 
 #include "rig/clip.h"
-#include "rig/sampling_lanes.h"
 #include "rig/skeleton.h"
 #include "rig/transform.h"
 
@@ -18,16 +18,6 @@ namespace rig {
 // (negative times wrap too), clamped to [0, duration] otherwise. A clip of zero or non-finite
 // duration, or a non-finite time, gives 0.
 float clip_time(const Clip& clip, float time_s, bool loop);
-
-// Remembers, per joint and channel, the key segment used last, so that forward playback finds
-// its keys in O(1) per channel; any other jump falls back to a binary search. Sized by reset().
-struct SamplingCursor {
-  std::vector<uint32_t> translation, rotation, scale;  // key index within the track, per joint
-  SamplingLanes lanes;  // the four-joint fast path's cached segments
-  // Sizes the cursor for `clip` on `skeleton` (allocates) and points every channel at its first
-  // key. `clip` must have one entry per joint of `skeleton`.
-  void reset(const Clip& clip, const Skeleton& skeleton);
-};
 
 // How a channel's value was obtained.
 enum class SampleMethod : uint8_t {
@@ -66,18 +56,12 @@ struct JointProbe {
   Transform local;
 };
 
-// Samples every joint of `skeleton` at clip time `time_s` (see clip_time) and writes local
-// matrices into `local` (joint_count() entries, caller-owned, not resized): animated joints get
-// T*R*S of their sampled channels (missing channels from rest_trs), other joints their rest_local.
-// `cursor` must have been reset for this clip. Allocates nothing.
-//
+// Samples joint `joint` of `skeleton` in `clip` at clip time `time_s` (seconds, see clip_time)
+// as rig::Pose::evaluate does (equal to float rounding), and reports every step. Uses a binary search, no cache;
+// a joint index outside the skeleton or the clip gives a default JointProbe (not animated).
 // Before the first or after the last key, kDefault is sampled like kConstant: importers (Collada,
 // FBX, glTF) leave kDefault on every channel, and snapping to the rest pose outside the key range
 // is what no exporter means; Assimp's own viewer also holds the end keys.
-void sample_clip(const Clip& clip, const Skeleton& skeleton, float time_s, SamplingCursor* cursor,
-                 std::vector<glm::mat4>* local);
-
-// Samples one joint like sample_clip and reports every step. Uses a binary search, no cursor.
 JointProbe probe_joint(const Clip& clip, const Skeleton& skeleton, int joint, float time_s);
 
 // Spherical linear interpolation from a to b along the shorter arc: b is negated when

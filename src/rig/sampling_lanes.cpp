@@ -1,4 +1,4 @@
-#include "rig/sampling_lanes.h"
+#include "rig/detail/sampling_lanes.h"
 
 #include <cfloat>
 
@@ -11,7 +11,7 @@
 #include <xmmintrin.h>
 #endif
 
-namespace rig {
+namespace rig::detail {
 
 namespace {
 
@@ -243,4 +243,4 @@ unsigned sample_lane_group(const Clip& clip, float t, LaneGroup* g, uint32_t* cu
   return general;
 }
 
-}  // namespace rig
+}  // namespace rig::detail

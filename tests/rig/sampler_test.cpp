@@ -7,6 +7,7 @@
 #include <gtest/gtest.h>
 
 #include "rig/clip_fixture.h"
+#include "rig/detail/sampling_cursor.h"
 #include "test_math.h"
 
 using testing_math::near_vec3;
@@ -127,16 +128,16 @@ TEST_F(LinearTrack, RepeatExtrapolationWrapsIntoTheKeyRange) {
 }
 
 TEST_F(LinearTrack, ForwardPlaybackWithTheCursorMatchesRandomAccess) {
-  rig::SamplingCursor cursor;
+  rig::detail::SamplingCursor cursor;
   cursor.reset(clip, skeleton);
   std::vector<glm::mat4> local(1);
   for (int frame = 0; frame <= 200; ++frame) {
     const float t = 3.0f * static_cast<float>(frame) / 200.0f;
-    rig::sample_clip(clip, skeleton, t, &cursor, &local);
+    rig::detail::sample_clip(clip, skeleton, t, &cursor, &local);
     EXPECT_NEAR(local[0][3].x, x_at(t), kTol) << "t = " << t;
   }
   // A backwards jump falls back to the binary search.
-  rig::sample_clip(clip, skeleton, 0.5f, &cursor, &local);
+  rig::detail::sample_clip(clip, skeleton, 0.5f, &cursor, &local);
   EXPECT_NEAR(local[0][3].x, 5.0f, kTol);
 }
 

@@ -1,7 +1,7 @@
 // The four-joint fast path of sample_clip against the general sampler (probe_joint), on clips
 // that exercise every way a joint can leave the fast path or fall back within it.
 
-#include "rig/sampling_lanes.h"
+#include "rig/detail/sampling_lanes.h"
 
 #include <string>
 
@@ -10,6 +10,7 @@
 
 #include "rig/clip_fixture.h"
 #include "rig/demo_rig.h"
+#include "rig/detail/sampling_cursor.h"
 #include "rig/sampler.h"
 #include "rig/synthetic_rig.h"
 #include "test_math.h"
@@ -20,10 +21,10 @@ const glm::vec3 kZ(0.0f, 0.0f, 1.0f);
 const glm::vec3 kAxis = glm::normalize(glm::vec3(1, 2, -1));
 
 // Every joint sampled with the cursor at `t` equals the general sampler's matrix at `t`.
-void expect_matches_general(const rig::Clip& clip, const rig::Skeleton& s, rig::SamplingCursor* cursor, float t,
+void expect_matches_general(const rig::Clip& clip, const rig::Skeleton& s, rig::detail::SamplingCursor* cursor, float t,
                             float tol, const std::string& what) {
   std::vector<glm::mat4> local(static_cast<size_t>(s.joint_count()));
-  rig::sample_clip(clip, s, t, cursor, &local);
+  rig::detail::sample_clip(clip, s, t, cursor, &local);
   for (int j = 0; j < s.joint_count(); ++j) {
     const glm::mat4 expected =
         clip.joints[j].animated() ? rig::to_matrix(rig::probe_joint(clip, s, j, t).local) : s.rest_local[j];
@@ -33,7 +34,7 @@ void expect_matches_general(const rig::Clip& clip, const rig::Skeleton& s, rig::
 
 // Forward playback at 60 fps over the clip and past its end, then random jumps.
 void play_and_scrub(const rig::Clip& clip, const rig::Skeleton& s, float tol, const std::string& what) {
-  rig::SamplingCursor cursor;
+  rig::detail::SamplingCursor cursor;
   cursor.reset(clip, s);
   const float d = clip.duration_s;
   for (float t = 0.0f; t <= d + 0.1f; t += 1.0f / 60.0f) expect_matches_general(clip, s, &cursor, t, tol, what);
@@ -77,7 +78,7 @@ struct MixedClip : ::testing::Test {
 };
 
 TEST_F(MixedClip, JointsAreSortedIntoLanesAndTheGeneralSampler) {
-  rig::SamplingLanes lanes;
+  rig::detail::SamplingLanes lanes;
   lanes.reset(c, s.rest_trs.data());
   ASSERT_EQ(lanes.other_joints, std::vector<int32_t>{3});
   ASSERT_EQ(lanes.groups.size(), 2u);  // joints 1 2 4 5 | 6 7 8 9
@@ -88,17 +89,17 @@ TEST_F(MixedClip, JointsAreSortedIntoLanesAndTheGeneralSampler) {
 TEST_F(MixedClip, LanesSampleLikeTheGeneralSampler) { play_and_scrub(c, s, 1e-5f, "mixed"); }
 
 TEST_F(MixedClip, AGroupReportsTheLanesOutsideTheirKeys) {
-  rig::SamplingLanes lanes;
+  rig::detail::SamplingLanes lanes;
   lanes.reset(c, s.rest_trs.data());
   std::vector<uint32_t> ct(10, 0), cr(10, 0), cs(10, 0);
   std::vector<glm::mat4> out(10, glm::mat4(0.0f));
   // At 0.1 s joint 4 (lane 2 of group 0) is before its first rotation key, joints 6-9 before their
   // first scale key.
-  EXPECT_EQ(rig::sample_lane_group(c, 0.1f, &lanes.groups[0], ct.data(), cr.data(), cs.data(), out.data()), 0b0100u);
+  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[0], ct.data(), cr.data(), cs.data(), out.data()), 0b0100u);
   EXPECT_EQ(out[4], glm::mat4(0.0f));  // left for the caller
   EXPECT_NE(out[5], glm::mat4(0.0f));
-  EXPECT_EQ(rig::sample_lane_group(c, 0.1f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0b1111u);
-  EXPECT_EQ(rig::sample_lane_group(c, 0.6f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0u);
+  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0b1111u);
+  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.6f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0u);
 }
 
 TEST(SamplingLanes, SyntheticAndDemoRigsSampleLikeTheGeneralSampler) {

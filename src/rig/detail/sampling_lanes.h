@@ -1,4 +1,7 @@
 #pragma once
+// Private to rig::Pose: included only by src/rig/sampler.cpp, sampling_lanes.cpp, pose.cpp and
+// their tests; nothing outside src/rig/ may depend on this layout, which changes with the sampler.
+//
 // The fast path of sample_clip, after ozz-animation's sampling context: joints whose channels are
 // linear tracks (or hold a single value) are sampled four at a time, one joint per SSE lane, from
 // the key segments each channel used last, cached side by side in SoA layout. A frame of forward
@@ -13,7 +16,7 @@
 #include "rig/clip.h"
 #include "rig/transform.h"
 
-namespace rig {
+namespace rig::detail {
 
 // Four joints' cached segments. Channel c is 0 translation, 1 rotation, 2 scale; lane l is
 // joint[l]. A channel with one key or none holds its value over (-FLT_MAX, FLT_MAX).
@@ -44,4 +47,4 @@ struct SamplingLanes {
 unsigned sample_lane_group(const Clip& clip, float t, LaneGroup* group, uint32_t* cursor_translation,
                            uint32_t* cursor_rotation, uint32_t* cursor_scale, glm::mat4* out);
 
-}  // namespace rig
+}  // namespace rig::detail
