@@ -43,6 +43,8 @@ void run_pose(benchmark::State& state, bool scrub) {
     benchmark::DoNotOptimize(pose.skinning().data());
     benchmark::ClobberMemory();
   }
+  // Checked once, outside the timed loop: a refused evaluation would time nothing.
+  if (pose.refused_evaluations() != 0) state.SkipWithError("the pose refused the clip it was reset for");
   set_counters(state, joints);
 }
 

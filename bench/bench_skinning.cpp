@@ -1,5 +1,7 @@
 // (c) CPU linear blend skinning of positions and normals, at 1 and 4 influences per vertex.
 
+#include <cstdlib>
+
 #include <benchmark/benchmark.h>
 
 #include "bench_rigs.h"
@@ -15,7 +17,9 @@ struct Posed {
   rig::Pose pose;
   explicit Posed(int influences) : rig(bench::synthetic(50000, 65, influences)) {
     pose.reset(rig.skeleton, &rig.clips[0]);
-    pose.evaluate(rig.skeleton, rig.clips[0], 0.4f, true);
+    // Reset for this very clip, so it cannot be refused; skinning a rest pose would time the
+    // wrong thing, so a refusal stops the run.
+    if (!pose.evaluate(rig.skeleton, rig.clips[0], 0.4f, true)) std::abort();
   }
 };
 

@@ -58,7 +58,7 @@ inline void exercise(const rig::Rig& rig) {
     check_finite(pose);
     for (float t : {-1.0f, 0.0f, 0.01f, 0.5f, 1.0f, 3.0f, 1e9f}) {
       if (clip) {
-        pose.evaluate(s, *clip, t, (c & 1) != 0);
+        if (!pose.evaluate(s, *clip, t, (c & 1) != 0)) fail("the pose refused the clip it was reset for");
         check_finite(pose);
         for (int j = 0; j < s.joint_count() && j < 64; ++j) rig::probe_joint(*clip, s, j, t);
       }

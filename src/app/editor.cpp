@@ -295,7 +295,10 @@ int run_editor(const EditorArgs& args) {
     if (s.session.loaded()) {
       const rig::Clip* clip = s.session.current_clip();
       s.playback.update(dt, clip ? clip->duration_s : 0.0f);
-      s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose);
+      // A refusal is a rigscope bug; say so once (the message stays until the next load) rather
+      // than play a pose from another clip's keys.
+      if (!s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose) && s.error.empty())
+        s.error = "internal error: the pose refused the current clip; showing the rest pose";
       if (s.frame_requested) {
         // Keep the current direction: F reframes from wherever the user looks.
         s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), &e.pick_scratch), viewport.x / viewport.y);

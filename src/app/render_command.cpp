@@ -38,7 +38,8 @@ int run_render(const RenderArgs& args) {
   session.reset(std::move(*loaded.rig));
   session.set_heatmap_joint(joint);
   session.set_clip(clip_count == 0 ? -1 : args.animation_index);
-  session.evaluate(args.animation_time_s, false, args.bind_pose);
+  if (!session.evaluate(args.animation_time_s, false, args.bind_pose))
+    return fail("cannot pose '" + args.source + "': the pose refused its clip (a rigscope bug)");
 
   GlContext context;
   std::string error;

@@ -70,14 +70,19 @@ void RigSession::set_clip(int clip) {
   pose_.reset(rig_.skeleton, current_clip());
 }
 
-void RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
+bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
   if (bind_pose) {
     pose_.evaluate_bind(rig_.skeleton);
   } else if (const rig::Clip* c = current_clip()) {
-    pose_.evaluate(rig_.skeleton, *c, time_s, loop);
+    if (!pose_.evaluate(rig_.skeleton, *c, time_s, loop)) {
+      // Not a stale frame: a pose that is known, if not the one asked for.
+      pose_.evaluate_rest(rig_.skeleton);
+      return false;
+    }
   } else {
     pose_.evaluate_rest(rig_.skeleton);
   }
+  return true;
 }
 
 }  // namespace app

@@ -52,9 +52,11 @@ class RigSession {
   void set_clip(int clip);
   int clip() const { return clip_; }
   const rig::Clip* current_clip() const { return clip_ >= 0 ? &rig_.clips[static_cast<size_t>(clip_)] : nullptr; }
-  // Poses the rig: the bind pose, or the current clip at time_s (looped or clamped), or the rest
-  // pose when there is no clip. Allocates nothing.
-  void evaluate(float time_s, bool loop, bool bind_pose);
+  // Poses the rig: the bind pose, or the current clip at time_s in seconds (looped or clamped),
+  // or the rest pose when there is no clip, and returns true. Returns false, leaving the rest
+  // pose, only if the pose refused the clip as not the one it was reset for, which reset() and
+  // set_clip() rule out (a bug in the session). Allocates nothing.
+  bool evaluate(float time_s, bool loop, bool bind_pose);
   const rig::Pose& pose() const { return pose_; }
 
   // Per mesh, under the current scheme.

@@ -1,5 +1,6 @@
 #include "rig/pose.h"
 
+#include <cassert>
 #include <cmath>
 
 #include "rig/denormals.h"
@@ -104,6 +105,7 @@ void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   local_.assign(n, glm::mat4(1.0f));
   model_.assign(n, glm::mat4(1.0f));
   skinning_.assign(n, glm::mat4(1.0f));
+  clip_ = clip;
   if (clip) {
     if (!cursor_) cursor_ = std::make_unique<detail::SamplingCursor>();
     cursor_->reset(*clip, skeleton);
@@ -111,11 +113,20 @@ void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   evaluate_rest(skeleton);
 }
 
-void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+bool Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+  // The cache holds another clip's segments (or none): sampling would read them as this clip's
+  // keys, or index past its arrays.
+  const bool reset_for_clip = &clip == clip_ && cursor_;
+  assert(reset_for_clip && "Pose::evaluate: the clip is not the one given to reset()");
+  if (!reset_for_clip) {
+    ++refused_evaluations_;
+    return false;
+  }
   ScopedFlushDenormals flush;
   detail::sample_clip(clip, skeleton, clip_time(clip, time_s, loop), cursor_.get(), &local_);
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
   hold_overflowed_joints(skeleton);
+  return true;
 }
 
 void Pose::evaluate_rest(const Skeleton& skeleton) {

@@ -41,12 +41,16 @@ class Pose {
   Pose(Pose&&) noexcept;
   Pose& operator=(Pose&&) noexcept;
 
-  // Sizes the buffers for `skeleton` and, if given, the sampling cache for `clip`; leaves the
-  // rest pose. Allocates.
+  // Sizes the buffers for `skeleton` and, if given, the sampling cache for `clip`, which
+  // evaluate() then accepts (by address: `clip` must stay where it is and unchanged until the
+  // next reset); leaves the rest pose. Allocates.
   void reset(const Skeleton& skeleton, const Clip* clip);
-  // Samples `clip` at playback time `time_s` (looped or clamped, see clip_time). The clip must be
-  // the one given to reset().
-  void evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop);
+  // Samples `clip` at playback time `time_s` in seconds (looped or clamped, see clip_time) and
+  // returns true. `clip` must be the object given to the last reset(), since the cache holds
+  // its key segments: any other clip (or none given to reset) is a programmer error that asserts
+  // in debug builds; with NDEBUG it is refused: evaluate returns false, leaves every matrix and
+  // held_joints() as they were, and counts the call in refused_evaluations().
+  bool evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop);
   // The file's rest pose: every joint at its node transform.
   void evaluate_rest(const Skeleton& skeleton);
   // The bind pose: every joint where its inverse bind matrix puts it, so that skinning matrices
@@ -59,6 +63,9 @@ class Pose {
   // How many joints the last evaluation held at their parent's frame (or the identity) because
   // their matrices overflowed to infinity or NaN; 0 for any ordinary rig.
   int held_joints() const { return held_joints_; }
+  // How many evaluate() calls were refused because their clip was not the one given to reset();
+  // 0 in a correct program. Never reset.
+  int refused_evaluations() const { return refused_evaluations_; }
 
  private:
   // After each evaluation: one branch-free finiteness pass over the skinning matrices, and only if
@@ -67,7 +74,9 @@ class Pose {
 
   std::vector<glm::mat4> local_, model_, skinning_;
   int held_joints_ = 0;
-  std::unique_ptr<detail::SamplingCursor> cursor_;  // allocated by the first reset() with a clip
+  int refused_evaluations_ = 0;
+  const Clip* clip_ = nullptr;                      // the clip of the last reset(), or null
+  std::unique_ptr<detail::SamplingCursor> cursor_;  // sized for clip_; allocated by reset()
 };
 
 }  // namespace rig

@@ -84,7 +84,11 @@ glm::ivec2 project_arm(const glm::vec3& p, float time_s, bool bind_pose, int wid
   rig::make_demo_rig("arm", &arm);
   rig::Pose pose;
   pose.reset(arm.skeleton, &arm.clips[0]);
-  bind_pose ? pose.evaluate_bind(arm.skeleton) : pose.evaluate(arm.skeleton, arm.clips[0], time_s, false);
+  if (bind_pose) {
+    pose.evaluate_bind(arm.skeleton);
+  } else {
+    pose.evaluate(arm.skeleton, arm.clips[0], time_s, false);  // the clip of reset(): never refused
+  }
   return project(arm, pose, p, width, height);
 }
 

@@ -108,4 +108,69 @@ TEST(Pose, JointsWhoseMatricesOverflowAreHeldAtTheirParent) {
   for (const glm::mat4& m : pose.skinning()) EXPECT_TRUE(rig::is_finite(m));
 }
 
+// A pose caches the key segments of the clip it was reset for, so evaluating another clip is a
+// programmer error. Two clips that differ only in their keys: turning joint 1 by 90 or 45 degrees.
+struct TwoClips {
+  rig::Skeleton s = fixture::chain(3);
+  rig::Clip quarter = fixture::empty_clip(3, 1.0f);
+  rig::Clip eighth = fixture::empty_clip(3, 1.0f);
+  TwoClips() {
+    fixture::key_rotation(&quarter, 1, {0.0f, 1.0f}, {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::half_pi<float>(), kZ)});
+    fixture::key_rotation(&eighth, 1, {0.0f, 1.0f},
+                          {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::quarter_pi<float>(), kZ)});
+  }
+};
+
+#if defined(NDEBUG)
+// Release builds refuse: false, every matrix as it was, the call counted; the clip it was reset
+// for still plays, and a reset for the other clip makes that one acceptable.
+TEST(Pose, AClipItWasNotResetForIsRefusedAndLeavesThePoseAsItWas) {
+  TwoClips t;
+  rig::Pose pose;
+  pose.reset(t.s, &t.quarter);
+  ASSERT_TRUE(pose.evaluate(t.s, t.quarter, 1.0f, false));
+  const std::vector<glm::mat4> local = pose.local(), model = pose.model(), skinning = pose.skinning();
+  EXPECT_FALSE(pose.evaluate(t.s, t.eighth, 0.5f, false));
+  const rig::Clip copy = t.quarter;  // equal keys, another object: still not the clip of reset()
+  EXPECT_FALSE(pose.evaluate(t.s, copy, 0.5f, false));
+  EXPECT_EQ(pose.refused_evaluations(), 2);
+  EXPECT_EQ(pose.local(), local);
+  EXPECT_EQ(pose.model(), model);
+  EXPECT_EQ(pose.skinning(), skinning);
+
+  EXPECT_TRUE(pose.evaluate(t.s, t.quarter, 0.5f, false));
+  const float h = std::sqrt(0.5f);
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1 + h, h, 0), 1e-5f));
+  pose.reset(t.s, &t.eighth);
+  EXPECT_TRUE(pose.evaluate(t.s, t.eighth, 1.0f, false));
+  EXPECT_TRUE(testing_math::near_vec3(glm::vec3(pose.model()[2][3]), glm::vec3(1 + h, h, 0), 1e-5f));
+  EXPECT_FALSE(pose.evaluate(t.s, t.quarter, 1.0f, false));
+  EXPECT_EQ(pose.refused_evaluations(), 3);
+}
+
+// A pose reset without a clip, or never reset, has no cache for any clip.
+TEST(Pose, EvaluatingAClipAfterAResetWithoutOneIsRefused) {
+  TwoClips t;
+  rig::Pose never_reset;
+  EXPECT_FALSE(never_reset.evaluate(t.s, t.quarter, 0.5f, false));
+  EXPECT_EQ(never_reset.refused_evaluations(), 1);
+  rig::Pose pose;
+  pose.reset(t.s, &t.quarter);
+  pose.reset(t.s, nullptr);
+  EXPECT_FALSE(pose.evaluate(t.s, t.quarter, 0.5f, false));
+  EXPECT_EQ(pose.refused_evaluations(), 1);
+  for (const glm::mat4& m : pose.skinning()) EXPECT_TRUE(testing_math::near_mat4(m, glm::mat4(1.0f), 1e-6f));
+}
+#else
+// Debug builds (asserts on, as in the sanitizer tree) stop at the mistake.
+TEST(PoseDeathTest, AClipItWasNotResetForAsserts) {
+  TwoClips t;
+  rig::Pose pose;
+  pose.reset(t.s, &t.quarter);
+  EXPECT_DEATH(pose.evaluate(t.s, t.eighth, 0.5f, false), "not the one given to reset");
+  pose.reset(t.s, nullptr);
+  EXPECT_DEATH(pose.evaluate(t.s, t.quarter, 0.5f, false), "not the one given to reset");
+}
+#endif
+
 }  // namespace
