@@ -1,8 +1,10 @@
 #include "rig/pose.h"
 
+#include <cassert>
 #include <cmath>
 
 #include "rig/denormals.h"
+#include "rig/detail/sampling_cursor.h"
 #include "rig/mat4_product.h"
 #include "rig/transform.h"
 
@@ -93,20 +95,38 @@ int Pose::hold_overflowed_joints(const Skeleton& skeleton) {
   return held_joints_;
 }
 
+Pose::Pose() = default;
+Pose::~Pose() = default;
+Pose::Pose(Pose&&) noexcept = default;
+Pose& Pose::operator=(Pose&&) noexcept = default;
+
 void Pose::reset(const Skeleton& skeleton, const Clip* clip) {
   const size_t n = static_cast<size_t>(skeleton.joint_count());
   local_.assign(n, glm::mat4(1.0f));
   model_.assign(n, glm::mat4(1.0f));
   skinning_.assign(n, glm::mat4(1.0f));
-  if (clip) cursor_.reset(*clip, skeleton);
+  clip_ = clip;
+  if (clip) {
+    if (!cursor_) cursor_ = std::make_unique<detail::SamplingCursor>();
+    cursor_->reset(*clip, skeleton);
+  }
   evaluate_rest(skeleton);
 }
 
-void Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+bool Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bool loop) {
+  // The cache holds another clip's segments (or none): sampling would read them as this clip's
+  // keys, or index past its arrays.
+  const bool reset_for_clip = &clip == clip_ && cursor_;
+  assert(reset_for_clip && "Pose::evaluate: the clip is not the one given to reset()");
+  if (!reset_for_clip) {
+    ++refused_evaluations_;
+    return false;
+  }
   ScopedFlushDenormals flush;
-  sample_clip(clip, skeleton, clip_time(clip, time_s, loop), &cursor_, &local_);
+  detail::sample_clip(clip, skeleton, clip_time(clip, time_s, loop), cursor_.get(), &local_);
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
   hold_overflowed_joints(skeleton);
+  return true;
 }
 
 void Pose::evaluate_rest(const Skeleton& skeleton) {
