@@ -138,15 +138,18 @@ void make_mannequin(Rig* r) {
   const int chest = add_joint(&s, "chest", spine, glm::vec3(0, 0.25f, 0));
   const int head = add_joint(&s, "head", chest, glm::vec3(0, 0.25f, 0));
   int arm[2], fore[2], hand[2], thigh[2], shin[2], foot[2];
+  const float side_x[2] = {1.0f, -1.0f};
+  const std::string suffix[2] = {"_l", "_r"};
+  // Both arms (under the chest) before both legs (under the hips): depth-first pre-order.
   for (int side = 0; side < 2; ++side) {
-    const float x = side == 0 ? 1.0f : -1.0f;
-    const std::string sfx = side == 0 ? "_l" : "_r";
-    arm[side] = add_joint(&s, "upper_arm" + sfx, chest, glm::vec3(0.2f * x, 0.15f, 0));
-    fore[side] = add_joint(&s, "forearm" + sfx, arm[side], glm::vec3(0, -0.28f, 0));
-    hand[side] = add_joint(&s, "hand" + sfx, fore[side], glm::vec3(0, -0.25f, 0));
-    thigh[side] = add_joint(&s, "thigh" + sfx, hips, glm::vec3(0.1f * x, -0.05f, 0));
-    shin[side] = add_joint(&s, "shin" + sfx, thigh[side], glm::vec3(0, -0.43f, 0));
-    foot[side] = add_joint(&s, "foot" + sfx, shin[side], glm::vec3(0, -0.42f, 0));
+    arm[side] = add_joint(&s, "upper_arm" + suffix[side], chest, glm::vec3(0.2f * side_x[side], 0.15f, 0));
+    fore[side] = add_joint(&s, "forearm" + suffix[side], arm[side], glm::vec3(0, -0.28f, 0));
+    hand[side] = add_joint(&s, "hand" + suffix[side], fore[side], glm::vec3(0, -0.25f, 0));
+  }
+  for (int side = 0; side < 2; ++side) {
+    thigh[side] = add_joint(&s, "thigh" + suffix[side], hips, glm::vec3(0.1f * side_x[side], -0.05f, 0));
+    shin[side] = add_joint(&s, "shin" + suffix[side], thigh[side], glm::vec3(0, -0.43f, 0));
+    foot[side] = add_joint(&s, "foot" + suffix[side], shin[side], glm::vec3(0, -0.42f, 0));
   }
   finish_skeleton(&s);
   std::vector<glm::mat4> model;

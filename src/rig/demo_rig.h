@@ -13,7 +13,7 @@ namespace rig {
 std::vector<std::string> demo_rig_names();
 
 // Builds a demo rig into `out` (source "demo:NAME") and returns true, or returns false for an
-// unknown name.
+// unknown name. Every demo skeleton is in depth-first pre-order and passes rig::validate.
 // - "arm": a tube 4.5 units long along +X on 5 joints one unit apart (shoulder, elbow, forearm, wrist, hand) with
 //   smooth authored weights and a 2 s bend-and-twist clip keyed at 30 fps.
 // - "mannequin": a 16-joint figure about 1.8 units tall (+Y up) built from tubes, with a 1 s
