@@ -39,6 +39,7 @@ rigscope_test(rig_tests
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
     rig/skinning_test.cpp
+    rig/synthetic_rig_test.cpp
     rig/transform_test.cpp
     rig/weight_stats_test.cpp
     rig/weights_test.cpp

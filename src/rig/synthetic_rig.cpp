@@ -31,7 +31,12 @@ Rig make_synthetic_rig(const SyntheticRigSpec& spec) {
   const int n = std::max(spec.joints, 2);
   Skeleton& s = r.skeleton;
   for (int j = 0; j < n; ++j) {
-    const int parent = j == 0 ? -1 : std::max(0, j - 1 - static_cast<int>(rng.next() % 4));
+    // The previous joint or one of its three nearest ancestors: a new branch only ever starts on
+    // the path to the joint before it, which keeps the skeleton in depth-first pre-order.
+    int parent = j - 1;
+    if (j > 0)
+      for (uint32_t climb = rng.next() % 4; climb > 0 && s.parents[static_cast<size_t>(parent)] >= 0; --climb)
+        parent = s.parents[static_cast<size_t>(parent)];
     Transform t;
     if (j > 0) t.translation = glm::normalize(glm::vec3(rng.signed_unit(), 0.6f + rng.uniform(), rng.signed_unit()));
     s.names.push_back("joint_" + std::to_string(j));

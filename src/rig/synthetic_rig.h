@@ -18,8 +18,9 @@ struct SyntheticRigSpec {
   uint32_t seed = 1;
 };
 
-// Builds the rig. The same spec always gives the same rig. Joint i's parent is one of the four
-// joints before it, so chains branch like limbs; every joint is a bone.
+// Builds the rig. The same spec always gives the same rig. Joint i's parent is joint i - 1 or one
+// of its three nearest ancestors, so chains branch like limbs and the skeleton is in depth-first
+// pre-order; every joint is a bone.
 Rig make_synthetic_rig(const SyntheticRigSpec& spec);
 
 }  // namespace rig
