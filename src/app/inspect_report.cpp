@@ -61,6 +61,7 @@ std::string format_text(const InspectReport& report) {
   int bones = 0;
   for (int j = 0; j < s.joint_count(); ++j) bones += s.is_bone(j) ? 1 : 0;
   o << "joints: " << s.joint_count() << " (" << bones << " bones)\n";
+  // Indentation alone shows the tree because joints are in depth-first pre-order (rig::validate).
   std::vector<int> depth(static_cast<size_t>(s.joint_count()), 0);
   for (int j = 0; j < s.joint_count(); ++j) {
     depth[j] = s.parents[j] < 0 ? 0 : depth[s.parents[j]] + 1;

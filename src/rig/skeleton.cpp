@@ -1,6 +1,8 @@
 #include "rig/skeleton.h"
 
 #include <cmath>
+#include <cstdint>
+#include <vector>
 
 namespace rig {
 
@@ -9,10 +11,21 @@ std::string validate(const Skeleton& s) {
   if (s.names.size() != n || s.rest_local.size() != n || s.rest_trs.size() != n ||
       s.inverse_bind.size() != n || s.flags.size() != n)
     return "skeleton arrays have different sizes";
+  // The path from a root to the previous joint. In depth-first pre-order a joint's parent is on
+  // it: a parent that has been popped off already had its subtree closed by another branch.
+  std::vector<int32_t> path;
+  path.reserve(n);
   for (size_t i = 0; i < n; ++i) {
-    if (s.parents[i] >= static_cast<int32_t>(i) || s.parents[i] < -1)
-      return "joint " + std::to_string(i) + " ('" + s.names[i] + "') has parent " +
-             std::to_string(s.parents[i]) + ", which does not precede it";
+    const int32_t parent = s.parents[i];
+    if (parent >= static_cast<int32_t>(i) || parent < -1)
+      return "joint " + std::to_string(i) + " ('" + s.names[i] + "') has parent " + std::to_string(parent) +
+             ", which does not precede it";
+    while (!path.empty() && path.back() != parent) path.pop_back();
+    if (parent >= 0 && path.empty())
+      return "joint " + std::to_string(i) + " ('" + s.names[i] + "') is a child of joint " + std::to_string(parent) +
+             " ('" + s.names[static_cast<size_t>(parent)] + "') but follows joint " + std::to_string(i - 1) + " ('" +
+             s.names[i - 1] + "') outside that joint's subtree: joints must be in depth-first pre-order";
+    path.push_back(static_cast<int32_t>(i));
     if (!is_finite(s.rest_local[i]) || !is_finite(s.inverse_bind[i]))
       return "joint '" + s.names[i] + "' has a non-finite matrix";
   }

@@ -1,5 +1,5 @@
 #pragma once
-// The joint hierarchy of a rig as flat arrays in parent-before-child order.
+// The joint hierarchy of a rig as flat arrays in depth-first pre-order (parents before children).
 
 #include <cstdint>
 #include <string>
@@ -18,8 +18,9 @@ enum JointFlags : uint8_t {
   kJointSynthetic = 1 << 2,    // made by rigscope: a bone that names no node in the file
 };
 
-// Joints in parent-before-child order: parents[i] < i, roots have -1. "Model space" is the space
-// of the file's root node. All arrays have joint_count() entries.
+// Joints in depth-first pre-order: parents[i] < i, roots have -1, and every joint's subtree is
+// the contiguous run of joints that starts at it (what the tree printers rely on). "Model space"
+// is the space of the file's root node. All arrays have joint_count() entries.
 struct Skeleton {
   std::vector<std::string> names;
   std::vector<int32_t> parents;
@@ -37,7 +38,8 @@ struct Skeleton {
 };
 
 // Returns an empty string when the arrays have equal sizes, every parent index precedes its
-// child and every matrix is finite; otherwise a sentence naming the first problem found.
+// child, every subtree is contiguous (depth-first pre-order) and every matrix is finite;
+// otherwise a sentence naming the first problem found.
 std::string validate(const Skeleton& skeleton);
 
 // Fills `model` (joint_count() entries, caller-owned) with the rest pose in model space by one

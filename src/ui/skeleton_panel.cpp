@@ -27,7 +27,8 @@ void draw_skeleton_panel(app::EditorState& s) {
       ImGui::PopID();
     }
   } else {
-    // Parent-before-child order with depths: walk it once, pushing a tree level per open node.
+    // Depth-first pre-order (checked by rig::validate) with depths: walk it once, pushing a tree
+    // level per open node.
     int open_levels = 0;
     for (int j = 0; j < sk.joint_count(); ++j) {
       const int depth = s.joint_depth[j];

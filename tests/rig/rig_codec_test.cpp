@@ -105,6 +105,16 @@ TEST(RigCodec, TrailingBytesHugeCountsAndBadReferencesAreRefused) {
   EXPECT_FALSE(rig::decode_rig(bytes, &b, &error));
   EXPECT_NE(error.find("inconsistent"), std::string::npos);
 
+  // Parents that precede their children but out of depth-first pre-order: the import child's
+  // answer is refused before the editor's tree printers see it.
+  rig::Rig unordered = mannequin();
+  unordered.skeleton.parents[static_cast<size_t>(rig::find_joint(unordered.skeleton, "thigh_l"))] =
+      rig::find_joint(unordered.skeleton, "hand_l");
+  bytes.clear();
+  rig::encode_rig(unordered, &bytes);
+  EXPECT_FALSE(rig::decode_rig(bytes, &b, &error));
+  EXPECT_NE(error.find("depth-first pre-order"), std::string::npos) << error;
+
   EXPECT_FALSE(rig::decode_rig("not a rig at all", &b, &error));
 }
 

@@ -1,6 +1,9 @@
 #include "rig/skeleton.h"
 
 #include <cmath>
+#include <cstdint>
+#include <string>
+#include <vector>
 
 #include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
@@ -30,6 +33,32 @@ TEST(Skeleton, ValidateRejectsBadInput) {
   EXPECT_NE(rig::validate(nan), "");
 
   EXPECT_EQ(rig::validate(rig::Skeleton{}), "");  // an empty skeleton is valid
+}
+
+// A chain of `parents.size()` joints re-parented as given: the matrices stay valid, only the
+// order of the tree is under test.
+rig::Skeleton with_parents(const std::vector<int32_t>& parents) {
+  rig::Skeleton s = fixture::chain(static_cast<int>(parents.size()));
+  s.parents = parents;
+  return s;
+}
+
+TEST(Skeleton, ValidateAcceptsDepthFirstPreOrder) {
+  EXPECT_EQ(rig::validate(with_parents({-1, 0, 1, 1, 0, 4})), "");  // two branches, each contiguous
+  EXPECT_EQ(rig::validate(with_parents({-1, 0, 1, 2, 0})), "");     // back up three levels at once
+  EXPECT_EQ(rig::validate(with_parents({-1, 0, -1, 2, 2})), "");     // two trees one after the other
+  EXPECT_EQ(rig::validate(with_parents({-1, -1, -1})), "");          // roots only
+}
+
+TEST(Skeleton, ValidateRejectsASubtreeThatIsNotContiguous) {
+  // Joint 3 goes back under joint 1 after joint 2 has started another branch of the root.
+  const std::string e = rig::validate(with_parents({-1, 0, 0, 1}));
+  EXPECT_NE(e.find("joint 3 ('j3') is a child of joint 1 ('j1')"), std::string::npos) << e;
+  EXPECT_NE(e.find("depth-first pre-order"), std::string::npos) << e;
+  // A joint of the first tree after a second root.
+  EXPECT_NE(rig::validate(with_parents({-1, 0, -1, 1})), "");
+  // The demo mannequin's old order: the right arm (under the chest, joint 2) after the left leg.
+  EXPECT_NE(rig::validate(with_parents({-1, 0, 1, 2, 2, 4, 5, 0, 7, 8, 2, 10, 11, 0, 13, 14})), "");
 }
 
 TEST(Skeleton, RestModelMatricesAccumulateParents) {
