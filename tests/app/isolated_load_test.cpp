@@ -74,8 +74,9 @@ TEST(IsolatedLoad, AnImporterCrashBecomesAReason) {
 // the changed bytes, so the model itself stays in ../shared).
 TEST(IsolatedLoad, TheGltfCrashTheFuzzerFoundBecomesAReason) {
   const std::string original = std::string(RIGSCOPE_SHARED_MODELS) + "/rigged_simple.gltf";
+  if (!test_models::available(original)) GTEST_SKIP() << "no " << original;
   std::ifstream in(original, std::ios::binary);
-  if (!in) GTEST_SKIP() << "no " << original;
+  ASSERT_TRUE(in) << original << " is there but cannot be read";
   std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
   std::ifstream patch(std::string(RIGSCOPE_TEST_ASSETS) + "/fuzz/rigged_simple_gltf2_null_read.txt");
   ASSERT_TRUE(patch);

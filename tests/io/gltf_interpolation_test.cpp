@@ -7,6 +7,7 @@
 
 #include "io/gltf_samplers.h"
 #include "io/load.h"
+#include "io/test_models.h"
 #include "rig/sampler.h"
 
 namespace {
@@ -18,12 +19,14 @@ struct Loaded {
   std::vector<io::detail::GltfAnimationModes> modes;
 };
 
-bool load(const std::string& path, Loaded* out) {
+// Loads `path` and reads its sampler modes; returns an empty string, or why either failed.
+std::string load(const std::string& path, Loaded* out) {
   io::LoadResult r = io::load_rig(path);
+  if (!r.ok()) return "does not load: " + r.error;
   std::string error;
-  if (!r.ok() || !io::detail::read_gltf_sampler_modes(path, &out->modes, &error)) return false;
+  if (!io::detail::read_gltf_sampler_modes(path, &out->modes, &error)) return "sampler modes unread: " + error;
   out->rig = std::move(*r.rig);
-  return true;
+  return {};
 }
 
 const rig::Track& track_of(const rig::Clip& clip, int joint, char path) {
@@ -32,8 +35,9 @@ const rig::Track& track_of(const rig::Clip& clip, int joint, char path) {
 }
 
 TEST(GltfInterpolation, EveryChannelCarriesTheFilesMode) {
+  if (!test_models::available(kInterpolationTest)) GTEST_SKIP() << kInterpolationTest << " is not available";
   Loaded l;
-  if (!load(kInterpolationTest, &l)) GTEST_SKIP() << kInterpolationTest << " is not available";
+  ASSERT_EQ(load(kInterpolationTest, &l), "") << kInterpolationTest;
   ASSERT_EQ(l.modes.size(), l.rig.clips.size());
   int step = 0, cubic = 0;
   for (size_t c = 0; c < l.modes.size(); ++c) {
@@ -59,8 +63,9 @@ float hermite(float p0, float m0, float p1, float m1, float s) {
 }
 
 TEST(GltfInterpolation, SamplingFollowsStepAndCubicSpline) {
+  if (!test_models::available(kInterpolationTest)) GTEST_SKIP() << kInterpolationTest << " is not available";
   Loaded l;
-  if (!load(kInterpolationTest, &l)) GTEST_SKIP() << kInterpolationTest << " is not available";
+  ASSERT_EQ(load(kInterpolationTest, &l), "") << kInterpolationTest;
   int checked_step = 0, checked_cubic = 0;
   for (size_t c = 0; c < l.modes.size(); ++c) {
     const rig::Clip& clip = l.rig.clips[c];
@@ -98,8 +103,9 @@ TEST(GltfInterpolation, SamplingFollowsStepAndCubicSpline) {
 
 TEST(GltfInterpolation, LinearFilesStayLinearWithoutANote) {
   const std::string path = std::string(RIGSCOPE_ASSIMP_MODELS) + "/glTF2/simple_skin/simple_skin.gltf";
+  if (!test_models::available(path)) GTEST_SKIP() << path << " is not available";
   const io::LoadResult r = io::load_rig(path);
-  if (!r.ok()) GTEST_SKIP() << path << " is not available";
+  ASSERT_TRUE(r.ok()) << path << ": " << r.error;
   EXPECT_EQ(rig::count_code(r.rig->warnings, "clip.interpolation"), 0);
   EXPECT_EQ(rig::count_code(r.rig->warnings, "gltf.modes"), 0);
   for (const rig::JointChannels& j : r.rig->clips[0].joints)

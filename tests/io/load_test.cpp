@@ -93,8 +93,9 @@ INSTANTIATE_TEST_SUITE_P(RealModels, LoadReal, ::testing::ValuesIn(test_models::
 
 TEST(LoadReal, TraitsTheFactsSheetPointsOut) {
   const std::string a = RIGSCOPE_ASSIMP_MODELS;
+  if (!test_models::available(a + "/X/anim_test.x")) GTEST_SKIP() << "assimp-testmodels is not installed";
   const io::LoadResult anim_test = io::load_rig(a + "/X/anim_test.x");
-  if (!anim_test.ok()) GTEST_SKIP() << "assimp-testmodels is not installed";
+  ASSERT_TRUE(anim_test.ok()) << anim_test.error;
   EXPECT_EQ(rig::count_code(anim_test.rig->warnings, "bones.no_node"), 1);
   const io::LoadResult wuson = io::load_rig(a + "/X/Testwuson.X");
   ASSERT_TRUE(wuson.ok());

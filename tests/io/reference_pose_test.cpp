@@ -76,11 +76,13 @@ TEST(ReferencePoseFbxPivots, KeptPivotsGiveTheSamePoseAsFoldedOnes) {
   const std::string a = RIGSCOPE_ASSIMP_MODELS;
   int files = 0;
   for (const std::string& path : {a + "/FBX/animation_with_skeleton.fbx", a + "/FBX/huesitos.fbx"}) {
+    if (!test_models::available(path)) GTEST_SKIP() << path << " is not installed";
     io::LoadOptions keep;
     keep.preserve_fbx_pivots = true;
     const io::LoadResult kept = io::load_rig(path, keep);
     const io::LoadResult folded = io::load_rig(path);
-    if (!kept.ok() || !folded.ok()) GTEST_SKIP() << path << " is not installed";
+    ASSERT_TRUE(kept.ok()) << path << " with its pivots kept: " << kept.error;
+    ASSERT_TRUE(folded.ok()) << path << ": " << folded.error;
     ++files;
     Assimp::Importer importer;
     const aiScene* scene = reference::import(&importer, path, true);
@@ -118,11 +120,13 @@ TEST(ReferencePoseFbxPivots, KeptPivotsPlaceMeshesWhereFoldedOnesDo) {
   const std::string a = RIGSCOPE_ASSIMP_MODELS;
   int pivots = 0;
   for (const std::string& path : {a + "/FBX/cubes_with_mirroring_and_pivot.fbx", a + "/FBX/close_to_identity_transforms.fbx"}) {
+    if (!test_models::available(path)) GTEST_SKIP() << path << " is not installed";
     io::LoadOptions keep;
     keep.preserve_fbx_pivots = true;
     const io::LoadResult kept = io::load_rig(path, keep);
     const io::LoadResult folded = io::load_rig(path);
-    if (!kept.ok() || !folded.ok()) GTEST_SKIP() << path << " is not installed";
+    ASSERT_TRUE(kept.ok()) << path << " with its pivots kept: " << kept.error;
+    ASSERT_TRUE(folded.ok()) << path << ": " << folded.error;
     for (const std::string& name : kept.rig->skeleton.names)
       pivots += name.find("$AssimpFbx$") != std::string::npos ? 1 : 0;
     Assimp::Importer importer;

@@ -27,7 +27,9 @@ std::vector<Model> named_models() {
   return all;
 }
 
-bool available(const Model& model) { return std::filesystem::is_regular_file(model.path); }
+bool available(const Model& model) { return available(model.path); }
+
+bool available(const std::string& path) { return std::filesystem::is_regular_file(path); }
 
 std::string label_of(const Model& model) { return model.label; }
 
