@@ -5,15 +5,15 @@
 #include <string>
 #include <vector>
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
 #include <benchmark/benchmark.h>
+#include <assimp/Importer.hpp>
 
 #include "app/isolated_load.h"
+#include "io/import_settings.h"
 #include "io/load.h"
 #include "io/test_models.h"
-#include "io/import_settings.h"
 
 namespace {
 

@@ -24,9 +24,8 @@ float next_time(bool scrub, uint32_t* state, float t, float duration) {
 }
 
 void set_counters(benchmark::State& state, int joints) {
-  state.counters["per_joint"] =
-      benchmark::Counter(static_cast<double>(state.iterations()) * joints, benchmark::Counter::kIsRate |
-                                                                               benchmark::Counter::kInvert);
+  state.counters["per_joint"] = benchmark::Counter(static_cast<double>(state.iterations()) * joints,
+                                                   benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
 void run_pose(benchmark::State& state, bool scrub) {
@@ -77,10 +76,18 @@ void BM_PoseFiniteCheck(benchmark::State& state) {
   set_counters(state, joints);
 }
 
-void BM_PoseForward(benchmark::State& s) { run_pose(s, false); }
-void BM_PoseScrub(benchmark::State& s) { run_pose(s, true); }
-void BM_TutorialForward(benchmark::State& s) { run_tutorial(s, false); }
-void BM_TutorialScrub(benchmark::State& s) { run_tutorial(s, true); }
+void BM_PoseForward(benchmark::State& s) {
+  run_pose(s, false);
+}
+void BM_PoseScrub(benchmark::State& s) {
+  run_pose(s, true);
+}
+void BM_TutorialForward(benchmark::State& s) {
+  run_tutorial(s, false);
+}
+void BM_TutorialScrub(benchmark::State& s) {
+  run_tutorial(s, true);
+}
 
 BENCHMARK(BM_PoseForward)->Apply(args);
 BENCHMARK(BM_PoseFiniteCheck)->Apply(args);

@@ -47,10 +47,18 @@ void BM_SearchTwo(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(pairs.size()));
 }
 
-void BM_Nearest(benchmark::State& s) { run_scheme(s, rig::Scheme::kNearest); }
-void BM_TwoBone(benchmark::State& s) { run_scheme(s, rig::Scheme::kTwoBone); }
-void BM_SeedNearest(benchmark::State& s) { run_seed(s, false); }
-void BM_SeedTwoBone(benchmark::State& s) { run_seed(s, true); }
+void BM_Nearest(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kNearest);
+}
+void BM_TwoBone(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kTwoBone);
+}
+void BM_SeedNearest(benchmark::State& s) {
+  run_seed(s, false);
+}
+void BM_SeedTwoBone(benchmark::State& s) {
+  run_seed(s, true);
+}
 
 BENCHMARK(BM_SearchTwo)->Apply(args);
 BENCHMARK(BM_Nearest)->Apply(args);

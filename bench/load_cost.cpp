@@ -6,12 +6,12 @@
 #include <cstdio>
 #include <cstring>
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
-#include "io/load.h"
 #include "io/import_settings.h"
+#include "io/load.h"
 
 namespace {
 

@@ -22,13 +22,20 @@ class ByteSource {
   // zero, so that every degenerate value reaches the conversion.
   float number() {
     switch (byte() % 16) {
-      case 0: return 0.0f;
-      case 1: return -0.0f;
-      case 2: return __builtin_nanf("");
-      case 3: return __builtin_inff();
-      case 4: return -__builtin_inff();
-      case 5: return 3.0e38f;
-      case 6: return 1.0e-40f;  // denormal
+      case 0:
+        return 0.0f;
+      case 1:
+        return -0.0f;
+      case 2:
+        return __builtin_nanf("");
+      case 3:
+        return __builtin_inff();
+      case 4:
+        return -__builtin_inff();
+      case 5:
+        return 3.0e38f;
+      case 6:
+        return 1.0e-40f;  // denormal
       case 7: {
         float f;
         uint32_t bits = 0;
@@ -36,7 +43,8 @@ class ByteSource {
         std::memcpy(&f, &bits, sizeof f);
         return f;  // any bit pattern
       }
-      default: return (static_cast<float>(byte()) - 128.0f) / 16.0f;
+      default:
+        return (static_cast<float>(byte()) - 128.0f) / 16.0f;
     }
   }
   bool empty() const { return left_ == 0; }

@@ -3,15 +3,15 @@
 // exercised like a loaded model. Crashes inside Assimp are expected (docs/ROBUSTNESS.md lists
 // them; they are why rigscope imports in a child process); crashes in rigscope's code are bugs.
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <cstdint>
 
 #include "exercise.h"
-#include "io/scene_convert.h"
 #include "io/import_settings.h"
+#include "io/scene_convert.h"
 
 namespace {
 

@@ -16,7 +16,9 @@ namespace {
 constexpr unsigned kMaxNodes = 24, kMaxMeshes = 3, kMaxVertices = 48, kMaxBones = 8, kMaxWeights = 24,
                    kMaxAnimations = 2, kMaxChannels = 8, kMaxKeys = 8;
 
-aiVector3D vector(fuzz::ByteSource& in) { return aiVector3D(in.number(), in.number(), in.number()); }
+aiVector3D vector(fuzz::ByteSource& in) {
+  return aiVector3D(in.number(), in.number(), in.number());
+}
 
 // A node name: usually one of the nodes' own ("n0".."n23"), sometimes one that names nothing.
 std::string name(fuzz::ByteSource& in, unsigned nodes) {
@@ -27,9 +29,14 @@ std::string name(fuzz::ByteSource& in, unsigned nodes) {
 aiMatrix4x4 matrix(fuzz::ByteSource& in) {
   aiMatrix4x4 m;
   switch (in.count(3)) {
-    case 0: break;  // identity
-    case 1: aiMatrix4x4::Translation(vector(in), m); break;
-    case 2: m = aiMatrix4x4(vector(in), aiQuaternion(in.number(), in.number(), in.number(), in.number()), vector(in)); break;
+    case 0:
+      break;  // identity
+    case 1:
+      aiMatrix4x4::Translation(vector(in), m);
+      break;
+    case 2:
+      m = aiMatrix4x4(vector(in), aiQuaternion(in.number(), in.number(), in.number(), in.number()), vector(in));
+      break;
     default:
       for (unsigned r = 0; r < 4; ++r)
         for (unsigned c = 0; c < 4; ++c) m[r][c] = in.number();
@@ -70,7 +77,8 @@ aiScene* build(fuzz::ByteSource& in) {
       aiFace& face = mesh->mFaces[f];
       face.mNumIndices = 1 + in.count(3);  // points, lines, triangles and quads
       face.mIndices = new unsigned[face.mNumIndices];
-      for (unsigned i = 0; i < face.mNumIndices; ++i) face.mIndices[i] = in.count(kMaxVertices + 2);  // some out of range
+      for (unsigned i = 0; i < face.mNumIndices; ++i)
+        face.mIndices[i] = in.count(kMaxVertices + 2);  // some out of range
     }
     mesh->mNumBones = in.count(kMaxBones);
     mesh->mBones = mesh->mNumBones ? new aiBone*[mesh->mNumBones] : nullptr;

@@ -5,9 +5,9 @@
 #include <sstream>
 #include <string>
 
+#include <gtest/gtest.h>
 #include <glm/glm.hpp>
 #include <glm/gtc/quaternion.hpp>
-#include <gtest/gtest.h>
 
 namespace testing_math {
 
@@ -28,9 +28,8 @@ inline ::testing::AssertionResult same_rotation(const glm::quat& a, const glm::q
   const float d = std::fmin(glm::length(glm::vec4(a.x - b.x, a.y - b.y, a.z - b.z, a.w - b.w)),
                             glm::length(glm::vec4(a.x + b.x, a.y + b.y, a.z + b.z, a.w + b.w)));
   if (d <= tol) return ::testing::AssertionSuccess();
-  return ::testing::AssertionFailure() << "rotations (" << a.w << ", " << a.x << ", " << a.y << ", " << a.z
-                                       << ") and (" << b.w << ", " << b.x << ", " << b.y << ", " << b.z
-                                       << ") differ by " << d;
+  return ::testing::AssertionFailure() << "rotations (" << a.w << ", " << a.x << ", " << a.y << ", " << a.z << ") and ("
+                                       << b.w << ", " << b.x << ", " << b.y << ", " << b.z << ") differ by " << d;
 }
 
 inline ::testing::AssertionResult near_mat4(const glm::mat4& a, const glm::mat4& b, float tol) {

@@ -25,7 +25,8 @@ TutorialAnimator::TutorialAnimator(const rig::Rig& r) {
     Channel ch;
     ch.name = s.names[j];
     for (uint32_t k = 0; k < jc.translation.count; ++k)
-      ch.positions.push_back({c.translation_times_s[jc.translation.first + k], c.translation_values[jc.translation.first + k]});
+      ch.positions.push_back(
+          {c.translation_times_s[jc.translation.first + k], c.translation_values[jc.translation.first + k]});
     for (uint32_t k = 0; k < jc.rotation.count; ++k)
       ch.rotations.push_back({c.rotation_times_s[jc.rotation.first + k], c.rotation_values[jc.rotation.first + k]});
     for (uint32_t k = 0; k < jc.scale.count; ++k)
@@ -55,12 +56,12 @@ void TutorialAnimator::walk(int node, const glm::mat4& parent, float t) {
   glm::mat4 local = n.transform;
   for (const Channel& ch : channels_) {  // channel lookup by name
     if (ch.name != n.name) continue;
-    const glm::vec3 p = interpolate(ch.positions, t, [](auto a, auto b, float f) { return glm::mix(a, b, f); },
-                                    glm::vec3(0.0f));
-    const glm::quat q = interpolate(ch.rotations, t, [](auto a, auto b, float f) { return glm::slerp(a, b, f); },
-                                    glm::quat(1, 0, 0, 0));
-    const glm::vec3 sc = interpolate(ch.scales, t, [](auto a, auto b, float f) { return glm::mix(a, b, f); },
-                                     glm::vec3(1.0f));
+    const glm::vec3 p = interpolate(
+        ch.positions, t, [](auto a, auto b, float f) { return glm::mix(a, b, f); }, glm::vec3(0.0f));
+    const glm::quat q = interpolate(
+        ch.rotations, t, [](auto a, auto b, float f) { return glm::slerp(a, b, f); }, glm::quat(1, 0, 0, 0));
+    const glm::vec3 sc = interpolate(
+        ch.scales, t, [](auto a, auto b, float f) { return glm::mix(a, b, f); }, glm::vec3(1.0f));
     local = glm::translate(glm::mat4(1.0f), p) * glm::mat4_cast(glm::normalize(q)) * glm::scale(glm::mat4(1.0f), sc);
     break;
   }

@@ -20,10 +20,17 @@ render::Bounds framing_bounds(const rig::Rig& rig, const rig::Pose& pose, std::v
 
 void frame_camera(const render::Bounds& bounds, CameraView view, float aspect, render::OrbitCamera* camera) {
   switch (view) {
-    case CameraView::kFront: camera->view_front(); break;
-    case CameraView::kSide: camera->view_side(); break;
-    case CameraView::kTop: camera->view_top(); break;
-    case CameraView::kThreeQuarter: break;
+    case CameraView::kFront:
+      camera->view_front();
+      break;
+    case CameraView::kSide:
+      camera->view_side();
+      break;
+    case CameraView::kTop:
+      camera->view_top();
+      break;
+    case CameraView::kThreeQuarter:
+      break;
   }
   camera->frame(bounds, aspect);
 }

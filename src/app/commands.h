@@ -39,8 +39,8 @@ struct RenderArgs {
   rig::Scheme scheme = rig::Scheme::kAuthored;
   rig::Candidates candidates = rig::Candidates::kBones;
   render::ViewMode view = render::ViewMode::kShaded;
-  std::string joint;          // selected joint by name ("" = none; heatmaps need one)
-  int animation_index = 0;    // clip to pose; ignored for a rig without clips unless set
+  std::string joint;        // selected joint by name ("" = none; heatmaps need one)
+  int animation_index = 0;  // clip to pose; ignored for a rig without clips unless set
   bool animation_index_set = false;
   float animation_time_s = 0.0f;
   bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = true;

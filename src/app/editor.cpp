@@ -1,13 +1,15 @@
 #include "app/editor.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
-#include <algorithm>
 #include <cstdlib>
 #include <filesystem>
 #include <memory>
 
+// glad before GLFW, which would otherwise include the system's GL header.
 #include <glad/gl.h>
+
 #include <GLFW/glfw3.h>
 #include <imgui.h>
 #include <imgui_impl_glfw.h>
@@ -115,7 +117,9 @@ void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
   }
   if (io.WantCaptureKeyboard) return;
   // ImGui 1.86 indexes keys by the backend's codes, here GLFW's.
-  auto pressed = [](int a, int b) { return ImGui::IsKeyPressed(a, false) || (b >= 0 && ImGui::IsKeyPressed(b, false)); };
+  auto pressed = [](int a, int b) {
+    return ImGui::IsKeyPressed(a, false) || (b >= 0 && ImGui::IsKeyPressed(b, false));
+  };
   if (pressed(GLFW_KEY_SPACE, -1)) s.playback.toggle();
   if (pressed(GLFW_KEY_F, -1)) s.frame_requested = true;
   if (pressed(GLFW_KEY_1, GLFW_KEY_KP_1)) s.camera.view_front();
@@ -184,9 +188,10 @@ void print_timing(std::vector<double> own, std::vector<double> submit, std::vect
   stats(own, &om, &ow);
   stats(submit, &sm, &sw);
   stats(total, &tm, &tw);
-  std::printf("timing: %zu frames; rigscope CPU median %.3f ms (worst %.3f); GL submission median %.3f ms (worst %.3f); "
-              "whole frame to glFinish median %.3f ms (worst %.3f)\n",
-              own.size() - skip, om, ow, sm, sw, tm, tw);
+  std::printf(
+      "timing: %zu frames; rigscope CPU median %.3f ms (worst %.3f); GL submission median %.3f ms (worst %.3f); "
+      "whole frame to glFinish median %.3f ms (worst %.3f)\n",
+      own.size() - skip, om, ow, sm, sw, tm, tw);
 }
 
 }  // namespace
@@ -267,7 +272,8 @@ int run_editor(const EditorArgs& args) {
     int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
     glfwGetFramebufferSize(window, &fb_w, &fb_h);
     glfwGetWindowSize(window, &win_w, &win_h);
-    const ui::Rect area = ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
+    const ui::Rect area =
+        ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
     const glm::vec2 viewport(area.width, area.height);
     // Window to framebuffer pixels (they differ on high-density displays).
     const float sx = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
@@ -352,8 +358,9 @@ int run_editor(const EditorArgs& args) {
       glReadBuffer(GL_BACK);
       render::read_pixels_top_down(fb_w, fb_h, &pixels);
       std::string png;
-      error = render::encode_png(fb_w, fb_h, pixels, &png) ? write_output(args.screenshot, png, s.session.rig().source_files)
-                                                           : "cannot encode '" + args.screenshot + "'";
+      error = render::encode_png(fb_w, fb_h, pixels, &png)
+                  ? write_output(args.screenshot, png, s.session.rig().source_files)
+                  : "cannot encode '" + args.screenshot + "'";
       if (!error.empty()) {
         std::fprintf(stderr, "rigscope: %s\n", error.c_str());
         return 2;

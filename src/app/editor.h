@@ -12,7 +12,7 @@ struct EditorArgs {
   int width = 1400, height = 900;
   std::string screenshot;  // with frames: write the last frame's window as a PNG here
   // Initial state, as the panels would set it.
-  std::string joint;       // selected joint by name ("" none)
+  std::string joint;  // selected joint by name ("" none)
   std::string scheme = "authored";
   std::string view = "shaded";
   bool play = false;

@@ -24,7 +24,8 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   s->frame_requested = true;
   const rig::Skeleton& sk = s->session.rig().skeleton;
   s->joint_depth.assign(static_cast<size_t>(sk.joint_count()), 0);
-  for (int j = 0; j < sk.joint_count(); ++j) s->joint_depth[j] = sk.parents[j] < 0 ? 0 : s->joint_depth[sk.parents[j]] + 1;
+  for (int j = 0; j < sk.joint_count(); ++j)
+    s->joint_depth[j] = sk.parents[j] < 0 ? 0 : s->joint_depth[sk.parents[j]] + 1;
   s->error.clear();
   s->status = "loaded '" + source + "'";
 }
@@ -81,9 +82,8 @@ void pick_vertex(EditorState* s, int mesh, int vertex) {
       if (row == s->picked.rows.end()) {
         PickedVertex::Row fresh;
         fresh.joint = i->joint;
-        fresh.distance = i->joint < joint_positions.size()
-                             ? glm::length(joint_positions[i->joint] - s->picked.bind_position)
-                             : 0.0f;
+        fresh.distance =
+            i->joint < joint_positions.size() ? glm::length(joint_positions[i->joint] - s->picked.bind_position) : 0.0f;
         s->picked.rows.push_back(fresh);
         row = s->picked.rows.end() - 1;
       }

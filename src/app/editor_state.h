@@ -18,7 +18,7 @@ namespace app {
 struct PickedVertex {
   struct Row {
     uint32_t joint = 0;
-    float weight[3] = {0, 0, 0};      // indexed by rig::Scheme
+    float weight[3] = {0, 0, 0};  // indexed by rig::Scheme
     bool has[3] = {false, false, false};
     float distance = 0.0f;
   };
@@ -30,7 +30,7 @@ struct PickedVertex {
 
 struct EditorState {
   RigSession session;
-  InspectReport report;         // statistics of all three schemes for the Weights panel
+  InspectReport report;  // statistics of all three schemes for the Weights panel
   Playback playback;
   render::OrbitCamera camera;
 
@@ -51,10 +51,10 @@ struct EditorState {
 
   // Loading and messages.
   AsyncLoader loader;
-  std::string status;       // the last event, shown in the Scene panel
-  std::string error;        // the last failure (load, shader, ...), shown until the next success
-  std::string open_path;    // the file panel's path field
-  std::string browse_dir;   // folder shown by the file panel
+  std::string status;         // the last event, shown in the Scene panel
+  std::string error;          // the last failure (load, shader, ...), shown until the next success
+  std::string open_path;      // the file panel's path field
+  std::string browse_dir;     // folder shown by the file panel
   std::string browse_listed;  // the folder `browse_entries` was read from
   std::vector<std::pair<std::string, bool>> browse_entries;  // name, is a folder
   std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change

@@ -11,7 +11,8 @@ namespace app {
 int run_export(const ExportArgs& args) {
   const std::string format = args.format.empty() ? io::export_format_for(args.output) : args.format;
   if (format.empty()) {
-    std::fprintf(stderr, "rigscope: cannot tell the format of '%s': use .glb, .gltf, .dae, .fbx or .assbin, or --format\n",
+    std::fprintf(stderr,
+                 "rigscope: cannot tell the format of '%s': use .glb, .gltf, .dae, .fbx or .assbin, or --format\n",
                  args.output.c_str());
     return kExitBadInput;
   }

@@ -10,7 +10,9 @@
 #include <thread>
 #include <vector>
 
+// glad before GLFW, which would otherwise include the system's GL header.
 #include <glad/gl.h>
+
 #include <GLFW/glfw3.h>
 
 #include "app/address_sanitizer.h"
@@ -21,7 +23,9 @@ namespace {
 
 std::string g_glfw_error;
 
-void on_glfw_error(int, const char* description) { g_glfw_error = description ? description : "unknown"; }
+void on_glfw_error(int, const char* description) {
+  g_glfw_error = description ? description : "unknown";
+}
 
 // LeakSanitizer names a leak's frames at exit, after glfwTerminate has unloaded the GL driver
 // (Mesa's *_dri.so); frames in an unloaded library cannot be named, so no suppression can match

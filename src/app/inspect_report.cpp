@@ -73,9 +73,9 @@ std::string format_text(const InspectReport& report) {
   o << "clips: " << r.clips.size() << "\n";
   for (size_t i = 0; i < r.clips.size(); ++i) {
     const rig::Clip& c = r.clips[i];
-    o << "  [" << i << "] " << (c.name.empty() ? "(unnamed)" : c.name) << ": " << fmt("%.4g", c.duration_s) << " s = "
-      << fmt("%.6g", c.duration_ticks) << " ticks at " << fmt("%.6g", c.ticks_per_second) << " ticks/s (file: "
-      << fmt("%.6g", c.ticks_per_second_raw) << "), " << c.channel_count() << " channels";
+    o << "  [" << i << "] " << (c.name.empty() ? "(unnamed)" : c.name) << ": " << fmt("%.4g", c.duration_s)
+      << " s = " << fmt("%.6g", c.duration_ticks) << " ticks at " << fmt("%.6g", c.ticks_per_second)
+      << " ticks/s (file: " << fmt("%.6g", c.ticks_per_second_raw) << "), " << c.channel_count() << " channels";
     const int step = c.track_count(rig::Interpolation::kStep), cubic = c.track_count(rig::Interpolation::kCubicSpline);
     if (step + cubic > 0)
       o << " (tracks: " << c.track_count(rig::Interpolation::kLinear) << " linear, " << step << " step, " << cubic

@@ -2,8 +2,8 @@
 
 #include <fcntl.h>
 #include <poll.h>
-#include <sys/prctl.h>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -134,8 +134,7 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
   // make system calls (the parent may have threads, whose locks the child inherits held).
   const std::string helper = import_helper_path();
   const std::string memory = std::to_string(limits.memory_mib);
-  const char* argv[] = {helper.c_str(), memory.c_str(), options.preserve_fbx_pivots ? "1" : "0", path.c_str(),
-                        nullptr};
+  const char* argv[] = {helper.c_str(), memory.c_str(), options.preserve_fbx_pivots ? "1" : "0", path.c_str(), nullptr};
   const int null_fd = ::open("/dev/null", O_WRONLY | O_CLOEXEC);
   std::fflush(nullptr);  // nothing buffered may be written twice
   const pid_t pid = ::fork();
@@ -160,8 +159,8 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
 
   // Read the answer until the child closes the pipe or the time is up.
   using clock = std::chrono::steady_clock;
-  const auto deadline = clock::now() + std::chrono::duration_cast<clock::duration>(
-                                           std::chrono::duration<double>(limits.timeout_s));
+  const auto deadline =
+      clock::now() + std::chrono::duration_cast<clock::duration>(std::chrono::duration<double>(limits.timeout_s));
   std::string answer;
   char header[9];
   size_t header_got = 0;

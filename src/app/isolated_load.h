@@ -15,8 +15,8 @@ namespace app {
 
 // How long and how much memory one import may take.
 struct ImportLimits {
-  double timeout_s = 15.0;       // wall-clock seconds until the child is killed
-  size_t memory_mib = 6144;      // address space the child may add to what it inherits, MiB
+  double timeout_s = 15.0;   // wall-clock seconds until the child is killed
+  size_t memory_mib = 6144;  // address space the child may add to what it inherits, MiB
 };
 
 // Loads `path` like io::load_rig, in a forked child under `limits`. The result is the child's

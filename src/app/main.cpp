@@ -19,15 +19,14 @@ namespace {
 
 const std::map<std::string, rig::Candidates> kCandidateNames = {{"bones", rig::Candidates::kBones},
                                                                 {"all", rig::Candidates::kAllJoints}};
-const std::map<std::string, rig::Scheme> kSchemeNames = {{"authored", rig::Scheme::kAuthored},
-                                                         {"nearest", rig::Scheme::kNearest},
-                                                         {"two-bone", rig::Scheme::kTwoBone}};
+const std::map<std::string, rig::Scheme> kSchemeNames = {
+    {"authored", rig::Scheme::kAuthored}, {"nearest", rig::Scheme::kNearest}, {"two-bone", rig::Scheme::kTwoBone}};
 
 const std::map<std::string, render::ViewMode> kViewNames = {{"shaded", render::ViewMode::kShaded},
-                                                             {"heatmap", render::ViewMode::kHeatmap},
-                                                             {"dominant", render::ViewMode::kDominant},
-                                                             {"influences", render::ViewMode::kInfluences},
-                                                             {"weight-sum", render::ViewMode::kWeightSum}};
+                                                            {"heatmap", render::ViewMode::kHeatmap},
+                                                            {"dominant", render::ViewMode::kDominant},
+                                                            {"influences", render::ViewMode::kInfluences},
+                                                            {"weight-sum", render::ViewMode::kWeightSum}};
 const std::map<std::string, app::CameraView> kCameraNames = {{"three-quarter", app::CameraView::kThreeQuarter},
                                                              {"front", app::CameraView::kFront},
                                                              {"side", app::CameraView::kSide},
@@ -71,8 +70,9 @@ void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
 
 int main(int argc, char** argv) {
   app::install_temp_file_cleanup();
-  CLI::App cli{"rigscope: inspect skeletal rigs, their animation and their skinning weights.\n"
-               "Without a subcommand it opens the editor on FILE (default demo:arm)."};
+  CLI::App cli{
+      "rigscope: inspect skeletal rigs, their animation and their skinning weights.\n"
+      "Without a subcommand it opens the editor on FILE (default demo:arm)."};
   cli.require_subcommand(0, 1);
   app::EditorArgs editor;
   editor.source = app::kDefaultSource;
@@ -111,7 +111,8 @@ int main(int argc, char** argv) {
   app::RenderArgs render;
   render.source = app::kDefaultSource;
   std::string resolution = "800,600";
-  CLI::App* render_cmd = cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
+  CLI::App* render_cmd =
+      cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
   add_source(render_cmd, &render.source);
   render_cmd->add_option("--output,-o", render.output, "PNG file to write")->required();
   render_cmd->add_option("--resolution", resolution, "Image size W,H in pixels")->capture_default_str();
@@ -136,7 +137,8 @@ int main(int argc, char** argv) {
 
   app::ExportArgs exporting;
   exporting.source = app::kDefaultSource;
-  CLI::App* export_cmd = cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
+  CLI::App* export_cmd =
+      cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
   add_source(export_cmd, &exporting.source);
   export_cmd->add_option("--output,-o", exporting.output, "File to write")->required();
   export_cmd->add_option("--format", exporting.format, "Assimp export id (default: from the extension)");

@@ -10,8 +10,9 @@ int missing_parts(const rig::Rig& r, const char* out[kMaxMissingParts]) {
   if (r.skeleton.joint_count() == 0) {
     out[n++] = "No skeleton: nothing to weight or animate.";
   } else if (!bones && !r.meshes.empty()) {
-    out[n++] = "No skin: no vertex is bound to a bone, each mesh follows its node; the computed schemes "
-               "bind it to the joints.";
+    out[n++] =
+        "No skin: no vertex is bound to a bone, each mesh follows its node; the computed schemes "
+        "bind it to the joints.";
   }
   if (r.clips.empty()) out[n++] = "No animation: the rest pose is shown.";
   return n;

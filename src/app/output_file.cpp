@@ -100,11 +100,16 @@ std::string write_output(const std::vector<FilePart>& parts, const std::vector<s
     const Target target = classify(part.path, &error);
     if (!error.empty()) return error;
     switch (target) {
-      case Target::kFolder: return "cannot write '" + part.path + "': it is a folder";
-      case Target::kBlockDevice: return "cannot write '" + part.path + "': it is a block device";
+      case Target::kFolder:
+        return "cannot write '" + part.path + "': it is a folder";
+      case Target::kBlockDevice:
+        return "cannot write '" + part.path + "': it is a block device";
       case Target::kNew:
-      case Target::kRegular: files.push_back({resolve_links(part.path), part.bytes}); continue;
-      default: break;
+      case Target::kRegular:
+        files.push_back({resolve_links(part.path), part.bytes});
+        continue;
+      default:
+        break;
     }
     if (parts.size() > 1)
       return "cannot write '" + part.path + "': this format is several files, which need a folder, not a stream";

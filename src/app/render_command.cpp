@@ -25,7 +25,8 @@ int run_render(const RenderArgs& args) {
     joint = rig::find_joint(r.skeleton, args.joint);
     if (joint < 0) return fail("no joint named '" + args.joint + "' in '" + args.source + "'");
   }
-  if (args.animation_index_set && (args.animation_index < 0 || args.animation_index >= static_cast<int>(r.clips.size())))
+  if (args.animation_index_set &&
+      (args.animation_index < 0 || args.animation_index >= static_cast<int>(r.clips.size())))
     return fail("animation index " + std::to_string(args.animation_index) + " is out of range: '" + args.source +
                 "' has " + std::to_string(r.clips.size()) + " clips");
 

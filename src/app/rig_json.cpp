@@ -12,9 +12,9 @@ json stats_json(const rig::WeightStats& st, const rig::Skeleton& s) {
   json dominant = json::object();
   for (size_t j = 0; j < st.dominant.size(); ++j)
     if (st.dominant[j] > 0) dominant[s.names[j]] = st.dominant[j];
-  return {{"vertices", st.vertices},       {"influences", st.influences}, {"max_influences", st.max_influences},
-          {"over_four", st.over_four},     {"sum_off", st.sum_off},       {"out_of_range", st.out_of_range},
-          {"unweighted", st.unweighted},   {"dominant", dominant}};
+  return {{"vertices", st.vertices},     {"influences", st.influences}, {"max_influences", st.max_influences},
+          {"over_four", st.over_four},   {"sum_off", st.sum_off},       {"out_of_range", st.out_of_range},
+          {"unweighted", st.unweighted}, {"dominant", dominant}};
 }
 
 }  // namespace
@@ -75,7 +75,9 @@ namespace {
 // A scalar as dump() writes it (strings escaped, floats as their shortest round trip; bytes that
 // are not UTF-8, as in names from some files, become U+FFFD). Only scalars: their destruction
 // never allocates.
-std::string scalar(const json& value) { return value.dump(-1, ' ', false, json::error_handler_t::replace); }
+std::string scalar(const json& value) {
+  return value.dump(-1, ' ', false, json::error_handler_t::replace);
+}
 
 }  // namespace
 

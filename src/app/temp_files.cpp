@@ -46,7 +46,7 @@ void write_stderr(const char* text) {
 extern "C" void on_fatal_signal(int sig) {
   for (Slot& slot : g_slots)
     if (slot.state.load(std::memory_order_acquire) == kLive) ::unlink(slot.path);
-  write_stderr(sig == SIGINT ? "rigscope: interrupted (SIGINT)\n"
+  write_stderr(sig == SIGINT    ? "rigscope: interrupted (SIGINT)\n"
                : sig == SIGTERM ? "rigscope: interrupted (SIGTERM)\n"
                                 : "rigscope: interrupted (SIGHUP)\n");
   ::signal(sig, SIG_DFL);
@@ -123,7 +123,7 @@ int remove_stale_temps(const std::string& path) {
     char* end = nullptr;
     const long pid = std::strtol(name + prefix.size(), &end, 10);
     if (pid <= 0 || end == name + prefix.size() || *end != '-' || std::strlen(end) != 7) continue;
-    if (pid == ::getpid()) continue;  // ours, live
+    if (pid == ::getpid()) continue;                                          // ours, live
     if (::kill(static_cast<pid_t>(pid), 0) == 0 || errno != ESRCH) continue;  // running (or not ours to ask)
     stale.push_back(folder + "/" + name);
   }

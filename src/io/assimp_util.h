@@ -20,11 +20,17 @@ inline glm::mat4 to_glm(const aiMatrix4x4& m) {
                    m.a4, m.b4, m.c4, m.d4);  // column 3
 }
 
-inline glm::vec3 to_glm(const aiVector3D& v) { return glm::vec3(v.x, v.y, v.z); }
+inline glm::vec3 to_glm(const aiVector3D& v) {
+  return glm::vec3(v.x, v.y, v.z);
+}
 
 // aiQuaternion stores w first; glm::quat's constructor takes (w, x, y, z) too.
-inline glm::quat to_glm(const aiQuaternion& q) { return glm::quat(q.w, q.x, q.y, q.z); }
+inline glm::quat to_glm(const aiQuaternion& q) {
+  return glm::quat(q.w, q.x, q.y, q.z);
+}
 
-inline std::string to_string(const aiString& s) { return std::string(s.data, s.length); }
+inline std::string to_string(const aiString& s) {
+  return std::string(s.data, s.length);
+}
 
 }  // namespace io::detail

@@ -5,8 +5,8 @@
 #include <filesystem>
 #include <memory>
 
-#include <assimp/IOStream.hpp>
 #include <assimp/MemoryIOWrapper.h>
+#include <assimp/IOStream.hpp>
 
 namespace io::detail {
 

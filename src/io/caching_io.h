@@ -16,8 +16,7 @@ namespace io::detail {
 class CachingIOSystem : public Assimp::DefaultIOSystem {
  public:
   // `cache_main`: serve `main_file` from memory (glTF); otherwise every open goes to the disk.
-  CachingIOSystem(std::string main_file, bool cache_main)
-      : main_file_(std::move(main_file)), cache_main_(cache_main) {}
+  CachingIOSystem(std::string main_file, bool cache_main) : main_file_(std::move(main_file)), cache_main_(cache_main) {}
   // Opens `file` for reading, recording it when it opens; the main file is read whole on first
   // open and served from memory when caching. Other files (a glTF's .bin, textures) and any write
   // go to the default implementation.

@@ -16,10 +16,14 @@ namespace {
 
 rig::Extrapolation to_extrapolation(aiAnimBehaviour b) {
   switch (b) {
-    case aiAnimBehaviour_CONSTANT: return rig::Extrapolation::kConstant;
-    case aiAnimBehaviour_LINEAR: return rig::Extrapolation::kLinear;
-    case aiAnimBehaviour_REPEAT: return rig::Extrapolation::kRepeat;
-    default: return rig::Extrapolation::kDefault;
+    case aiAnimBehaviour_CONSTANT:
+      return rig::Extrapolation::kConstant;
+    case aiAnimBehaviour_LINEAR:
+      return rig::Extrapolation::kLinear;
+    case aiAnimBehaviour_REPEAT:
+      return rig::Extrapolation::kRepeat;
+    default:
+      return rig::Extrapolation::kDefault;
   }
 }
 
@@ -48,8 +52,12 @@ glm::quat checked(const aiQuaternion& q, KeyProblems* p) {
   return g / len;
 }
 
-bool is_valid(const glm::vec3& v) { return std::isfinite(v.x); }
-bool is_valid(const glm::quat& q) { return std::isfinite(q.w); }
+bool is_valid(const glm::vec3& v) {
+  return std::isfinite(v.x);
+}
+bool is_valid(const glm::quat& q) {
+  return std::isfinite(q.w);
+}
 
 // Appends one Assimp key array as a track: drops keys with non-finite times or values, and
 // sorts by time (stable, so equal times keep file order) when the file has them out of order.
@@ -144,18 +152,20 @@ void convert_clips(ConvertContext* ctx) {
       jc.post = to_extrapolation(ch->mPostState);
     }
     if (unbound > 0)
-      ctx->warn("clip.unbound_channel", label + ": " + std::to_string(unbound) + " channels animate nodes that are not in the file");
+      ctx->warn("clip.unbound_channel",
+                label + ": " + std::to_string(unbound) + " channels animate nodes that are not in the file");
     if (duplicate > 0)
-      ctx->warn("clip.duplicate_channel", label + ": " + std::to_string(duplicate) + " joints have a second channel, ignored");
+      ctx->warn("clip.duplicate_channel",
+                label + ": " + std::to_string(duplicate) + " joints have a second channel, ignored");
     if (problems.unsorted_tracks > 0)
       ctx->warn("clip.unsorted_keys", label + ": " + std::to_string(problems.unsorted_tracks) +
-                                         " tracks have keys out of time order: sorted");
+                                          " tracks have keys out of time order: sorted");
     if (problems.non_finite > 0)
-      ctx->warn("clip.non_finite_key", label + ": " + std::to_string(problems.non_finite) +
-                                          " keys have a non-finite time or value: dropped");
+      ctx->warn("clip.non_finite_key",
+                label + ": " + std::to_string(problems.non_finite) + " keys have a non-finite time or value: dropped");
     if (problems.bad_quaternions > 0)
       ctx->warn("clip.bad_rotation", label + ": " + std::to_string(problems.bad_quaternions) +
-                                        " rotation keys are zero or not finite: dropped");
+                                         " rotation keys are zero or not finite: dropped");
     r.clips.push_back(std::move(clip));
   }
 }

@@ -17,9 +17,9 @@ namespace io::detail {
 // One node of the file's tree, in depth-first pre-order (parents before children).
 struct NodeInfo {
   const aiNode* node;
-  int parent;          // index into ConvertContext::nodes, -1 for the root
-  glm::mat4 global;    // rest transform in model space
-  int joint = -1;      // index into the skeleton, or -1 when the node is not a joint
+  int parent;        // index into ConvertContext::nodes, -1 for the root
+  glm::mat4 global;  // rest transform in model space
+  int joint = -1;    // index into the skeleton, or -1 when the node is not a joint
 };
 
 struct ConvertContext {

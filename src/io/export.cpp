@@ -79,8 +79,12 @@ void fill_keys(const rig::Track& track, const std::vector<float>& times, const s
   }
 }
 
-aiVector3D to_ai(const glm::vec3& v) { return aiVector3D(v.x, v.y, v.z); }
-aiQuaternion to_ai(const glm::quat& q) { return aiQuaternion(q.w, q.x, q.y, q.z); }
+aiVector3D to_ai(const glm::vec3& v) {
+  return aiVector3D(v.x, v.y, v.z);
+}
+aiQuaternion to_ai(const glm::quat& q) {
+  return aiQuaternion(q.w, q.x, q.y, q.z);
+}
 
 aiAnimation* build_animation(const rig::Clip& clip, const rig::Skeleton& s, const FormatNeeds& f,
                              const ExportNames& names, size_t index) {

@@ -11,7 +11,7 @@ namespace io {
 
 // One file of an export: where it belongs and its whole contents.
 struct ExportedFile {
-  std::string path;   // the output path for the main file; a sibling's path (a glTF's .bin) beside it
+  std::string path;  // the output path for the main file; a sibling's path (a glTF's .bin) beside it
   std::string bytes;
 };
 

@@ -41,12 +41,16 @@ uint32_t read_u32le(const uint8_t* p) {
 uint64_t component_bytes(uint64_t type) {
   switch (type) {
     case kByte:
-    case kUnsignedByte: return 1;
+    case kUnsignedByte:
+      return 1;
     case kShort:
-    case kUnsignedShort: return 2;
+    case kUnsignedShort:
+      return 2;
     case kUnsignedInt:
-    case kFloat: return 4;
-    default: return 0;
+    case kFloat:
+      return 4;
+    default:
+      return 0;
   }
 }
 
@@ -72,14 +76,17 @@ float decode_component(const uint8_t* p, uint64_t type) {
       const int v = p[0] < 128 ? int{p[0]} : int{p[0]} - 256;
       return std::max(static_cast<float>(v) / 127.0f, -1.0f);
     }
-    case kUnsignedByte: return static_cast<float>(p[0]) / 255.0f;
+    case kUnsignedByte:
+      return static_cast<float>(p[0]) / 255.0f;
     case kShort: {
       const int u = int{p[0]} | (int{p[1]} << 8);
       const int v = u < 32768 ? u : u - 65536;
       return std::max(static_cast<float>(v) / 32767.0f, -1.0f);
     }
-    case kUnsignedShort: return static_cast<float>(int{p[0]} | (int{p[1]} << 8)) / 65535.0f;
-    default: return 0.0f;
+    case kUnsignedShort:
+      return static_cast<float>(int{p[0]} | (int{p[1]} << 8)) / 65535.0f;
+    default:
+      return 0.0f;
   }
 }
 

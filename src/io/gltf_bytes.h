@@ -15,8 +15,8 @@ namespace io::detail {
 constexpr uint32_t kGlbMagic = 0x46546C67u;
 
 // glTF accessor componentType values. 5124 (INT) is not a valid accessor componentType.
-constexpr uint64_t kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123,
-                   kUnsignedInt = 5125, kFloat = 5126;
+constexpr uint64_t kByte = 5120, kUnsignedByte = 5121, kShort = 5122, kUnsignedShort = 5123, kUnsignedInt = 5125,
+                   kFloat = 5126;
 
 // The little-endian uint32_t in the four bytes at p; p must hold at least four bytes.
 uint32_t read_u32le(const uint8_t* p);

@@ -51,7 +51,9 @@ bool mentions_non_linear_sampler(const std::string& path, const std::vector<uint
 
 }  // namespace
 
-bool looks_like_gltf(const std::string& path) { return ends_with(path, ".gltf") || ends_with(path, ".glb"); }
+bool looks_like_gltf(const std::string& path) {
+  return ends_with(path, ".gltf") || ends_with(path, ".glb");
+}
 
 void restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* r) {
   if (r->clips.empty() || !mentions_non_linear_sampler(path, file_bytes)) return;
@@ -59,8 +61,8 @@ void restore_gltf_interpolation(const std::string& path, const std::vector<uint8
   std::string error;
   if (!read_gltf_sampler_modes(path, &modes, &error)) {
     if (!r->clips.empty())
-      r->warnings.push_back({"gltf.modes", "cannot read the glTF interpolation modes (" + error +
-                                               "): every channel is shown as linear"});
+      r->warnings.push_back(
+          {"gltf.modes", "cannot read the glTF interpolation modes (" + error + "): every channel is shown as linear"});
     return;
   }
   std::unordered_map<std::string, int> joint_by_name;  // load-time only
@@ -108,8 +110,9 @@ void restore_gltf_interpolation(const std::string& path, const std::vector<uint8
                                                      " CUBICSPLINE channels restored from the glTF file "
                                                      "(Assimp reports every channel as linear)"});
   if (mismatched > 0)
-    r->warnings.push_back({"gltf.modes", std::to_string(mismatched) +
-                                             " STEP or CUBICSPLINE channels do not match the keys Assimp gave: shown as linear"});
+    r->warnings.push_back(
+        {"gltf.modes", std::to_string(mismatched) +
+                           " STEP or CUBICSPLINE channels do not match the keys Assimp gave: shown as linear"});
 }
 
 }  // namespace io::detail

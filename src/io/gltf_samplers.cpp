@@ -291,8 +291,8 @@ class Reader {
     const char* want_type = path == 'r' ? "VEC4" : "VEC3";
     const char* name = path == 't' ? "translation" : path == 'r' ? "rotation" : "scale";
     if (output.type != want_type)
-      return fail(what + ": a " + name + " output must be " + want_type + ", accessor " +
-                  std::to_string(output.index) + " is " + output.type);
+      return fail(what + ": a " + name + " output must be " + want_type + ", accessor " + std::to_string(output.index) +
+                  " is " + output.type);
     if (output.component_type == kFloat) return true;
     const bool small_int = output.component_type == kByte || output.component_type == kUnsignedByte ||
                            output.component_type == kShort || output.component_type == kUnsignedShort;
@@ -352,10 +352,14 @@ class Reader {
       if (!path || !path->is_string()) return fail(ch_what + " has no target.path");
       const std::string& p = path->get_ref<const std::string&>();
       char path_char = 0;
-      if (p == "translation") path_char = 't';
-      else if (p == "rotation") path_char = 'r';
-      else if (p == "scale") path_char = 's';
-      else continue;  // "weights", or a path an extension defines: not a joint channel
+      if (p == "translation")
+        path_char = 't';
+      else if (p == "rotation")
+        path_char = 'r';
+      else if (p == "scale")
+        path_char = 's';
+      else
+        continue;  // "weights", or a path an extension defines: not a joint channel
       const Json* node_index = find_member(*target, "node");
       if (!node_index) continue;  // the target is defined by an extension
       GltfChannelMode mode;
@@ -380,10 +384,14 @@ class Reader {
     if (interpolation) {
       if (!interpolation->is_string()) return fail(what + ": interpolation is not a string");
       const std::string& s = interpolation->get_ref<const std::string&>();
-      if (s == "LINEAR") mode->interpolation = rig::Interpolation::kLinear;
-      else if (s == "STEP") mode->interpolation = rig::Interpolation::kStep;
-      else if (s == "CUBICSPLINE") mode->interpolation = rig::Interpolation::kCubicSpline;
-      else return fail(what + ": interpolation '" + s + "' is unknown");
+      if (s == "LINEAR")
+        mode->interpolation = rig::Interpolation::kLinear;
+      else if (s == "STEP")
+        mode->interpolation = rig::Interpolation::kStep;
+      else if (s == "CUBICSPLINE")
+        mode->interpolation = rig::Interpolation::kCubicSpline;
+      else
+        return fail(what + ": interpolation '" + s + "' is unknown");
     }
     uint64_t input_index = 0, output_index = 0;
     if (!integer(sampler, "input", what, true, 0, &input_index) ||
@@ -398,9 +406,9 @@ class Reader {
     const bool cubic = mode->interpolation == rig::Interpolation::kCubicSpline;
     const uint64_t expected = cubic ? 3 * input.count : input.count;
     if (output.count != expected)
-      return fail(what + ": output accessor " + std::to_string(output_index) + " has " +
-                  std::to_string(output.count) + " elements, " + std::to_string(expected) + " expected for " +
-                  std::to_string(input.count) + (cubic ? " cubic-spline keys" : " keys"));
+      return fail(what + ": output accessor " + std::to_string(output_index) + " has " + std::to_string(output.count) +
+                  " elements, " + std::to_string(expected) + " expected for " + std::to_string(input.count) +
+                  (cubic ? " cubic-spline keys" : " keys"));
     mode->key_count = static_cast<uint32_t>(input.count);
     if (!cubic) return true;
     if (output.sparse)
@@ -462,8 +470,7 @@ bool read_modes(const std::string& path, std::vector<GltfAnimationModes>* out, s
     return false;
   }
   const size_t slash = path.find_last_of('/');
-  Reader reader(doc, slash == std::string::npos ? std::string() : path.substr(0, slash + 1),
-                has_bin ? &bin : nullptr);
+  Reader reader(doc, slash == std::string::npos ? std::string() : path.substr(0, slash + 1), has_bin ? &bin : nullptr);
   if (!reader.read(out)) {
     *error = "'" + path + "': " + reader.error();
     return false;
@@ -490,8 +497,10 @@ bool read_gltf_sampler_modes(const std::string& path, std::vector<GltfAnimationM
     message = "'" + path + "': unexpected failure";
     ok = false;
   }
-  if (ok) out->swap(modes);
-  else out->clear();
+  if (ok)
+    out->swap(modes);
+  else
+    out->clear();
   if (error) *error = ok ? std::string() : message;
   return ok;
 }

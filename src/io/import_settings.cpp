@@ -1,7 +1,7 @@
 #include "io/import_settings.h"
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
+#include <assimp/Importer.hpp>
 
 namespace io::detail {
 

@@ -1,12 +1,12 @@
 #include "io/load.h"
 
 #include <exception>
-#include <system_error>
 #include <filesystem>
+#include <system_error>
 
-#include <assimp/Importer.hpp>
 #include <assimp/config.h>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include "io/caching_io.h"
 #include "io/gltf_interpolation.h"

@@ -59,6 +59,8 @@ Assimp::IOStream* MemoryOutputIOSystem::Open(const char* file, const char* mode)
   return new MemoryOutputStream(found->get(), append ? (*found)->bytes.size() : 0);
 }
 
-void MemoryOutputIOSystem::Close(Assimp::IOStream* stream) { delete stream; }
+void MemoryOutputIOSystem::Close(Assimp::IOStream* stream) {
+  delete stream;
+}
 
 }  // namespace io::detail

@@ -163,11 +163,13 @@ void convert_meshes(ConvertContext* ctx) {
 
   if (rigid_meshes > 0)
     ctx->warn("mesh.rigid", std::to_string(rigid_meshes) + " meshes have no bones (" + rigid_names +
-                                (rigid_meshes > 3 ? ", ..." : "") + "): each is bound rigidly to the node that holds it");
+                                (rigid_meshes > 3 ? ", ..." : "") +
+                                "): each is bound rigidly to the node that holds it");
   if (skipped_faces > 0)
     ctx->warn("mesh.non_triangle", std::to_string(skipped_faces) + " point or line primitives are not drawn");
   if (bad_indices > 0)
-    ctx->warn("mesh.bad_index", std::to_string(bad_indices) + " faces index past their mesh's vertices and were dropped");
+    ctx->warn("mesh.bad_index",
+              std::to_string(bad_indices) + " faces index past their mesh's vertices and were dropped");
   if (bad_weight_vertices > 0)
     ctx->warn("weights.bad_vertex", std::to_string(bad_weight_vertices) +
                                         " bone weights name a vertex past their mesh's vertices and were dropped");

@@ -25,7 +25,9 @@ float max_abs_difference(const glm::mat4& a, const glm::mat4& b) {
   return d;
 }
 
-float max_abs(const glm::mat4& a) { return max_abs_difference(a, glm::mat4(0.0f)); }
+float max_abs(const glm::mat4& a) {
+  return max_abs_difference(a, glm::mat4(0.0f));
+}
 
 // The joint's own name when rigscope's export had to make it unique and the format kept it as
 // node metadata (io::kOriginalNameKey); otherwise the node's name.
@@ -70,11 +72,12 @@ void collect_nodes(ConvertContext* ctx) {
       if (item.node->mChildren[c]) stack.push_back({item.node->mChildren[c], index});
   }
   if (duplicates > 0)
-    ctx->warn("nodes.duplicate_name", std::to_string(duplicates) +
-                                          " nodes share a name with an earlier node; bones and channels bind to the first");
+    ctx->warn(
+        "nodes.duplicate_name",
+        std::to_string(duplicates) + " nodes share a name with an earlier node; bones and channels bind to the first");
   if (instances > 0)
-    ctx->warn("mesh.instanced", std::to_string(instances) +
-                                    " extra mesh instances are ignored: each mesh is shown at its first node");
+    ctx->warn("mesh.instanced",
+              std::to_string(instances) + " extra mesh instances are ignored: each mesh is shown at its first node");
   if (bad_mesh_refs > 0)
     ctx->warn("nodes.bad_mesh", std::to_string(bad_mesh_refs) + " node mesh references point past the mesh list");
 }
@@ -179,11 +182,13 @@ void build_skeleton(ConvertContext* ctx) {
     }
   }
   if (bad_offsets > 0)
-    ctx->warn("bind.singular", std::to_string(bad_offsets) +
-                                   " bone offset matrices are singular or not finite: those joints take their bind from the hierarchy");
+    ctx->warn("bind.singular",
+              std::to_string(bad_offsets) +
+                  " bone offset matrices are singular or not finite: those joints take their bind from the hierarchy");
   if (inconsistent > 0)
-    ctx->warn("bind.inconsistent", std::to_string(inconsistent) +
-                                       " bones are bound differently by different meshes; the first mesh's binding is used");
+    ctx->warn("bind.inconsistent",
+              std::to_string(inconsistent) +
+                  " bones are bound differently by different meshes; the first mesh's binding is used");
 
   // Synthetic joints rest where they were bound.
   for (int j = 0; j < joints; ++j)
@@ -210,8 +215,9 @@ void build_skeleton(ConvertContext* ctx) {
     }
   }
   if (bad_rest > 0)
-    ctx->warn("joint.singular_rest", std::to_string(bad_rest) +
-                                         " joints have a singular or non-finite rest transform: replaced by the identity");
+    ctx->warn(
+        "joint.singular_rest",
+        std::to_string(bad_rest) + " joints have a singular or non-finite rest transform: replaced by the identity");
 
   std::vector<glm::mat4> rest_model;
   rig::rest_model_matrices(s, &rest_model);

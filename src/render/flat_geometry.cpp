@@ -35,10 +35,14 @@ JointRole joint_role(const rig::Skeleton& s, int joint, int selected) {
 
 glm::u8vec4 role_color(JointRole role) {
   switch (role) {
-    case JointRole::kSelected: return {255, 140, 20, 255};
-    case JointRole::kParent: return {90, 170, 255, 255};
-    case JointRole::kChild: return {120, 230, 120, 255};
-    case JointRole::kOther: break;
+    case JointRole::kSelected:
+      return {255, 140, 20, 255};
+    case JointRole::kParent:
+      return {90, 170, 255, 255};
+    case JointRole::kChild:
+      return {120, 230, 120, 255};
+    case JointRole::kOther:
+      break;
   }
   return {215, 215, 225, 255};
 }

@@ -12,7 +12,8 @@ std::string info_log(GLuint object, bool program) {
   GLint length = 0;
   program ? glGetProgramiv(object, GL_INFO_LOG_LENGTH, &length) : glGetShaderiv(object, GL_INFO_LOG_LENGTH, &length);
   std::string log(static_cast<size_t>(length > 0 ? length : 1), '\0');
-  program ? glGetProgramInfoLog(object, length, nullptr, log.data()) : glGetShaderInfoLog(object, length, nullptr, log.data());
+  program ? glGetProgramInfoLog(object, length, nullptr, log.data())
+          : glGetShaderInfoLog(object, length, nullptr, log.data());
   return log.c_str();
 }
 
@@ -67,6 +68,8 @@ bool Program::load(const std::string& dir, const std::string& vertex_file, const
   return true;
 }
 
-int Program::uniform(const char* name) const { return id_ ? glGetUniformLocation(id_, name) : -1; }
+int Program::uniform(const char* name) const {
+  return id_ ? glGetUniformLocation(id_, name) : -1;
+}
 
 }  // namespace render

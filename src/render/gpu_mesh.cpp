@@ -19,9 +19,13 @@ GLuint make_buffer(GLenum target, size_t bytes, const void* data, GLenum usage) 
 
 }  // namespace
 
-GpuMesh::~GpuMesh() { release(); }
+GpuMesh::~GpuMesh() {
+  release();
+}
 
-GpuMesh::GpuMesh(GpuMesh&& o) noexcept { *this = std::move(o); }
+GpuMesh::GpuMesh(GpuMesh&& o) noexcept {
+  *this = std::move(o);
+}
 
 GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
   if (this != &o) {
@@ -72,8 +76,8 @@ void GpuMesh::create(const rig::Mesh& mesh) {
   colors_ = make_buffer(GL_ARRAY_BUFFER, n * sizeof(glm::u8vec4), grey.data(), GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(4);
   glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(glm::u8vec4), nullptr);
-  indices_ = make_buffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(),
-                         GL_STATIC_DRAW);
+  indices_ =
+      make_buffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);
 }
 

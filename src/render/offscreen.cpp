@@ -8,7 +8,9 @@
 
 namespace render {
 
-Offscreen::~Offscreen() { release(); }
+Offscreen::~Offscreen() {
+  release();
+}
 
 void Offscreen::release() {
   if (fbo_) glDeleteFramebuffers(1, &fbo_);

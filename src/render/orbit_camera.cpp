@@ -27,14 +27,18 @@ void OrbitCamera::pan(float dx, float dy, float viewport_height) {
   target_ += (-dx * right + dy * up) * units_per_pixel;
 }
 
-void OrbitCamera::zoom(float steps) { distance_ = std::clamp(distance_ * std::pow(0.88f, steps), 1e-4f, 1e7f); }
+void OrbitCamera::zoom(float steps) {
+  distance_ = std::clamp(distance_ * std::pow(0.88f, steps), 1e-4f, 1e7f);
+}
 
 glm::vec3 OrbitCamera::eye() const {
   const glm::vec3 dir(std::cos(pitch_) * std::sin(yaw_), std::sin(pitch_), std::cos(pitch_) * std::cos(yaw_));
   return target_ + dir * distance_;
 }
 
-glm::mat4 OrbitCamera::view() const { return glm::lookAt(eye(), target_, glm::vec3(0.0f, 1.0f, 0.0f)); }
+glm::mat4 OrbitCamera::view() const {
+  return glm::lookAt(eye(), target_, glm::vec3(0.0f, 1.0f, 0.0f));
+}
 
 glm::mat4 OrbitCamera::projection(float aspect) const {
   const float near_z = std::max(distance_ * 0.01f, 1e-5f);

@@ -49,8 +49,8 @@ class SceneRenderer {
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
   // Draws into the bound framebuffer (viewport set by the caller). `skinning` and `model` hold
   // one matrix per joint of `skeleton`, from the same pose.
-  void draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning,
-            const std::vector<glm::mat4>& model, const DrawOptions& options);
+  void draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning, const std::vector<glm::mat4>& model,
+            const DrawOptions& options);
 
   // The bind-pose bounds of every mesh (or of the joints when there is no mesh).
   const Bounds& bounds() const { return bounds_; }

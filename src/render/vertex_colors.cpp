@@ -7,18 +7,23 @@ namespace render {
 
 const char* to_string(ViewMode mode) {
   switch (mode) {
-    case ViewMode::kShaded: return "shaded";
-    case ViewMode::kHeatmap: return "heatmap";
-    case ViewMode::kDominant: return "dominant";
-    case ViewMode::kInfluences: return "influences";
-    case ViewMode::kWeightSum: return "weight-sum";
+    case ViewMode::kShaded:
+      return "shaded";
+    case ViewMode::kHeatmap:
+      return "heatmap";
+    case ViewMode::kDominant:
+      return "dominant";
+    case ViewMode::kInfluences:
+      return "influences";
+    case ViewMode::kWeightSum:
+      return "weight-sum";
   }
   return "?";
 }
 
 bool parse_view_mode(const std::string& name, ViewMode* out) {
-  for (ViewMode m : {ViewMode::kShaded, ViewMode::kHeatmap, ViewMode::kDominant, ViewMode::kInfluences,
-                     ViewMode::kWeightSum}) {
+  for (ViewMode m :
+       {ViewMode::kShaded, ViewMode::kHeatmap, ViewMode::kDominant, ViewMode::kInfluences, ViewMode::kWeightSum}) {
     if (name == to_string(m)) {
       *out = m;
       return true;
@@ -44,12 +49,18 @@ glm::vec3 joint_color(uint32_t joint) {
   const float f = h - static_cast<float>(i);
   const float p = v * (1 - s), q = v * (1 - s * f), t = v * (1 - s * (1 - f));
   switch (i % 6) {
-    case 0: return {v, t, p};
-    case 1: return {q, v, p};
-    case 2: return {p, v, t};
-    case 3: return {p, q, v};
-    case 4: return {t, p, v};
-    default: return {v, p, q};
+    case 0:
+      return {v, t, p};
+    case 1:
+      return {q, v, p};
+    case 2:
+      return {p, v, t};
+    case 3:
+      return {p, q, v};
+    case 4:
+      return {t, p, v};
+    default:
+      return {v, p, q};
   }
 }
 
@@ -66,12 +77,13 @@ void vertex_colors(const rig::VertexWeights& w, const ColorOptions& o, std::vect
   const size_t n = w.vertex_count();
   out->resize(n);
   const glm::vec3 dark(0.08f, 0.08f, 0.1f), grey(0.45f);
-  const glm::vec3 count_colors[5] = {{0.2f, 0.4f, 1.0f}, {0.2f, 0.85f, 0.3f}, {1.0f, 0.9f, 0.2f}, {1.0f, 0.55f, 0.1f},
-                                     {1.0f, 0.1f, 0.9f}};
+  const glm::vec3 count_colors[5] = {
+      {0.2f, 0.4f, 1.0f}, {0.2f, 0.85f, 0.3f}, {1.0f, 0.9f, 0.2f}, {1.0f, 0.55f, 0.1f}, {1.0f, 0.1f, 0.9f}};
   for (size_t v = 0; v < n; ++v) {
     glm::vec3 c = o.material;
     switch (o.mode) {
-      case ViewMode::kShaded: break;
+      case ViewMode::kShaded:
+        break;
       case ViewMode::kHeatmap: {
         float wj = 0.0f;
         bool any = false;

@@ -13,25 +13,31 @@ int Clip::channel_count() const {
 int Clip::track_count(Interpolation mode) const {
   int n = 0;
   for (const JointChannels& j : joints)
-    for (const Track* t : {&j.translation, &j.rotation, &j.scale}) n += (t->count > 0 && t->interpolation == mode) ? 1 : 0;
+    for (const Track* t : {&j.translation, &j.rotation, &j.scale})
+      n += (t->count > 0 && t->interpolation == mode) ? 1 : 0;
   return n;
 }
 
 const char* to_string(Interpolation mode) {
   switch (mode) {
-    case Interpolation::kLinear: return "linear";
-    case Interpolation::kStep: return "step";
-    case Interpolation::kCubicSpline: return "cubic spline";
+    case Interpolation::kLinear:
+      return "linear";
+    case Interpolation::kStep:
+      return "step";
+    case Interpolation::kCubicSpline:
+      return "cubic spline";
   }
   return "?";
 }
 
-double effective_ticks_per_second(double raw) { return (std::isfinite(raw) && raw > 0.0) ? raw : 25.0; }
+double effective_ticks_per_second(double raw) {
+  return (std::isfinite(raw) && raw > 0.0) ? raw : 25.0;
+}
 
 namespace {
 
-std::string check_track(const Track& t, const std::vector<float>& times, size_t values, size_t in_tan,
-                        size_t out_tan, const char* what) {
+std::string check_track(const Track& t, const std::vector<float>& times, size_t values, size_t in_tan, size_t out_tan,
+                        const char* what) {
   if (static_cast<size_t>(t.first) + t.count > times.size() || times.size() != values)
     return std::string(what) + " track lies outside the key arrays";
   if (t.interpolation == Interpolation::kCubicSpline && (in_tan != values || out_tan != values))

@@ -52,7 +52,7 @@ struct Clip {
   std::vector<float> translation_times_s;
   std::vector<glm::vec3> translation_values;  // model units
   std::vector<float> rotation_times_s;
-  std::vector<glm::quat> rotation_values;     // unit quaternions
+  std::vector<glm::quat> rotation_values;  // unit quaternions
   std::vector<float> scale_times_s;
   std::vector<glm::vec3> scale_values;
   // Cubic-spline tangents (glTF): for a kCubicSpline track, entries first..first+count hold the

@@ -38,8 +38,8 @@ glm::vec3 perpendicular(const glm::vec3& d) {
 // Appends a capped-open tube from p0 to p1 to `mesh`. weight_of(s) gives the influences of a ring
 // at parameter s in [0,1] along the tube.
 template <class WeightFn>
-void add_tube(Mesh* mesh, WeightsBuilder* weights, const glm::vec3& p0, const glm::vec3& p1, float radius,
-              int rings, int segments, WeightFn weight_of) {
+void add_tube(Mesh* mesh, WeightsBuilder* weights, const glm::vec3& p0, const glm::vec3& p1, float radius, int rings,
+              int segments, WeightFn weight_of) {
   const glm::vec3 axis = p1 - p0;
   const glm::vec3 d = glm::normalize(axis);
   const glm::vec3 u = perpendicular(d), w = glm::cross(d, u);
@@ -230,7 +230,9 @@ void make_tentacle(Rig* r) {
 
 }  // namespace
 
-std::vector<std::string> demo_rig_names() { return {"arm", "mannequin", "tentacle"}; }
+std::vector<std::string> demo_rig_names() {
+  return {"arm", "mannequin", "tentacle"};
+}
 
 bool make_demo_rig(const std::string& name, Rig* out) {
   Rig r;

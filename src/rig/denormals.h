@@ -16,8 +16,12 @@ namespace rig {
 class ScopedFlushDenormals {
  public:
 #if defined(__SSE2__)
-  ScopedFlushDenormals() : saved_(_mm_getcsr()) { _mm_setcsr(saved_ | kFlags); }
-  ~ScopedFlushDenormals() { _mm_setcsr(saved_); }
+  ScopedFlushDenormals() : saved_(_mm_getcsr()) {
+    _mm_setcsr(saved_ | kFlags);
+  }
+  ~ScopedFlushDenormals() {
+    _mm_setcsr(saved_);
+  }
   static constexpr unsigned kFlags = 0x8040;  // FTZ (bit 15) | DAZ (bit 6)
 
  private:

@@ -26,9 +26,9 @@ inline void multiply(const glm::mat4& a, const glm::mat4& b, glm::mat4* out) {
     const __m128 s1 = _mm_shuffle_ps(bc, bc, _MM_SHUFFLE(1, 1, 1, 1));
     const __m128 s2 = _mm_shuffle_ps(bc, bc, _MM_SHUFFLE(2, 2, 2, 2));
     const __m128 s3 = _mm_shuffle_ps(bc, bc, _MM_SHUFFLE(3, 3, 3, 3));
-    _mm_storeu_ps(&(*out)[c][0], _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, s0), _mm_mul_ps(a1, s1)),
-                                                      _mm_mul_ps(a2, s2)),
-                                           _mm_mul_ps(a3, s3)));
+    _mm_storeu_ps(&(*out)[c][0],
+                  _mm_add_ps(_mm_add_ps(_mm_add_ps(_mm_mul_ps(a0, s0), _mm_mul_ps(a1, s1)), _mm_mul_ps(a2, s2)),
+                             _mm_mul_ps(a3, s3)));
   };
   column(0);
   column(1);

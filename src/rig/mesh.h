@@ -15,13 +15,13 @@ namespace rig {
 // that skinning matrices (model x inverse bind) act on these positions directly.
 struct Mesh {
   std::string name;
-  std::vector<glm::vec3> positions;  // model units
-  std::vector<glm::vec3> normals;    // unit length, one per position
-  std::vector<uint32_t> indices;     // three per triangle, each < positions.size()
+  std::vector<glm::vec3> positions;         // model units
+  std::vector<glm::vec3> normals;           // unit length, one per position
+  std::vector<uint32_t> indices;            // three per triangle, each < positions.size()
   glm::vec4 color{0.8f, 0.8f, 0.8f, 1.0f};  // the material's diffuse colour, linear RGBA
   bool has_color = false;
-  glm::mat4 node_to_model{1.0f};     // the global transform of the node that holds the mesh
-  VertexWeights authored;            // every influence the file gives, uncut and unnormalised
+  glm::mat4 node_to_model{1.0f};  // the global transform of the node that holds the mesh
+  VertexWeights authored;         // every influence the file gives, uncut and unnormalised
 
   size_t vertex_count() const { return positions.size(); }
   size_t triangle_count() const { return indices.size() / 3; }
@@ -32,7 +32,6 @@ struct Mesh {
 std::string validate(const Mesh& mesh, int joint_count);
 
 // Returns area-weighted vertex normals of the triangles (a vertex in no triangle gets +Z).
-std::vector<glm::vec3> compute_normals(const std::vector<glm::vec3>& positions,
-                                       const std::vector<uint32_t>& indices);
+std::vector<glm::vec3> compute_normals(const std::vector<glm::vec3>& positions, const std::vector<uint32_t>& indices);
 
 }  // namespace rig

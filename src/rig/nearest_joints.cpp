@@ -50,7 +50,7 @@ struct Group {
 
 template <bool kTwo>
 __attribute__((target("avx2"), always_inline)) inline void step(Group* g, __m256 cx, __m256 cy, __m256 cz,
-                                                                  __m256 index) {
+                                                                __m256 index) {
   const __m256 dx = _mm256_sub_ps(g->x, cx), dy = _mm256_sub_ps(g->y, cy), dz = _mm256_sub_ps(g->z, cz);
   // Not fused: (dx*dx + dy*dy) + dz*dz, rounded like the scalar loop.
   const __m256 d = _mm256_add_ps(_mm256_add_ps(_mm256_mul_ps(dx, dx), _mm256_mul_ps(dy, dy)), _mm256_mul_ps(dz, dz));
@@ -139,7 +139,7 @@ __attribute__((target("avx512f"))) void load16(const glm::vec3* p, Group16* g) {
 
 template <bool kTwo>
 __attribute__((target("avx512f"), always_inline)) inline void step16(Group16* g, __m512 cx, __m512 cy, __m512 cz,
-                                                                       __m512 index) {
+                                                                     __m512 index) {
   const __m512 dx = _mm512_sub_ps(g->x, cx), dy = _mm512_sub_ps(g->y, cy), dz = _mm512_sub_ps(g->z, cz);
   const __m512 d = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(dx, dx), _mm512_mul_ps(dy, dy)), _mm512_mul_ps(dz, dz));
   const __mmask16 m1 = _mm512_cmp_ps_mask(d, g->d1, _CMP_LT_OQ);
@@ -167,7 +167,7 @@ __attribute__((target("avx512f"))) void store16(const Group16& g, size_t n, Near
 
 template <bool kTwo>
 __attribute__((target("avx512f"))) void avx512_range(const glm::vec3* p, size_t begin, size_t end,
-                                                    const std::vector<glm::vec3>& c, NearestPair* out) {
+                                                     const std::vector<glm::vec3>& c, NearestPair* out) {
   const size_t n = c.size();
   size_t v = begin;
   for (; v + 32 <= end; v += 32) {
@@ -241,7 +241,9 @@ void search(const glm::vec3* positions, size_t count, const std::vector<glm::vec
 
 }  // namespace
 
-size_t search_min_chunk(size_t candidates) { return std::max<size_t>(64, 50000 / std::max<size_t>(candidates, 1)); }
+size_t search_min_chunk(size_t candidates) {
+  return std::max<size_t>(64, 50000 / std::max<size_t>(candidates, 1));
+}
 
 void nearest_two_serial(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
                         NearestPair* out) {
@@ -253,13 +255,11 @@ void nearest_one_serial(const glm::vec3* positions, size_t count, const std::vec
   search_serial<false>(positions, count, candidates, out);
 }
 
-void nearest_two(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
-                 NearestPair* out) {
+void nearest_two(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates, NearestPair* out) {
   search<true>(positions, count, candidates, out);
 }
 
-void nearest_one(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
-                 NearestPair* out) {
+void nearest_one(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates, NearestPair* out) {
   search<false>(positions, count, candidates, out);
 }
 

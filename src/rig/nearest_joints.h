@@ -22,13 +22,11 @@ struct NearestPair {
 // Fills out[v] for each of the `count` positions against `candidates` (at least one). Ties go to
 // the lower candidate index. Squared distances are computed as dx*dx + dy*dy + dz*dz in that
 // order, so both implementations pick the same joints bit for bit. `out` holds `count` entries.
-void nearest_two(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
-                 NearestPair* out);
+void nearest_two(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates, NearestPair* out);
 
 // Like nearest_two, but only `first` and `d1` are meaningful (second == first, d2 = +inf): the
 // nearest scheme needs no runner-up, and skipping it halves the work.
-void nearest_one(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
-                 NearestPair* out);
+void nearest_one(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates, NearestPair* out);
 
 // nearest_two and nearest_one on the calling thread only (SIMD where available), for callers
 // that split the work themselves and do more per vertex in the same pass.

@@ -125,13 +125,14 @@ std::atomic<bool> g_serial{false};
 
 }  // namespace
 
-void run_parallel_for_serially() { g_serial = true; }
+void run_parallel_for_serially() {
+  g_serial = true;
+}
 
 void parallel_for(size_t count, size_t min_chunk, const std::function<void(size_t, size_t)>& body) {
   Pool* pool = g_serial ? nullptr : &Pool::instance();
   const size_t by_size = min_chunk > 0 ? count / min_chunk : count;
-  const unsigned parts =
-      pool ? static_cast<unsigned>(std::min<size_t>(pool->size(), std::max<size_t>(by_size, 1))) : 1;
+  const unsigned parts = pool ? static_cast<unsigned>(std::min<size_t>(pool->size(), std::max<size_t>(by_size, 1))) : 1;
   if (parts <= 1 || !pool->usable()) {
     ScopedFlushDenormals flush;
     if (count > 0) body(0, count);

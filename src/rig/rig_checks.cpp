@@ -15,7 +15,9 @@ void add(Diagnostics* out, const char* code, size_t count, const std::string& te
   if (count > 0) out->push_back({code, std::to_string(count) + " " + text});
 }
 
-std::string quoted(const Skeleton& s, int j) { return "'" + s.names[static_cast<size_t>(j)] + "'"; }
+std::string quoted(const Skeleton& s, int j) {
+  return "'" + s.names[static_cast<size_t>(j)] + "'";
+}
 
 float tolerance_of(const std::vector<glm::vec3>& joints_at, const std::vector<Mesh>& meshes) {
   glm::vec3 lo(INFINITY), hi(-INFINITY);
@@ -55,7 +57,8 @@ void check_skeleton_at(const Skeleton& s, const std::vector<glm::vec3>& at, floa
   // Coincident pairs that are not parent and child: sort by x, compare within the tolerance.
   std::vector<int> order(static_cast<size_t>(n));
   std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return at[static_cast<size_t>(a)].x < at[static_cast<size_t>(b)].x; });
+  std::sort(order.begin(), order.end(),
+            [&](int a, int b) { return at[static_cast<size_t>(a)].x < at[static_cast<size_t>(b)].x; });
   size_t coincident = 0;
   int first_a = -1, first_b = -1;
   for (size_t i = 0; i < order.size(); ++i) {
@@ -74,10 +77,10 @@ void check_skeleton_at(const Skeleton& s, const std::vector<glm::vec3>& at, floa
           ": computed weights go to the lower-numbered one");
 
   if (n > kByteIndexJointLimit)
-    out->push_back({"skeleton.joint_limit",
-                    std::to_string(n) + " joints: more than the " + std::to_string(kByteIndexJointLimit) +
-                        " that 8-bit joint indices address (glTF UNSIGNED_BYTE joints, many engines' bone "
-                        "limit); rigscope draws them all"});
+    out->push_back(
+        {"skeleton.joint_limit", std::to_string(n) + " joints: more than the " + std::to_string(kByteIndexJointLimit) +
+                                     " that 8-bit joint indices address (glTF UNSIGNED_BYTE joints, many engines' bone "
+                                     "limit); rigscope draws them all"});
 }
 
 void check_meshes_at(const Skeleton& s, const std::vector<glm::vec3>& at, const std::vector<Mesh>& meshes,
@@ -99,8 +102,7 @@ void check_meshes_at(const Skeleton& s, const std::vector<glm::vec3>& at, const 
   }
   add(out, "mesh.vertex_on_joint", on_joint,
       "vertices lie on a joint's bind position, first on " +
-          (first_joint >= 0 ? quoted(s, first_joint) : std::string()) +
-          ": distance weighting binds them to it alone");
+          (first_joint >= 0 ? quoted(s, first_joint) : std::string()) + ": distance weighting binds them to it alone");
 }
 
 }  // namespace

@@ -29,15 +29,24 @@ void detail::SamplingCursor::reset(const Clip& clip, const Skeleton& skeleton) {
 
 const char* to_string(SampleMethod m) {
   switch (m) {
-    case SampleMethod::kRest: return "rest";
-    case SampleMethod::kSingleKey: return "single key";
-    case SampleMethod::kHoldFirst: return "hold first";
-    case SampleMethod::kHoldLast: return "hold last";
-    case SampleMethod::kExtrapolate: return "extrapolate";
-    case SampleMethod::kStep: return "step";
-    case SampleMethod::kLinear: return "linear";
-    case SampleMethod::kSlerp: return "slerp";
-    case SampleMethod::kCubicSpline: return "cubic spline";
+    case SampleMethod::kRest:
+      return "rest";
+    case SampleMethod::kSingleKey:
+      return "single key";
+    case SampleMethod::kHoldFirst:
+      return "hold first";
+    case SampleMethod::kHoldLast:
+      return "hold last";
+    case SampleMethod::kExtrapolate:
+      return "extrapolate";
+    case SampleMethod::kStep:
+      return "step";
+    case SampleMethod::kLinear:
+      return "linear";
+    case SampleMethod::kSlerp:
+      return "slerp";
+    case SampleMethod::kCubicSpline:
+      return "cubic spline";
   }
   return "?";
 }
@@ -65,8 +74,12 @@ glm::quat slerp_shortest(const glm::quat& a, const glm::quat& b_in, float t, boo
 
 namespace {
 
-glm::vec4 as_vec4(const glm::vec3& v) { return glm::vec4(v, 0.0f); }
-glm::vec4 as_vec4(const glm::quat& q) { return glm::vec4(q.x, q.y, q.z, q.w); }
+glm::vec4 as_vec4(const glm::vec3& v) {
+  return glm::vec4(v, 0.0f);
+}
+glm::vec4 as_vec4(const glm::quat& q) {
+  return glm::vec4(q.x, q.y, q.z, q.w);
+}
 
 // Slerp without trigonometry for keys less than 1 radian apart and t in [0,1] (the series of
 // slerp_series.h); wider arcs and other factors take the exact formula.
@@ -90,17 +103,25 @@ glm::quat slerp_fast(const glm::quat& a, const glm::quat& b_in, float t, bool* n
 }
 
 // Value-type policy: linear blend for vectors, shortest-arc slerp for quaternions.
-glm::vec3 blend(const glm::vec3& a, const glm::vec3& b, float t, bool*) { return a + (b - a) * t; }
+glm::vec3 blend(const glm::vec3& a, const glm::vec3& b, float t, bool*) {
+  return a + (b - a) * t;
+}
 glm::quat blend(const glm::quat& a, const glm::quat& b, float t, bool* negated) {
   return slerp_fast(a, b, t, negated);
 }
-glm::vec3 finish(const glm::vec3& v) { return v; }
+glm::vec3 finish(const glm::vec3& v) {
+  return v;
+}
 glm::quat finish(const glm::quat& q) {
   const float len = glm::length(q);
   return (std::isfinite(len) && len > 0.0f) ? q / len : glm::quat(1.0f, 0.0f, 0.0f, 0.0f);
 }
-SampleMethod blend_method(const glm::vec3&) { return SampleMethod::kLinear; }
-SampleMethod blend_method(const glm::quat&) { return SampleMethod::kSlerp; }
+SampleMethod blend_method(const glm::vec3&) {
+  return SampleMethod::kLinear;
+}
+SampleMethod blend_method(const glm::quat&) {
+  return SampleMethod::kSlerp;
+}
 
 // glTF 2.0 spec, Appendix C (cubic spline interpolation): Hermite basis with tangents scaled by
 // the key interval.
@@ -115,13 +136,13 @@ template <class T>
 struct Keys {
   const float* times;
   const T* values;
-  const T* in_tangents;   // null unless cubic spline
+  const T* in_tangents;  // null unless cubic spline
   const T* out_tangents;
 };
 
 template <class T>
-T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extrapolation post, const T& rest,
-               float t, uint32_t* cursor, ChannelProbe* probe) {
+T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extrapolation post, const T& rest, float t,
+               uint32_t* cursor, ChannelProbe* probe) {
   const uint32_t n = track.count;
   if (n == 0) {
     if (probe) {
@@ -231,18 +252,17 @@ Transform sample_joint(const Clip& clip, const Skeleton& skeleton, int j, float 
   const JointChannels& ch = clip.joints[j];
   const Transform& rest = skeleton.rest_trs[j];
   Transform out;
-  out.translation = sample_track(
-      ch.translation,
-      keys_of(clip.translation_times_s, clip.translation_values, clip.translation_in_tangents,
-              clip.translation_out_tangents),
-      ch.pre, ch.post, rest.translation, t, ct, probe ? &probe->translation : nullptr);
+  out.translation = sample_track(ch.translation,
+                                 keys_of(clip.translation_times_s, clip.translation_values,
+                                         clip.translation_in_tangents, clip.translation_out_tangents),
+                                 ch.pre, ch.post, rest.translation, t, ct, probe ? &probe->translation : nullptr);
   out.rotation = sample_track(
       ch.rotation,
       keys_of(clip.rotation_times_s, clip.rotation_values, clip.rotation_in_tangents, clip.rotation_out_tangents),
       ch.pre, ch.post, rest.rotation, t, cr, probe ? &probe->rotation : nullptr);
   out.scale = sample_track(
-      ch.scale, keys_of(clip.scale_times_s, clip.scale_values, clip.scale_in_tangents, clip.scale_out_tangents),
-      ch.pre, ch.post, rest.scale, t, cs, probe ? &probe->scale : nullptr);
+      ch.scale, keys_of(clip.scale_times_s, clip.scale_values, clip.scale_in_tangents, clip.scale_out_tangents), ch.pre,
+      ch.post, rest.scale, t, cs, probe ? &probe->scale : nullptr);
   return out;
 }
 
@@ -260,8 +280,8 @@ void detail::sample_clip(const Clip& clip, const Skeleton& skeleton, float time_
     if (!clip.joints[j].animated()) out[j] = skeleton.rest_local[j];
   for (int32_t j : cursor->lanes.other_joints) general(j);
   for (LaneGroup& g : cursor->lanes.groups) {
-    const unsigned outside = sample_lane_group(clip, time_s, &g, cursor->translation.data(),
-                                               cursor->rotation.data(), cursor->scale.data(), out);
+    const unsigned outside = sample_lane_group(clip, time_s, &g, cursor->translation.data(), cursor->rotation.data(),
+                                               cursor->scale.data(), out);
     for (int l = 0; l < 4; ++l)
       if (outside & (1u << l)) general(g.joint[l]);
   }

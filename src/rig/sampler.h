@@ -21,15 +21,15 @@ float clip_time(const Clip& clip, float time_s, bool loop);
 
 // How a channel's value was obtained.
 enum class SampleMethod : uint8_t {
-  kRest,          // the channel has no keys: the joint's rest component
-  kSingleKey,     // one key: its value at every time
-  kHoldFirst,     // before the first key, holding it (constant or default extrapolation)
-  kHoldLast,      // after the last key, holding it
-  kExtrapolate,   // before the first or after the last key, continuing the end slope
-  kStep,          // the key before, unchanged until the next key
-  kLinear,        // linear blend of the keys before and after (translation, scale)
-  kSlerp,         // spherical linear blend along the shortest arc (rotation)
-  kCubicSpline,   // glTF cubic Hermite spline through the keys with their tangents
+  kRest,         // the channel has no keys: the joint's rest component
+  kSingleKey,    // one key: its value at every time
+  kHoldFirst,    // before the first key, holding it (constant or default extrapolation)
+  kHoldLast,     // after the last key, holding it
+  kExtrapolate,  // before the first or after the last key, continuing the end slope
+  kStep,         // the key before, unchanged until the next key
+  kLinear,       // linear blend of the keys before and after (translation, scale)
+  kSlerp,        // spherical linear blend along the shortest arc (rotation)
+  kCubicSpline,  // glTF cubic Hermite spline through the keys with their tangents
 };
 
 // Returns a short lowercase name for a method ("slerp", "hold first", ...).

@@ -16,7 +16,9 @@ namespace rig::detail {
 namespace {
 
 // A track the lanes can sample: linear with keys to blend, or a single value (or none).
-bool lane_track(const Track& track) { return track.count <= 1 || track.interpolation == Interpolation::kLinear; }
+bool lane_track(const Track& track) {
+  return track.count <= 1 || track.interpolation == Interpolation::kLinear;
+}
 
 // Holds `value` over the whole time line: the factor (t + FLT_MAX) / inf is 0, the blend gives a.
 template <int N, class V>
@@ -46,7 +48,8 @@ bool refill(const Track& track, const float* all_times, const V* all_values, flo
 unsigned stale_lanes(const LaneGroup& g, int channel, float t, unsigned live) {
 #if defined(__SSE2__)
   const __m128 tv = _mm_set1_ps(t);
-  const __m128 inside = _mm_and_ps(_mm_cmpge_ps(tv, _mm_load_ps(g.t0[channel])), _mm_cmplt_ps(tv, _mm_load_ps(g.t1[channel])));
+  const __m128 inside =
+      _mm_and_ps(_mm_cmpge_ps(tv, _mm_load_ps(g.t0[channel])), _mm_cmplt_ps(tv, _mm_load_ps(g.t1[channel])));
   return ~static_cast<unsigned>(_mm_movemask_ps(inside)) & live;
 #else
   unsigned stale = 0;
@@ -56,11 +59,17 @@ unsigned stale_lanes(const LaneGroup& g, int channel, float t, unsigned live) {
 #endif
 }
 
-glm::quat lane_quat(const float (*q)[4], int l) { return glm::quat(q[3][l], q[0][l], q[1][l], q[2][l]); }
+glm::quat lane_quat(const float (*q)[4], int l) {
+  return glm::quat(q[3][l], q[0][l], q[1][l], q[2][l]);
+}
 
 #if defined(__SSE2__)
-inline __m128 row(const float* p) { return _mm_load_ps(p); }
-inline __m128 lerp(__m128 a, __m128 b, __m128 f) { return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), f)); }
+inline __m128 row(const float* p) {
+  return _mm_load_ps(p);
+}
+inline __m128 lerp(__m128 a, __m128 b, __m128 f) {
+  return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), f));
+}
 
 // Blends the four lanes and writes the live ones (`store`) as T * R * S matrices: the linear
 // blend of glm for vectors, the degree-8 slerp series of slerp_series.h for rotations (the exact
@@ -86,8 +95,7 @@ void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* 
   const __m128 sign = _mm_and_ps(dot, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u))));
   const __m128 x = _mm_xor_ps(dot, sign);  // |dot|; b is negated where dot < 0 through wb's sign
   // NaN compares false, so a NaN lane takes the exact slerp, which handles it.
-  const unsigned exact = static_cast<unsigned>(
-      _mm_movemask_ps(_mm_cmpnge_ps(x, _mm_set1_ps(slerp_series::kMinDot))));
+  const unsigned exact = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpnge_ps(x, _mm_set1_ps(slerp_series::kMinDot))));
   const bool long_series = _mm_movemask_ps(_mm_cmplt_ps(x, _mm_set1_ps(slerp_series::kShortSeriesMinDot))) != 0;
   const __m128 one = _mm_set1_ps(1.0f);
   const __m128 xm1 = _mm_sub_ps(x, one), d = _mm_sub_ps(one, fr);
@@ -194,8 +202,8 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
       hold<3>(ch.translation.count ? clip.translation_values[ch.translation.first] : rest[j].translation, 0, lane, &g,
               g.translation_a, g.translation_b);
     if (ch.rotation.count <= 1)
-      hold<4>(ch.rotation.count ? clip.rotation_values[ch.rotation.first] : rest[j].rotation, 1, lane, &g,
-              g.rotation_a, g.rotation_b);
+      hold<4>(ch.rotation.count ? clip.rotation_values[ch.rotation.first] : rest[j].rotation, 1, lane, &g, g.rotation_a,
+              g.rotation_b);
     if (ch.scale.count <= 1)
       hold<3>(ch.scale.count ? clip.scale_values[ch.scale.first] : rest[j].scale, 2, lane, &g, g.scale_a, g.scale_b);
     ++lane;
@@ -230,8 +238,8 @@ unsigned sample_lane_group(const Clip& clip, float t, LaneGroup* g, uint32_t* cu
         ok = refill<3>(ch.translation, clip.translation_times_s.data(), clip.translation_values.data(), t,
                        &cursor_translation[j], 0, l, g, g->translation_a, g->translation_b);
       } else if (c == 1) {
-        ok = refill<4>(ch.rotation, clip.rotation_times_s.data(), clip.rotation_values.data(), t,
-                       &cursor_rotation[j], 1, l, g, g->rotation_a, g->rotation_b);
+        ok = refill<4>(ch.rotation, clip.rotation_times_s.data(), clip.rotation_values.data(), t, &cursor_rotation[j],
+                       1, l, g, g->rotation_a, g->rotation_b);
       } else {
         ok = refill<3>(ch.scale, clip.scale_times_s.data(), clip.scale_values.data(), t, &cursor_scale[j], 2, l, g,
                        g->scale_a, g->scale_b);

@@ -10,9 +10,12 @@ namespace rig {
 
 const char* to_string(Scheme s) {
   switch (s) {
-    case Scheme::kAuthored: return "authored";
-    case Scheme::kNearest: return "nearest";
-    case Scheme::kTwoBone: return "two-bone";
+    case Scheme::kAuthored:
+      return "authored";
+    case Scheme::kNearest:
+      return "nearest";
+    case Scheme::kTwoBone:
+      return "two-bone";
   }
   return "?";
 }
@@ -184,9 +187,12 @@ void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& c, Sch
 
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates) {
   switch (scheme) {
-    case Scheme::kNearest: return compute_nearest(mesh.positions, candidates);
-    case Scheme::kTwoBone: return compute_two_bone(mesh.positions, candidates);
-    case Scheme::kAuthored: break;
+    case Scheme::kNearest:
+      return compute_nearest(mesh.positions, candidates);
+    case Scheme::kTwoBone:
+      return compute_two_bone(mesh.positions, candidates);
+    case Scheme::kAuthored:
+      break;
   }
   return mesh.authored;
 }

@@ -8,8 +8,8 @@ namespace rig {
 
 std::string validate(const Skeleton& s) {
   const size_t n = s.parents.size();
-  if (s.names.size() != n || s.rest_local.size() != n || s.rest_trs.size() != n ||
-      s.inverse_bind.size() != n || s.flags.size() != n)
+  if (s.names.size() != n || s.rest_local.size() != n || s.rest_trs.size() != n || s.inverse_bind.size() != n ||
+      s.flags.size() != n)
     return "skeleton arrays have different sizes";
   // The path from a root to the previous joint. In depth-first pre-order a joint's parent is on
   // it: a parent that has been popped off already had its subtree closed by another branch.

@@ -13,9 +13,9 @@ namespace rig {
 
 // Per-joint facts about where a joint came from.
 enum JointFlags : uint8_t {
-  kJointIsBone = 1 << 0,       // the file binds vertices to it (an aiBone / glTF skin joint)
-  kJointBindFromFile = 1 << 1, // inverse_bind comes from the file's offset matrix
-  kJointSynthetic = 1 << 2,    // made by rigscope: a bone that names no node in the file
+  kJointIsBone = 1 << 0,        // the file binds vertices to it (an aiBone / glTF skin joint)
+  kJointBindFromFile = 1 << 1,  // inverse_bind comes from the file's offset matrix
+  kJointSynthetic = 1 << 2,     // made by rigscope: a bone that names no node in the file
 };
 
 // Joints in depth-first pre-order: parents[i] < i, roots have -1, and every joint's subtree is

@@ -125,12 +125,14 @@ void skin_packed_sse(const glm::mat4* skinning, const PackedWeights& weights, co
     const __m128 wz = _mm_shuffle_ps(k, k, _MM_SHUFFLE(2, 2, 2, 2)), ww = _mm_shuffle_ps(k, k, _MM_SHUFFLE(3, 3, 3, 3));
     __m128 col[4];
     for (int c = 0; c < 4; ++c) {
-      col[c] = _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(m0 + 4 * c), wx), _mm_mul_ps(_mm_loadu_ps(m1 + 4 * c), wy)),
-                          _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(m2 + 4 * c), wz), _mm_mul_ps(_mm_loadu_ps(m3 + 4 * c), ww)));
+      col[c] =
+          _mm_add_ps(_mm_add_ps(_mm_mul_ps(_mm_loadu_ps(m0 + 4 * c), wx), _mm_mul_ps(_mm_loadu_ps(m1 + 4 * c), wy)),
+                     _mm_add_ps(_mm_mul_ps(_mm_loadu_ps(m2 + 4 * c), wz), _mm_mul_ps(_mm_loadu_ps(m3 + 4 * c), ww)));
     }
     const glm::vec3& p = positions[v];
-    const __m128 out = _mm_add_ps(_mm_add_ps(_mm_mul_ps(col[0], _mm_set1_ps(p.x)), _mm_mul_ps(col[1], _mm_set1_ps(p.y))),
-                                  _mm_add_ps(_mm_mul_ps(col[2], _mm_set1_ps(p.z)), col[3]));
+    const __m128 out =
+        _mm_add_ps(_mm_add_ps(_mm_mul_ps(col[0], _mm_set1_ps(p.x)), _mm_mul_ps(col[1], _mm_set1_ps(p.y))),
+                   _mm_add_ps(_mm_mul_ps(col[2], _mm_set1_ps(p.z)), col[3]));
     _mm_storeu_ps(&out_positions[v].x, out);  // writes out_positions[v + 1].x too, rewritten next
     if (out_normals) {
       const __m128 k0 = cross3(col[1], col[2]), k1 = cross3(col[2], col[0]), k2 = cross3(col[0], col[1]);
@@ -150,7 +152,6 @@ void skin_packed_sse(const glm::mat4* skinning, const PackedWeights& weights, co
 }
 #endif
 
-
 #if defined(RIGSCOPE_X86)
 // The packed loop with two matrix columns per AVX register and fused multiply-adds: half the
 // blend instructions of the SSE loop. Chosen at run time where the CPU has AVX2 and FMA; the
@@ -158,7 +159,9 @@ void skin_packed_sse(const glm::mat4* skinning, const PackedWeights& weights, co
 //
 // The normal's cross products stay in (z, x, y) order, a * yzx(b) - yzx(a) * b, until the one
 // shuffle before the store: dot products and lengths do not depend on the order.
-__attribute__((target("avx2,fma"))) inline __m128 yzx(__m128 a) { return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)); }
+__attribute__((target("avx2,fma"))) inline __m128 yzx(__m128 a) {
+  return _mm_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+}
 
 // x + y + z of v in every lane.
 __attribute__((target("avx2,fma"))) inline __m128 sum3_all(__m128 v) {
@@ -168,7 +171,7 @@ __attribute__((target("avx2,fma"))) inline __m128 sum3_all(__m128 v) {
 
 // The weighted blend of one vertex's four matrices: columns 0 and 1 in c01, 2 and 3 in c23.
 __attribute__((target("avx2,fma"))) inline void blend_columns(const glm::mat4* skinning, const glm::uvec4& j,
-                                                               const float* k, __m256* c01, __m256* c23) {
+                                                              const float* k, __m256* c01, __m256* c23) {
   const float *m0 = &skinning[j.x][0][0], *m1 = &skinning[j.y][0][0], *m2 = &skinning[j.z][0][0],
               *m3 = &skinning[j.w][0][0];
   const __m256 w0 = _mm256_broadcast_ss(k), w1 = _mm256_broadcast_ss(k + 1), w2 = _mm256_broadcast_ss(k + 2),
@@ -186,10 +189,11 @@ __attribute__((target("avx2,fma"))) inline bool unweighted(const float* k) {
 }
 
 // Vertex v alone: its columns in SSE registers.
-__attribute__((target("avx2,fma"))) inline void skin_vertex_avx2(const glm::mat4* skinning, const PackedWeights& weights,
-                                                                  const glm::vec3* positions, const glm::vec3* normals,
-                                                                  size_t v, glm::vec3* out_positions,
-                                                                  glm::vec3* out_normals) {
+__attribute__((target("avx2,fma"))) inline void skin_vertex_avx2(const glm::mat4* skinning,
+                                                                 const PackedWeights& weights,
+                                                                 const glm::vec3* positions, const glm::vec3* normals,
+                                                                 size_t v, glm::vec3* out_positions,
+                                                                 glm::vec3* out_normals) {
   const float* k = &weights.weights[v].x;
   if (unweighted(k)) {
     out_positions[v] = positions[v];
@@ -201,9 +205,9 @@ __attribute__((target("avx2,fma"))) inline void skin_vertex_avx2(const glm::mat4
   const __m128 col0 = _mm256_castps256_ps128(c01), col1 = _mm256_extractf128_ps(c01, 1);
   const __m128 col2 = _mm256_castps256_ps128(c23), col3 = _mm256_extractf128_ps(c23, 1);
   const float* p = &positions[v].x;
-  const __m128 out = _mm_fmadd_ps(col0, _mm_broadcast_ss(p),
-                                  _mm_fmadd_ps(col1, _mm_broadcast_ss(p + 1),
-                                               _mm_fmadd_ps(col2, _mm_broadcast_ss(p + 2), col3)));
+  const __m128 out =
+      _mm_fmadd_ps(col0, _mm_broadcast_ss(p),
+                   _mm_fmadd_ps(col1, _mm_broadcast_ss(p + 1), _mm_fmadd_ps(col2, _mm_broadcast_ss(p + 2), col3)));
   _mm_storeu_ps(&out_positions[v].x, out);  // writes out_positions[v + 1].x too, rewritten next
   if (!out_normals) return;
   const __m128 s0 = yzx(col0), s1 = yzx(col1), s2 = yzx(col2);
@@ -231,23 +235,27 @@ __attribute__((target("avx2,fma"))) inline void skin_vertex_avx2(const glm::mat4
 
 // Two 3-vectors' x, y and z each broadcast into its half: (a.x x4 | b.x x4), ...
 __attribute__((target("avx2,fma"))) inline void broadcast_pair(const float* a, const float* b, __m256* x, __m256* y,
-                                                                __m256* z) {
+                                                               __m256* z) {
   *x = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(a)), _mm_broadcast_ss(b), 1);
   *y = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(a + 1)), _mm_broadcast_ss(b + 1), 1);
   *z = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_broadcast_ss(a + 2)), _mm_broadcast_ss(b + 2), 1);
 }
 
-__attribute__((target("avx2,fma"))) inline __m256 yzx2(__m256 a) { return _mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1)); }
-__attribute__((target("avx2,fma"))) inline __m256 zxy2(__m256 a) { return _mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2)); }
+__attribute__((target("avx2,fma"))) inline __m256 yzx2(__m256 a) {
+  return _mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 0, 2, 1));
+}
+__attribute__((target("avx2,fma"))) inline __m256 zxy2(__m256 a) {
+  return _mm256_shuffle_ps(a, a, _MM_SHUFFLE(3, 1, 0, 2));
+}
 
 // Vertices v and v + 1 together: after the blend, each register holds the same column of both
 // (v in the low half), so the position and normal math runs once for two vertices. The normal
 // of a degenerate blend (zero length) falls back to the bind normal through a blend mask.
 // Reads and writes 4 bytes past vertex v + 1, so v + 2 must exist.
 __attribute__((target("avx2,fma"))) inline void skin_pair_avx2(const glm::mat4* skinning, const PackedWeights& weights,
-                                                                const glm::vec3* positions, const glm::vec3* normals,
-                                                                size_t v, glm::vec3* out_positions,
-                                                                glm::vec3* out_normals) {
+                                                               const glm::vec3* positions, const glm::vec3* normals,
+                                                               size_t v, glm::vec3* out_positions,
+                                                               glm::vec3* out_normals) {
   __m256 a01, a23, b01, b23;
   blend_columns(skinning, weights.joints[v], &weights.weights[v].x, &a01, &a23);
   blend_columns(skinning, weights.joints[v + 1], &weights.weights[v + 1].x, &b01, &b23);
@@ -276,8 +284,8 @@ __attribute__((target("avx2,fma"))) inline void skin_pair_avx2(const glm::mat4* 
   const __m256 inv = _mm256_mul_ps(_mm256_mul_ps(_mm256_set1_ps(0.5f), y),
                                    _mm256_fnmadd_ps(_mm256_mul_ps(len2, y), y, _mm256_set1_ps(3.0f)));
   const __m256 unit = yzx2(_mm256_mul_ps(r, inv));
-  const __m256 bind = _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(&normals[v].x)),
-                                           _mm_loadu_ps(&normals[v + 1].x), 1);
+  const __m256 bind =
+      _mm256_insertf128_ps(_mm256_castps128_ps256(_mm_loadu_ps(&normals[v].x)), _mm_loadu_ps(&normals[v + 1].x), 1);
   const __m256 usable = _mm256_cmp_ps(len2, _mm256_setzero_ps(), _CMP_GT_OQ);
   const __m256 result = _mm256_blendv_ps(bind, unit, usable);
   _mm_storeu_ps(&out_normals[v].x, _mm256_castps256_ps128(result));

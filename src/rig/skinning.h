@@ -21,8 +21,8 @@ namespace rig {
 // transpose up to scale), so non-uniform scale keeps them perpendicular; they come out unit length.
 // normals and out_normals may both be null. Every influence's joint must be < joint_count.
 void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexWeights& weights,
-                       const glm::vec3* positions, const glm::vec3* normals, size_t count,
-                       glm::vec3* out_positions, glm::vec3* out_normals);
+                       const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
+                       glm::vec3* out_normals);
 
 // Linear blend skinning from the packed top-4 weights (rig::pack_weights), the form the GPU uses:
 // no variable-length lists, so the loop is branch-free and vectorises. Weights must sum to 1 or

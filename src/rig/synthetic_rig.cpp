@@ -108,7 +108,8 @@ Rig make_synthetic_rig(const SyntheticRigSpec& spec) {
     JointChannels& jc = c.joints[static_cast<size_t>(j)];
     jc.translation = {static_cast<uint32_t>(c.translation_times_s.size()), static_cast<uint32_t>(keys),
                       Interpolation::kLinear};
-    jc.rotation = {static_cast<uint32_t>(c.rotation_times_s.size()), static_cast<uint32_t>(keys), Interpolation::kLinear};
+    jc.rotation = {static_cast<uint32_t>(c.rotation_times_s.size()), static_cast<uint32_t>(keys),
+                   Interpolation::kLinear};
     jc.scale = {static_cast<uint32_t>(c.scale_times_s.size()), static_cast<uint32_t>(keys), Interpolation::kLinear};
     for (int k = 0; k < keys; ++k) {
       const float t = static_cast<float>(k) / spec.key_rate;

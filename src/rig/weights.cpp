@@ -98,7 +98,8 @@ VertexWeights keep_largest_influences(const VertexWeights& w, int max_influences
   std::vector<Influence> row;
   for (size_t v = 0; v < w.vertex_count(); ++v) {
     row.assign(w.begin(v), w.end(v));
-    std::stable_sort(row.begin(), row.end(), [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
+    std::stable_sort(row.begin(), row.end(),
+                     [](const Influence& a, const Influence& b) { return a.weight > b.weight; });
     if (row.size() > keep) {
       ++lost;
       float all = 0.0f, kept = 0.0f;

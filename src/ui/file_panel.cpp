@@ -14,10 +14,11 @@ namespace ui {
 namespace {
 
 bool is_model_file(const std::filesystem::path& p) {
-  static const char* kExtensions[] = {".dae", ".fbx", ".gltf", ".glb", ".x", ".md5mesh", ".iqm", ".smd",
-                                      ".obj", ".3ds", ".blend", ".bvh", ".ms3d", ".b3d", ".ogex", ".ply"};
+  static const char* kExtensions[] = {".dae", ".fbx", ".gltf",  ".glb", ".x",    ".md5mesh", ".iqm",  ".smd",
+                                      ".obj", ".3ds", ".blend", ".bvh", ".ms3d", ".b3d",     ".ogex", ".ply"};
   std::string ext = p.extension().string();
-  std::transform(ext.begin(), ext.end(), ext.begin(), [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
+  std::transform(ext.begin(), ext.end(), ext.begin(),
+                 [](unsigned char c) { return static_cast<char>(std::tolower(c)); });
   return std::find(std::begin(kExtensions), std::end(kExtensions), ext) != std::end(kExtensions);
 }
 
@@ -45,9 +46,8 @@ void draw_file_panel(app::EditorState& s) {
       const bool dir = e.is_directory(ec);
       if (dir || is_model_file(e.path())) entries.emplace_back(e.path().filename().string(), dir);
     }
-    std::sort(entries.begin(), entries.end(), [](const auto& a, const auto& b) {
-      return a.second != b.second ? a.second : a.first < b.first;
-    });
+    std::sort(entries.begin(), entries.end(),
+              [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
   }
   ImGui::TextWrapped("%s", s.browse_dir.c_str());
   ImGui::BeginChild("entries", ImVec2(0, 0), true);

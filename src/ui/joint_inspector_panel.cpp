@@ -81,7 +81,8 @@ void draw_joint_inspector_panel(app::EditorState& s) {
       for (const char* h : {"", "translation", "rotation (x, y, z, w)", "scale"}) ImGui::TableSetupColumn(h);
       ImGui::TableHeadersRow();
       using CP = const rig::ChannelProbe&;
-      probe_row("method", probe, [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%s", rig::to_string(pr.method)); });
+      probe_row("method", probe,
+                [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%s", rig::to_string(pr.method)); });
       probe_row("key before", probe, [](CP pr, bool, Cell out) { key_text(pr.key_before, pr.time_before_s, out); });
       probe_row("value before", probe, [](CP pr, bool rot, Cell out) {
         pr.key_before < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_before, rot, out);
@@ -90,8 +91,9 @@ void draw_joint_inspector_panel(app::EditorState& s) {
       probe_row("value after", probe, [](CP pr, bool rot, Cell out) {
         pr.key_after < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_after, rot, out);
       });
-      probe_row("factor raw / used", probe,
-                [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%.4f / %.4f", pr.factor_raw, pr.factor); });
+      probe_row("factor raw / used", probe, [](CP pr, bool, Cell out) {
+        std::snprintf(out, sizeof(Cell), "%.4f / %.4f", pr.factor_raw, pr.factor);
+      });
       probe_row("negated", probe, [](CP pr, bool rot, Cell out) {
         std::snprintf(out, sizeof(Cell), "%s", rot ? (pr.negated ? "yes" : "no") : "");
       });

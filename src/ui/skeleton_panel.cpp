@@ -38,8 +38,8 @@ void draw_skeleton_panel(app::EditorState& s) {
         --open_levels;
       }
       const bool leaf = j + 1 >= sk.joint_count() || s.joint_depth[j + 1] <= depth;
-      ImGuiTreeNodeFlags flags = ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth |
-                                 ImGuiTreeNodeFlags_DefaultOpen;
+      ImGuiTreeNodeFlags flags =
+          ImGuiTreeNodeFlags_OpenOnArrow | ImGuiTreeNodeFlags_SpanAvailWidth | ImGuiTreeNodeFlags_DefaultOpen;
       if (leaf) flags |= ImGuiTreeNodeFlags_Leaf | ImGuiTreeNodeFlags_NoTreePushOnOpen;
       if (j == selected) flags |= ImGuiTreeNodeFlags_Selected;
       const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<intptr_t>(j)), flags, "%s%s",

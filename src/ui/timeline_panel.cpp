@@ -96,7 +96,8 @@ void draw_timeline_panel(app::EditorState& s) {
   // do not, so their frames are counted at 30 fps.
   const double fps = c->ticks_per_second <= 120.0 ? c->ticks_per_second : 30.0;
   ImGui::Text("%.3f / %.3f s   frame %.1f / %.1f at %.4g fps   tick %.1f / %.6g   %zu keys on the selected joint",
-              p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks, s.key_times.size());
+              p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks,
+              s.key_times.size());
   draw_held_joints(s);
   ImGui::End();
 }

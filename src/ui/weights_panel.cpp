@@ -31,7 +31,8 @@ void draw_weights_panel(app::EditorState& s) {
   int mode = static_cast<int>(s.session.view_mode());
   const char* kModes[] = {"shaded", "heatmap of the selected joint", "dominant joint", "influence count",
                           "weight-sum error"};
-  if (ImGui::Combo("view", &mode, kModes, IM_ARRAYSIZE(kModes))) s.session.set_view_mode(static_cast<render::ViewMode>(mode));
+  if (ImGui::Combo("view", &mode, kModes, IM_ARRAYSIZE(kModes)))
+    s.session.set_view_mode(static_cast<render::ViewMode>(mode));
   bool dark = s.session.dark_zero_weight();
   if (s.session.view_mode() == render::ViewMode::kHeatmap) {
     if (ImGui::Checkbox("zero weight drawn dark", &dark)) s.session.set_dark_zero_weight(dark);

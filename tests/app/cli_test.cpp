@@ -12,9 +12,9 @@
 #include <regex>
 #include <sstream>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
 #include "app/address_sanitizer.h"
@@ -143,7 +143,8 @@ TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;
   const Outcome bad = rigscope("weights demo:arm --scheme linear --output /tmp/x.json");
   EXPECT_EQ(bad.err, "rigscope: --scheme: 'linear' is not one of {authored, nearest, two-bone} (see --help)\n");
-  const std::string lower = testing::TempDir() + "/rigscope_lower.json", upper = testing::TempDir() + "/rigscope_upper.json";
+  const std::string lower = testing::TempDir() + "/rigscope_lower.json",
+                    upper = testing::TempDir() + "/rigscope_upper.json";
   ASSERT_EQ(rigscope("weights demo:arm --scheme two-bone --output " + lower).exit_code, 0);
   ASSERT_EQ(rigscope("weights demo:arm --scheme Two-Bone --output " + upper).exit_code, 0);
   EXPECT_EQ(slurp(lower), slurp(upper));
@@ -159,7 +160,8 @@ TEST(Cli, RenderRefusesBadArgumentsAndAMissingDisplayWithOneLine) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
   }
-  const Outcome r = run("env -u DISPLAY -u WAYLAND_DISPLAY " + quote(RIGSCOPE_EXE) + " render demo:arm --output " + out);
+  const Outcome r =
+      run("env -u DISPLAY -u WAYLAND_DISPLAY " + quote(RIGSCOPE_EXE) + " render demo:arm --output " + out);
   EXPECT_EQ(r.exit_code, 2);
   EXPECT_NE(r.err.find("no display"), std::string::npos) << r.err;
   EXPECT_FALSE(std::filesystem::exists(out));
@@ -186,9 +188,9 @@ TEST(Cli, SizesOverTheLimitsAreRefusedAtOnceWithOneLine) {
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;
     EXPECT_EQ(r.err.rfind(start, 0), 0u) << args << ": " << r.err;
-    const bool names_limits = r.err.find("1..1000000 vertices, 2..4096 joints and at most 16384 vertices per bone") !=
-                                  std::string::npos ||
-                              r.err.find("1..16384 pixels and W x H at most 67108864 pixels") != std::string::npos;
+    const bool names_limits =
+        r.err.find("1..1000000 vertices, 2..4096 joints and at most 16384 vertices per bone") != std::string::npos ||
+        r.err.find("1..16384 pixels and W x H at most 67108864 pixels") != std::string::npos;
     EXPECT_TRUE(names_limits) << r.err;
     EXPECT_LT(s, 5.0) << args;  // nothing was built: a refused size costs a process start
     EXPECT_TRUE(r.out.empty()) << args;

@@ -17,13 +17,14 @@ void* counted_imgui_alloc(size_t size, void*) {
   alloc_counter::note();
   return std::malloc(size);
 }
-void counted_imgui_free(void* p, void*) { std::free(p); }
+void counted_imgui_free(void* p, void*) {
+  std::free(p);
+}
 }  // namespace
 
 namespace {
 
-long allocations_over_frames(const std::string& source, const std::string& joint, const std::string& view,
-                             bool bones) {
+long allocations_over_frames(const std::string& source, const std::string& joint, const std::string& view, bool bones) {
   ImGui::SetAllocatorFunctions(counted_imgui_alloc, counted_imgui_free, nullptr);
   long counted = -1;
   app::EditorArgs args;

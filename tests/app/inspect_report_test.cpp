@@ -53,12 +53,22 @@ TEST(InspectReport, MannequinTextShowsEveryJointUnderItsParent) {
   const app::InspectReport report = app::make_inspect_report(*loaded.rig, rig::Candidates::kBones);
   const std::string text = app::format_text(report);
   const std::vector<std::pair<std::string, std::string>> tree = printed_tree(text);
-  const std::vector<std::pair<std::string, std::string>> expected = {
-      {"hips", ""},           {"spine", "hips"},        {"chest", "spine"},         {"head", "chest"},
-      {"upper_arm_l", "chest"}, {"forearm_l", "upper_arm_l"}, {"hand_l", "forearm_l"},
-      {"upper_arm_r", "chest"}, {"forearm_r", "upper_arm_r"}, {"hand_r", "forearm_r"},
-      {"thigh_l", "hips"},    {"shin_l", "thigh_l"},    {"foot_l", "shin_l"},
-      {"thigh_r", "hips"},    {"shin_r", "thigh_r"},    {"foot_r", "shin_r"}};
+  const std::vector<std::pair<std::string, std::string>> expected = {{"hips", ""},
+                                                                     {"spine", "hips"},
+                                                                     {"chest", "spine"},
+                                                                     {"head", "chest"},
+                                                                     {"upper_arm_l", "chest"},
+                                                                     {"forearm_l", "upper_arm_l"},
+                                                                     {"hand_l", "forearm_l"},
+                                                                     {"upper_arm_r", "chest"},
+                                                                     {"forearm_r", "upper_arm_r"},
+                                                                     {"hand_r", "forearm_r"},
+                                                                     {"thigh_l", "hips"},
+                                                                     {"shin_l", "thigh_l"},
+                                                                     {"foot_l", "shin_l"},
+                                                                     {"thigh_r", "hips"},
+                                                                     {"shin_r", "thigh_r"},
+                                                                     {"foot_r", "shin_r"}};
   EXPECT_EQ(tree, expected) << text;
 }
 

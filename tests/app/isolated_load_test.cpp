@@ -2,8 +2,8 @@
 
 #include <cstdlib>
 #include <fstream>
-#include <string>
 #include <iterator>
+#include <string>
 
 #include <gtest/gtest.h>
 

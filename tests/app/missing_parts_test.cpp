@@ -18,9 +18,13 @@ std::vector<std::string> missing_of(const std::string& source) {
   return std::vector<std::string>(parts, parts + n);
 }
 
-bool starts(const std::string& s, const char* prefix) { return s.rfind(prefix, 0) == 0; }
+bool starts(const std::string& s, const char* prefix) {
+  return s.rfind(prefix, 0) == 0;
+}
 
-TEST(MissingParts, ARiggedAnimatedModelLacksNothing) { EXPECT_TRUE(missing_of("demo:arm").empty()); }
+TEST(MissingParts, ARiggedAnimatedModelLacksNothing) {
+  EXPECT_TRUE(missing_of("demo:arm").empty());
+}
 
 TEST(MissingParts, AStaticMeshHasNoSkinAndNoAnimation) {
   const auto m = missing_of(std::string(RIGSCOPE_ASSIMP_MODELS) + "/OBJ/box.obj");

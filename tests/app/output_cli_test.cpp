@@ -72,11 +72,11 @@ TEST(OutputCli, FilesTheModelReferencesAreInputsToo) {
   copy_into(md5, dir);
   copy_into(std::string(RIGSCOPE_TEST_ASSETS) + "/SimpleCube.md5anim", dir);
   const std::string bin = slurp(dir + "/interpolation_test.bin"), anim = slurp(dir + "/SimpleCube.md5anim");
-  expect_refused(rigscope("weights " + quote(dir + "/interpolation_test.gltf") + " --output=" +
-                          quote(dir + "/interpolation_test.bin")),
+  expect_refused(rigscope("weights " + quote(dir + "/interpolation_test.gltf") +
+                          " --output=" + quote(dir + "/interpolation_test.bin")),
                  "weights over the .bin");
-  expect_refused(rigscope("export " + quote(dir + "/SimpleCube.md5mesh") + " --format=glb2 --output=" +
-                          quote(dir + "/SimpleCube.md5anim")),
+  expect_refused(rigscope("export " + quote(dir + "/SimpleCube.md5mesh") +
+                          " --format=glb2 --output=" + quote(dir + "/SimpleCube.md5anim")),
                  "export over the .md5anim");
   // The .md5anim was read: the clip is there.
   const Outcome inspect = rigscope("inspect --json " + quote(dir + "/SimpleCube.md5mesh"));
@@ -138,7 +138,8 @@ TEST(OutputCli, AFifoWithAReaderIsWrittenThroughAndNoneIsNeverAHang) {
     EXPECT_EQ(r.exit_code, 0) << command << ": " << r.err;
     EXPECT_GT(fs::file_size(got), 100u) << command;
   }
-  for (const std::string command : {"weights demo:arm", "export demo:arm --format=glb2", "export demo:arm --format=gltf2"}) {
+  for (const std::string command :
+       {"weights demo:arm", "export demo:arm --format=glb2", "export demo:arm --format=gltf2"}) {
     const Outcome r = run("timeout 30 " + quote(RIGSCOPE_EXE) + " " + command + " --output=" + quote(fifo));
     EXPECT_EQ(r.exit_code, 2) << command << ": " << r.err;
     EXPECT_EQ(count_lines(r.err), 1) << r.err;
@@ -222,7 +223,8 @@ TEST(OutputCli, AnExportKilledAnywhereLeavesTheOldOutputWhole) {
     ::kill(child, SIGKILL);
     killed += WIFSIGNALED(wait_for(child));
     const std::string now = slurp(out);
-    EXPECT_TRUE(now == old || same_assbin(now, fresh)) << "after a kill at " << i * 10 << "% the output is " << now.size() << " bytes";
+    EXPECT_TRUE(now == old || same_assbin(now, fresh))
+        << "after a kill at " << i * 10 << "% the output is " << now.size() << " bytes";
     { std::ofstream(out, std::ios::binary) << old; }
   }
   EXPECT_GE(killed, 5) << "most kills should land before the export ends";

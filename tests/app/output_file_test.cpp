@@ -21,8 +21,8 @@
 
 #include <gtest/gtest.h>
 
-#include "app/temp_files.h"
 #include "app/scratch_dir.h"
+#include "app/temp_files.h"
 
 namespace {
 
@@ -36,7 +36,9 @@ std::string read(const std::string& path) {
   return std::string((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
 }
 
-void put(const std::string& path, const std::string& bytes) { std::ofstream(path, std::ios::binary) << bytes; }
+void put(const std::string& path, const std::string& bytes) {
+  std::ofstream(path, std::ios::binary) << bytes;
+}
 
 TEST(OutputFile, RefusesTheInputByPathLinkHardLinkAndDotDot) {
   const std::string dir = fresh_dir("out_input");
@@ -145,7 +147,8 @@ TEST(OutputFile, AListeningSocketGetsTheBytes) {
 TEST(OutputFile, FoldersAndStreamsForSeveralPartsAreRefused) {
   const std::string dir = fresh_dir("out_folder");
   EXPECT_NE(app::write_output(dir, "x", {}).find("it is a folder"), std::string::npos);
-  EXPECT_NE(app::write_output({{"/dev/null", "a"}, {dir + "/b.bin", "b"}}, {}).find("several files"), std::string::npos);
+  EXPECT_NE(app::write_output({{"/dev/null", "a"}, {dir + "/b.bin", "b"}}, {}).find("several files"),
+            std::string::npos);
   EXPECT_EQ(entries(dir), 0u);
   fs::remove_all(dir);
 }

@@ -21,7 +21,7 @@ std::vector<rig::VertexWeights> weights_of(const rig::Rig& r, rig::Scheme scheme
 
 // The weights as a nlohmann::json value, built the plain way: the reference for the text.
 nlohmann::json reference_json(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
-                     const std::vector<rig::VertexWeights>& weights) {
+                              const std::vector<rig::VertexWeights>& weights) {
   nlohmann::json meshes = nlohmann::json::array();
   for (size_t m = 0; m < r.meshes.size(); ++m) {
     const rig::Mesh& mesh = r.meshes[m];
@@ -44,7 +44,8 @@ nlohmann::json reference_json(const rig::Rig& r, rig::Scheme scheme, rig::Candid
 
 void expect_same_text(const rig::Rig& r, rig::Scheme scheme, rig::Candidates candidates,
                       const std::vector<rig::VertexWeights>& w) {
-  EXPECT_EQ(app::weights_json_text(r, scheme, candidates, w), reference_json(r, scheme, candidates, w).dump(1, ' ', false, nlohmann::json::error_handler_t::replace));
+  EXPECT_EQ(app::weights_json_text(r, scheme, candidates, w),
+            reference_json(r, scheme, candidates, w).dump(1, ' ', false, nlohmann::json::error_handler_t::replace));
 }
 
 TEST(WeightsJsonText, IsTheJsonValuesTextForEveryDemoAndScheme) {

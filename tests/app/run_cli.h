@@ -38,7 +38,8 @@ inline std::string quote(const std::string& s) {
 inline Outcome run(const std::string& command) {
   // Unique names: ctest runs tests in parallel processes.
   static int serial = 0;
-  const std::string stem = testing::TempDir() + "/rigscope_cli_" + std::to_string(getpid()) + "_" + std::to_string(++serial);
+  const std::string stem =
+      testing::TempDir() + "/rigscope_cli_" + std::to_string(getpid()) + "_" + std::to_string(++serial);
   const std::string out = stem + ".out", err = stem + ".err";
   const int status = std::system((command + " >" + quote(out) + " 2>" + quote(err) + " </dev/null").c_str());
   Outcome r;
@@ -51,7 +52,9 @@ inline Outcome run(const std::string& command) {
 }
 
 // The built rigscope executable with `args` (already quoted where needed).
-inline Outcome rigscope(const std::string& args) { return run(quote(RIGSCOPE_EXE) + " " + args); }
+inline Outcome rigscope(const std::string& args) {
+  return run(quote(RIGSCOPE_EXE) + " " + args);
+}
 
 inline int count_lines(const std::string& s) {
   int n = 0;

@@ -7,8 +7,8 @@
 #include <memory>
 #include <string>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
+#include <assimp/Importer.hpp>
 
 #include <gtest/gtest.h>
 

@@ -49,12 +49,12 @@ struct ConstructedScene : ::testing::Test {
     aiMatrix4x4::Translation(aiVector3D(-2, 0, 0), to_hand);
     aiMatrix4x4::Translation(aiVector3D(-2, -1, 0), to_ghost);
     mesh->mNumBones = 3;
-    mesh->mBones = new aiBone*[3]{bone("arm", 0, 1.0f), bone("hand", 1, 0.5f), bone("ghost", 2, 1.0f)};
+    mesh->mBones = new aiBone* [3] { bone("arm", 0, 1.0f), bone("hand", 1, 0.5f), bone("ghost", 2, 1.0f) };
     mesh->mBones[0]->mOffsetMatrix = to_arm;
     mesh->mBones[1]->mOffsetMatrix = to_hand;
     mesh->mBones[2]->mOffsetMatrix = to_ghost;
     scene->mNumMeshes = 1;
-    scene->mMeshes = new aiMesh*[1]{mesh};
+    scene->mMeshes = new aiMesh* [1] { mesh };
 
     aiAnimation* anim = new aiAnimation();
     anim->mName = "wave";
@@ -63,14 +63,15 @@ struct ConstructedScene : ::testing::Test {
     aiNodeAnim* ch = new aiNodeAnim();
     ch->mNodeName = "hand";
     ch->mNumPositionKeys = 2;
-    ch->mPositionKeys = new aiVectorKey[2]{aiVectorKey(50.0, aiVector3D(3, 0, 0)), aiVectorKey(0.0, aiVector3D(1, 0, 0))};
+    ch->mPositionKeys =
+        new aiVectorKey[2]{aiVectorKey(50.0, aiVector3D(3, 0, 0)), aiVectorKey(0.0, aiVector3D(1, 0, 0))};
     aiNodeAnim* stray = new aiNodeAnim();
     stray->mNodeName = "tail";
     stray->mNumRotationKeys = 1;
     stray->mRotationKeys = new aiQuatKey[1]{aiQuatKey(0.0, aiQuaternion())};
     anim->mNumChannels = 2;
-    anim->mChannels = new aiNodeAnim*[2]{ch, stray};
+    anim->mChannels = new aiNodeAnim* [2] { ch, stray };
     scene->mNumAnimations = 1;
-    scene->mAnimations = new aiAnimation*[1]{anim};
+    scene->mAnimations = new aiAnimation* [1] { anim };
   }
 };

@@ -57,7 +57,9 @@ rig::Rig convert_and_exercise(const aiScene& scene) {
   return rig;
 }
 
-int count(const rig::Rig& rig, const char* code) { return rig::count_code(rig.warnings, code); }
+int count(const rig::Rig& rig, const char* code) {
+  return rig::count_code(rig.warnings, code);
+}
 
 std::string message(const rig::Rig& rig, const char* code) {
   for (const rig::Diagnostic& d : rig.warnings)
@@ -150,8 +152,9 @@ TEST_F(Degenerate, SingleDuplicateAndNegativeKeyTimes) {
   ch->mRotationKeys = new aiQuatKey[1]{aiQuatKey(5.0, aiQuaternion())};
   aiNodeAnim* arm = channel(scene->mAnimations[0], "arm");
   arm->mNumPositionKeys = 3;
-  arm->mPositionKeys = new aiVectorKey[3]{aiVectorKey(-5.0, aiVector3D(1, 0, 0)), aiVectorKey(10.0, aiVector3D(1, 1, 0)),
-                                          aiVectorKey(10.0, aiVector3D(1, 2, 0))};
+  arm->mPositionKeys =
+      new aiVectorKey[3]{aiVectorKey(-5.0, aiVector3D(1, 0, 0)), aiVectorKey(10.0, aiVector3D(1, 1, 0)),
+                         aiVectorKey(10.0, aiVector3D(1, 2, 0))};
   const rig::Rig rig = convert_and_exercise(*scene);
   EXPECT_EQ(count(rig, "clip.single_key"), 1);
   EXPECT_NE(message(rig, "clip.single_key").find("'hand'"), std::string::npos);

@@ -48,7 +48,8 @@ std::vector<DaeChannel> dae_channels(const std::string& xml) {
     std::vector<double> numbers;
     for (double v; values >> v;) numbers.push_back(v);
     const bool is_input = id.size() > input.size() && id.compare(id.size() - input.size(), input.size(), input) == 0;
-    const bool is_output = id.size() > output.size() && id.compare(id.size() - output.size(), output.size(), output) == 0;
+    const bool is_output =
+        id.size() > output.size() && id.compare(id.size() - output.size(), output.size(), output) == 0;
     if (!is_input && !is_output) continue;
     const std::string node = id.substr(0, id.size() - (is_input ? input.size() : output.size()));
     if (is_input) out.push_back({node, numbers, 0});
@@ -105,9 +106,11 @@ TEST(Export, CollidingNamesGoOutUniqueAndComeBackWhereTheFormatKeepsThem) {
   arm.clips[0].name = arm.meshes[0].name;
   const std::string dir = testing::TempDir() + "/rigscope_export_names_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
-  const std::pair<const char*, io::IdRules> formats[] = {
-      {"glb", io::IdRules::kGltf}, {"gltf", io::IdRules::kGltf}, {"dae", io::IdRules::kCollada},
-      {"fbx", io::IdRules::kPlain}, {"assbin", io::IdRules::kPlain}};
+  const std::pair<const char*, io::IdRules> formats[] = {{"glb", io::IdRules::kGltf},
+                                                         {"gltf", io::IdRules::kGltf},
+                                                         {"dae", io::IdRules::kCollada},
+                                                         {"fbx", io::IdRules::kPlain},
+                                                         {"assbin", io::IdRules::kPlain}};
   for (const auto& [extension, rules] : formats) {
     const std::string path = dir + "/arm." + extension;
     std::vector<io::ExportedFile> files;

@@ -26,17 +26,28 @@ using io::detail::split_glb;
 using io::detail::type_components;
 using Bytes = std::vector<uint8_t>;
 
-Bytes bytes_of(const std::string& s) { return Bytes(s.begin(), s.end()); }
+Bytes bytes_of(const std::string& s) {
+  return Bytes(s.begin(), s.end());
+}
 
 // decode_base64 on a whole string; the decoded bytes go to *out.
-bool base64(const std::string& s, Bytes* out) { return decode_base64(s.data(), s.size(), out); }
+bool base64(const std::string& s, Bytes* out) {
+  return decode_base64(s.data(), s.size(), out);
+}
 
-std::string encode_base64(const Bytes& b, bool pad) { return test_base64::encode(b, pad); }
+std::string encode_base64(const Bytes& b, bool pad) {
+  return test_base64::encode(b, pad);
+}
 
 TEST(GltfBytesBase64, Rfc4648Vectors) {
   const std::pair<const char*, const char*> vectors[] = {
-      {"", ""},         {"Zg==", "f"},         {"Zm8=", "fo"},         {"Zm9v", "foo"},
-      {"Zm9vYg==", "foob"}, {"Zm9vYmE=", "fooba"}, {"Zm9vYmFy", "foobar"},
+      {"", ""},
+      {"Zg==", "f"},
+      {"Zm8=", "fo"},
+      {"Zm9v", "foo"},
+      {"Zm9vYg==", "foob"},
+      {"Zm9vYmE=", "fooba"},
+      {"Zm9vYmFy", "foobar"},
   };
   for (const auto& [encoded, decoded] : vectors) {
     SCOPED_TRACE(encoded);
@@ -353,8 +364,12 @@ TEST(GltfBytesFile, ReadsUpToTheCapAndTellsWhetherMoreFollows) {
     size_t size;
     bool more;
   };
-  const Case cases[] = {{0, 0, true},         {1, 1, true},       {70000, 70000, true},
-                        {199999, 199999, true}, {200000, 200000, false}, {200001, 200000, false},
+  const Case cases[] = {{0, 0, true},
+                        {1, 1, true},
+                        {70000, 70000, true},
+                        {199999, 199999, true},
+                        {200000, 200000, false},
+                        {200001, 200000, false},
                         {std::numeric_limits<uint64_t>::max(), 200000, false}};
   for (const Case& c : cases) {
     SCOPED_TRACE(c.cap);

@@ -13,9 +13,9 @@
 #include <string>
 #include <vector>
 
-#include <assimp/Importer.hpp>
 #include <assimp/scene.h>
 #include <gtest/gtest.h>
+#include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
 namespace {
@@ -26,9 +26,13 @@ using io::detail::read_gltf_sampler_modes;
 using Json = nlohmann::json;
 using Bytes = std::vector<uint8_t>;
 
-std::string shared_models() { return RIGSCOPE_SHARED_MODELS; }
+std::string shared_models() {
+  return RIGSCOPE_SHARED_MODELS;
+}
 
-std::string assimp_models() { return RIGSCOPE_ASSIMP_MODELS; }
+std::string assimp_models() {
+  return RIGSCOPE_ASSIMP_MODELS;
+}
 
 bool exists(const std::string& path) {
   std::ifstream f(path, std::ios::binary);
@@ -50,7 +54,9 @@ void write_file(const std::string& path, const std::string& bytes) {
   ASSERT_TRUE(f.good()) << "cannot write " << path;
 }
 
-std::string base64(const Bytes& b) { return test_base64::encode(b); }
+std::string base64(const Bytes& b) {
+  return test_base64::encode(b);
+}
 
 void put_u32(Bytes* b, uint32_t v) {
   for (int i = 0; i < 4; ++i) b->push_back(static_cast<uint8_t>(v >> (8 * i)));
@@ -236,9 +242,12 @@ void expect_matches_assimp(const std::string& path, const std::vector<GltfAnimat
 
 const char* mode_name(rig::Interpolation i) {
   switch (i) {
-    case rig::Interpolation::kLinear: return "LINEAR";
-    case rig::Interpolation::kStep: return "STEP";
-    case rig::Interpolation::kCubicSpline: return "CUBICSPLINE";
+    case rig::Interpolation::kLinear:
+      return "LINEAR";
+    case rig::Interpolation::kStep:
+      return "STEP";
+    case rig::Interpolation::kCubicSpline:
+      return "CUBICSPLINE";
   }
   return "?";
 }
@@ -255,7 +264,9 @@ void expect_tangent_counts(const GltfChannelMode& c) {
 
 // ---- InterpolationTest (Khronos sample) ----
 
-std::string interpolation_test() { return shared_models() + "/interpolation_test.gltf"; }
+std::string interpolation_test() {
+  return shared_models() + "/interpolation_test.gltf";
+}
 
 TEST(GltfSamplersInterpolationTest, ModesNodesAndTangentCounts) {
   const std::string path = interpolation_test();
@@ -394,8 +405,8 @@ GltfBuilder naming_file() {
                         {empty, "translation", times, moves, "STEP"},
                         {unnamed, "scale", times, moves, nullptr}});
   b.animation("alpha", {});
-  b.animation("named", {{number, "translation", times, moves, nullptr},
-                        {generated_looking, "scale", times, moves, "STEP"}});
+  b.animation("named",
+              {{number, "translation", times, moves, nullptr}, {generated_looking, "scale", times, moves, "STEP"}});
   return b;
 }
 
@@ -461,7 +472,7 @@ GltfBuilder cubic_file(bool tight = false) {
   // in, value, out per key, 20 bytes apart
   const int moves = b.floats({-1, -2, -3, 0, 0, 0, 1, 2, 3, 4, 5, 6, 1, 1, 1, 7, 8, 9}, "VEC3", 3, 20, 4, tight);
   // x, y, z, w per element
-  const int turns = b.floats({0.1f, 0.2f, 0.3f, 0.4f, 0, 0, 0, 1, 0.5f, 0.6f, 0.7f, 0.8f,
+  const int turns = b.floats({0.1f,  0.2f,  0.3f,  0.4f,  0, 0, 0, 1, 0.5f,  0.6f,  0.7f,  0.8f,
                               -0.1f, -0.2f, -0.3f, -0.4f, 0, 0, 1, 0, -0.5f, -0.6f, -0.7f, -0.8f},
                              "VEC4", 4);
   const int grows = b.floats({0, 0, 0, 1, 1, 1, 0, 0, 0, 0, 0, 0, 2, 2, 2, 0.5f, 0.5f, 0.5f}, "VEC3", 3);
@@ -541,10 +552,10 @@ TEST(GltfSamplersFormats, NormalizedIntegerRotationTangents) {
   const int times = b.floats({0.0f, 1.0f}, "SCALAR", 1);
   // SHORT: in (32767, -32768, 0, 16384), value, out; second key all zero but the value.
   const int shorts = b.ints({32767, -32768, 0, 16384, 0, 0, 0, 32767, -32767, 0, 0, 0,  //
-                             0, 0, 0, 0, 0, 0, 0, 32767, 0, 0, 0, 0},
+                             0,     0,      0, 0,     0, 0, 0, 32767, 0,      0, 0, 0},
                             5122, 2, "VEC4", 4);
-  const int ubytes = b.ints({255, 0, 51, 0, 0, 0, 0, 255, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 0, 0, 0, 0}, 5121,
-                            1, "VEC4", 4);
+  const int ubytes =
+      b.ints({255, 0, 51, 0, 0, 0, 0, 255, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 0, 255, 0, 0, 0, 0}, 5121, 1, "VEC4", 4);
   b.animation("short", {{n, "rotation", times, shorts, "CUBICSPLINE"}});
   b.animation("ubyte", {{n, "rotation", times, ubytes, "CUBICSPLINE"}});
   const std::string path = temp_prefix() + "normalized.gltf";
@@ -646,7 +657,7 @@ TEST(GltfSamplersBadInput, MissingBufferFile) {
   const std::string error = expect_failure_of_json(cubic_file().json("no_such_file.bin"));
   EXPECT_NE(error.find("no_such_file.bin"), std::string::npos) << error;
   expect_failure_of_json(cubic_file().json("http://example.com/a.bin"), "http.gltf");
-  expect_failure_of_json(cubic_file().json(""), "no_uri.gltf");  // no uri outside a .glb
+  expect_failure_of_json(cubic_file().json(""), "no_uri.gltf");           // no uri outside a .glb
   expect_failure_of_json(cubic_file().json("/dev/zero"), "device.gltf");  // never read: no regular file
   expect_failure_of_json(cubic_file().json("."), "folder.gltf");
 }

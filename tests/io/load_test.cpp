@@ -191,8 +191,8 @@ TEST_F(ConstructedScene, MeshNodeTransformIsKept) {
   rig::Pose pose;
   pose.reset(r.rig->skeleton, nullptr);
   std::vector<glm::vec3> skinned(3);
-  rig::skin_linear_blend(pose.skinning().data(), r.rig->skeleton.joint_count(), m.authored, m.positions.data(),
-                         nullptr, 3, skinned.data(), nullptr);
+  rig::skin_linear_blend(pose.skinning().data(), r.rig->skeleton.joint_count(), m.authored, m.positions.data(), nullptr,
+                         3, skinned.data(), nullptr);
   for (int v = 0; v < 3; ++v) EXPECT_LE(glm::length(skinned[v] - m.positions[v]), 1e-5f) << v;
 }
 

@@ -29,7 +29,8 @@ float frame_difference(const glm::mat4& ours, const aiMatrix4x4& ref, float size
   for (const aiVector3D& p : probes) {
     const aiVector3D r = ref * p;
     const glm::vec4 o = ours * glm::vec4(p.x, p.y, p.z, 1.0f);
-    worst = std::fmax(worst, std::sqrt((o.x - r.x) * (o.x - r.x) + (o.y - r.y) * (o.y - r.y) + (o.z - r.z) * (o.z - r.z)));
+    worst =
+        std::fmax(worst, std::sqrt((o.x - r.x) * (o.x - r.x) + (o.y - r.y) * (o.y - r.y) + (o.z - r.z) * (o.z - r.z)));
   }
   return worst;
 }
@@ -119,7 +120,8 @@ TEST(ReferencePoseFbxPivots, KeptPivotsGiveTheSamePoseAsFoldedOnes) {
 TEST(ReferencePoseFbxPivots, KeptPivotsPlaceMeshesWhereFoldedOnesDo) {
   const std::string a = RIGSCOPE_ASSIMP_MODELS;
   int pivots = 0;
-  for (const std::string& path : {a + "/FBX/cubes_with_mirroring_and_pivot.fbx", a + "/FBX/close_to_identity_transforms.fbx"}) {
+  for (const std::string& path :
+       {a + "/FBX/cubes_with_mirroring_and_pivot.fbx", a + "/FBX/close_to_identity_transforms.fbx"}) {
     if (!test_models::available(path)) GTEST_SKIP() << path << " is not installed";
     io::LoadOptions keep;
     keep.preserve_fbx_pivots = true;

@@ -27,10 +27,16 @@ std::vector<Model> named_models() {
   return all;
 }
 
-bool available(const Model& model) { return available(model.path); }
+bool available(const Model& model) {
+  return available(model.path);
+}
 
-bool available(const std::string& path) { return std::filesystem::is_regular_file(path); }
+bool available(const std::string& path) {
+  return std::filesystem::is_regular_file(path);
+}
 
-std::string label_of(const Model& model) { return model.label; }
+std::string label_of(const Model& model) {
+  return model.label;
+}
 
 }  // namespace test_models

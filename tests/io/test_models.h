@@ -16,7 +16,9 @@ struct Model {
 std::vector<Model> skinned_models();
 
 // Prints the label in test output instead of the struct's bytes.
-inline void PrintTo(const Model& model, std::ostream* os) { *os << model.label; }
+inline void PrintTo(const Model& model, std::ostream* os) {
+  *os << model.label;
+}
 
 // skinned_models() plus the unskinned, node-animated glTF InterpolationTest.
 std::vector<Model> named_models();

@@ -14,10 +14,10 @@
 #include <utility>
 #include <vector>
 
-#include <glm/glm.hpp>
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
+#include <glm/glm.hpp>
 
 #include "app/camera_view.h"
 #include "render/bounds.h"
@@ -43,8 +43,9 @@ Image render_source(const std::string& source, const std::string& args, int widt
   static int serial = 0;
   const std::string out =
       testing::TempDir() + "/rigscope_render_" + std::to_string(getpid()) + "_" + std::to_string(++serial) + ".png";
-  const std::string cmd = std::string("'") + RIGSCOPE_EXE + "' render " + source + " --output '" + out + "' --resolution " +
-                          std::to_string(width) + "," + std::to_string(height) + " " + args + " >/dev/null";
+  const std::string cmd = std::string("'") + RIGSCOPE_EXE + "' render " + source + " --output '" + out +
+                          "' --resolution " + std::to_string(width) + "," + std::to_string(height) + " " + args +
+                          " >/dev/null";
   const int status = std::system(cmd.c_str());
   Image img;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
@@ -70,8 +71,8 @@ glm::ivec2 project(const rig::Rig& rig, const rig::Pose& pose, const glm::vec3& 
   std::vector<glm::vec3> scratch;
   app::frame_camera(app::framing_bounds(rig, pose, &scratch), app::CameraView::kFront,
                     static_cast<float>(width) / static_cast<float>(height), &camera);
-  const glm::vec4 clip = camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() *
-                         glm::vec4(p, 1.0f);
+  const glm::vec4 clip =
+      camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() * glm::vec4(p, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;
   return {static_cast<int>((ndc.x * 0.5f + 0.5f) * static_cast<float>(width)),
           static_cast<int>((0.5f - ndc.y * 0.5f) * static_cast<float>(height))};
@@ -92,8 +93,12 @@ glm::ivec2 project_arm(const glm::vec3& p, float time_s, bool bind_pose, int wid
   return project(arm, pose, p, width, height);
 }
 
-bool is_red(const glm::ivec3& c) { return c.r > 170 && c.g < 90 && c.b < 90; }
-bool is_dark(const glm::ivec3& c) { return c.r < 40 && c.g < 40 && c.b < 45; }
+bool is_red(const glm::ivec3& c) {
+  return c.r > 170 && c.g < 90 && c.b < 90;
+}
+bool is_dark(const glm::ivec3& c) {
+  return c.r < 40 && c.g < 40 && c.b < 45;
+}
 
 // Counts the pixels in a (2r+1)^2 window around `center` that satisfy `pred`.
 template <class Pred>
@@ -182,9 +187,9 @@ std::string broken_shader_dir(const std::string& name, const char* file, const c
 }
 
 TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
-  const std::string dir =
-      broken_shader_dir("rigscope_bad_shaders", "skinned.frag",
-                        "#version 330 core\nout vec4 frag_color;\nvoid main() {\n  frag_color = undeclared_thing;\n}\n");
+  const std::string dir = broken_shader_dir(
+      "rigscope_bad_shaders", "skinned.frag",
+      "#version 330 core\nout vec4 frag_color;\nvoid main() {\n  frag_color = undeclared_thing;\n}\n");
   const std::string err = testing::TempDir() + "/rigscope_bad_shaders.err";
   const std::string cmd = "RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' render demo:arm --output '" + dir +
                           "/x.png' >/dev/null 2>'" + err + "'";
@@ -221,7 +226,8 @@ TEST(EditorErrors, ABrokenShaderIsNamedOnStderrAndTheEditorExitsTwo) {
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
-    const auto [code, err] = run_with_stderr(std::string("MESA_GL_VERSION_OVERRIDE=3.0 '") + RIGSCOPE_EXE + "' " + mode);
+    const auto [code, err] =
+        run_with_stderr(std::string("MESA_GL_VERSION_OVERRIDE=3.0 '") + RIGSCOPE_EXE + "' " + mode);
     EXPECT_EQ(code, 2) << mode;
     EXPECT_NE(err.find("no OpenGL 3.3 core context"), std::string::npos) << err;
   }
@@ -255,8 +261,10 @@ TEST(EditorErrors, AFailedLoadsLongReasonWrapsInsideTheScenePanel) {
     bool row = false;
     for (int x = 0; x < img.width; ++x) {
       if (!error_red(img.at(x, y))) continue;
-      if (x < 330) row = true;
-      else ++red_outside;
+      if (x < 330)
+        row = true;
+      else
+        ++red_outside;
     }
     if (row && !in_line) ++lines;
     in_line = row;
@@ -304,13 +312,15 @@ TEST(EditorFiles, AScreenshotOverTheOpenedModelIsRefused) {
   std::filesystem::create_hard_link(model, dir + "/hard.gltf");
   std::ifstream before_in(model, std::ios::binary);
   const std::string before((std::istreambuf_iterator<char>(before_in)), std::istreambuf_iterator<char>());
-  for (const std::string& shot : {model, dir + "/link.gltf", dir + "/hard.gltf", dir + "/model/../model/simple_skin.gltf"}) {
-    const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + model +
-                                             "' --frames=3 --screenshot='" + shot + "'");
+  for (const std::string& shot :
+       {model, dir + "/link.gltf", dir + "/hard.gltf", dir + "/model/../model/simple_skin.gltf"}) {
+    const auto [code, err] =
+        run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + model + "' --frames=3 --screenshot='" + shot + "'");
     EXPECT_EQ(code, 2) << shot;
     EXPECT_EQ(err.rfind("rigscope: refusing to write over the input '", 0), 0u) << shot << ": " << err;
     std::ifstream after_in(model, std::ios::binary);
-    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>()), before) << shot;
+    EXPECT_EQ(std::string((std::istreambuf_iterator<char>(after_in)), std::istreambuf_iterator<char>()), before)
+        << shot;
   }
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir + "/model"), {}), 1);
   std::filesystem::remove_all(dir);
@@ -346,7 +356,8 @@ class RenderBaseline : public ::testing::TestWithParam<const char*> {};
 
 TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
   const std::string view = GetParam();
-  const Image img = render_arm("--animation-time 0.5 --bones --joint forearm --scheme two-bone --view " + view, 160, 120);
+  const Image img =
+      render_arm("--animation-time 0.5 --bones --joint forearm --scheme two-bone --view " + view, 160, 120);
   const std::string path = std::string(RIGSCOPE_BASELINE_DIR) + "/arm_" + view + ".png";
   if (std::getenv("RIGSCOPE_UPDATE_BASELINES")) {
     ASSERT_TRUE(stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4));

@@ -41,8 +41,8 @@ TEST(DemoRig, ArmBendsAtMidClip) {
   EXPECT_GT(max_y, 1.0f);
   // At t = 0 every key is the rest pose: the mesh sits at its bind positions.
   pose.evaluate(r.skeleton, r.clips[0], 0.0f, true);
-  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), m.authored, m.positions.data(),
-                         nullptr, m.vertex_count(), p.data(), nullptr);
+  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), m.authored, m.positions.data(), nullptr,
+                         m.vertex_count(), p.data(), nullptr);
   for (size_t v = 0; v < p.size(); ++v) ASSERT_TRUE(testing_math::near_vec3(p[v], m.positions[v], 1e-4f));
 }
 

@@ -2,10 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include "alloc_counter.h"
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
-#include "alloc_counter.h"
 
 namespace {
 

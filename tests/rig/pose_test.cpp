@@ -4,9 +4,9 @@
 #include <limits>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
 #include "rig/clip_fixture.h"
 #include "rig/transform.h"
@@ -115,7 +115,8 @@ struct TwoClips {
   rig::Clip quarter = fixture::empty_clip(3, 1.0f);
   rig::Clip eighth = fixture::empty_clip(3, 1.0f);
   TwoClips() {
-    fixture::key_rotation(&quarter, 1, {0.0f, 1.0f}, {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::half_pi<float>(), kZ)});
+    fixture::key_rotation(&quarter, 1, {0.0f, 1.0f},
+                          {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::half_pi<float>(), kZ)});
     fixture::key_rotation(&eighth, 1, {0.0f, 1.0f},
                           {glm::quat(1, 0, 0, 0), glm::angleAxis(glm::quarter_pi<float>(), kZ)});
   }

@@ -3,8 +3,8 @@
 #include <cmath>
 #include <limits>
 
-#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/constants.hpp>
 
 #include "rig/clip_fixture.h"
 #include "rig/detail/sampling_cursor.h"

@@ -5,8 +5,8 @@
 
 #include <string>
 
-#include <glm/gtc/constants.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/constants.hpp>
 
 #include "rig/clip_fixture.h"
 #include "rig/demo_rig.h"
@@ -86,7 +86,9 @@ TEST_F(MixedClip, JointsAreSortedIntoLanesAndTheGeneralSampler) {
   EXPECT_EQ(lanes.groups[1].joint[3], 9);
 }
 
-TEST_F(MixedClip, LanesSampleLikeTheGeneralSampler) { play_and_scrub(c, s, 1e-5f, "mixed"); }
+TEST_F(MixedClip, LanesSampleLikeTheGeneralSampler) {
+  play_and_scrub(c, s, 1e-5f, "mixed");
+}
 
 TEST_F(MixedClip, AGroupReportsTheLanesOutsideTheirKeys) {
   rig::detail::SamplingLanes lanes;
@@ -95,10 +97,12 @@ TEST_F(MixedClip, AGroupReportsTheLanesOutsideTheirKeys) {
   std::vector<glm::mat4> out(10, glm::mat4(0.0f));
   // At 0.1 s joint 4 (lane 2 of group 0) is before its first rotation key, joints 6-9 before their
   // first scale key.
-  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[0], ct.data(), cr.data(), cs.data(), out.data()), 0b0100u);
+  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[0], ct.data(), cr.data(), cs.data(), out.data()),
+            0b0100u);
   EXPECT_EQ(out[4], glm::mat4(0.0f));  // left for the caller
   EXPECT_NE(out[5], glm::mat4(0.0f));
-  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0b1111u);
+  EXPECT_EQ(rig::detail::sample_lane_group(c, 0.1f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()),
+            0b1111u);
   EXPECT_EQ(rig::detail::sample_lane_group(c, 0.6f, &lanes.groups[1], ct.data(), cr.data(), cs.data(), out.data()), 0u);
 }
 

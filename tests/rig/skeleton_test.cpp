@@ -5,15 +5,17 @@
 #include <string>
 #include <vector>
 
-#include <glm/gtc/matrix_transform.hpp>
 #include <gtest/gtest.h>
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "rig/clip_fixture.h"
 #include "test_math.h"
 
 namespace {
 
-TEST(Skeleton, ValidChainPasses) { EXPECT_EQ(rig::validate(fixture::chain(4)), ""); }
+TEST(Skeleton, ValidChainPasses) {
+  EXPECT_EQ(rig::validate(fixture::chain(4)), "");
+}
 
 TEST(Skeleton, ValidateRejectsBadInput) {
   rig::Skeleton child_first = fixture::chain(3);
@@ -46,8 +48,8 @@ rig::Skeleton with_parents(const std::vector<int32_t>& parents) {
 TEST(Skeleton, ValidateAcceptsDepthFirstPreOrder) {
   EXPECT_EQ(rig::validate(with_parents({-1, 0, 1, 1, 0, 4})), "");  // two branches, each contiguous
   EXPECT_EQ(rig::validate(with_parents({-1, 0, 1, 2, 0})), "");     // back up three levels at once
-  EXPECT_EQ(rig::validate(with_parents({-1, 0, -1, 2, 2})), "");     // two trees one after the other
-  EXPECT_EQ(rig::validate(with_parents({-1, -1, -1})), "");          // roots only
+  EXPECT_EQ(rig::validate(with_parents({-1, 0, -1, 2, 2})), "");    // two trees one after the other
+  EXPECT_EQ(rig::validate(with_parents({-1, -1, -1})), "");         // roots only
 }
 
 TEST(Skeleton, ValidateRejectsASubtreeThatIsNotContiguous) {

@@ -4,9 +4,9 @@
 #include <string>
 #include <vector>
 
+#include <gtest/gtest.h>
 #include <glm/gtc/constants.hpp>
 #include <glm/gtc/matrix_transform.hpp>
-#include <gtest/gtest.h>
 
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
@@ -101,8 +101,8 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
   const std::vector<glm::mat4>* both[] = {&pose.skinning(), &mirrored};
   for (const std::vector<glm::mat4>* matrices : both) {
     std::vector<glm::vec3> p1(n), n1(n);
-    rig::skin_linear_blend(matrices->data(), r.skeleton.joint_count(), general, m.positions.data(), m.normals.data(),
-                           n, p1.data(), n1.data());
+    rig::skin_linear_blend(matrices->data(), r.skeleton.joint_count(), general, m.positions.data(), m.normals.data(), n,
+                           p1.data(), n1.data());
     for (rig::SkinKernel k : {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2}) {
       std::vector<glm::vec3> p2(n), n2(n);
       const rig::SkinKernel ran = rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(),

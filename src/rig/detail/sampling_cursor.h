@@ -18,7 +18,7 @@ namespace rig::detail {
 // its keys in O(1) per channel; any other jump falls back to a binary search. Sized by reset().
 struct SamplingCursor {
   std::vector<uint32_t> translation, rotation, scale;  // key index within the track, per joint
-  SamplingLanes lanes;  // the four-joint fast path's cached segments
+  SamplingLanes lanes;                                 // the four-joint fast path's cached segments
   // Sizes the cursor for `clip` on `skeleton` (allocates) and points every channel at its first
   // key. `clip` must have one entry per joint of `skeleton`.
   void reset(const Clip& clip, const Skeleton& skeleton);
