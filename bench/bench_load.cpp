@@ -10,10 +10,10 @@
 #include <benchmark/benchmark.h>
 #include <assimp/Importer.hpp>
 
-#include "app/isolated_load.h"
 #include "io/import_settings.h"
 #include "io/load.h"
 #include "io/test_models.h"
+#include "session/isolated_load.h"
 
 namespace {
 

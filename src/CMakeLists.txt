@@ -80,39 +80,30 @@ foreach(shader IN LISTS rigscope_shader_files)
 endforeach()
 add_custom_target(rigscope_shaders ALL DEPENDS ${rigscope_shader_copies})
 
-# The import isolation and its helper: app-level, but small, so that rigscope-import (the
-# process that reads files) links only the core and the importer, not GL or ImGui.
-add_library(rigscope_import STATIC app/isolated_load.cpp)
-target_link_libraries(rigscope_import PUBLIC rigscope_io PRIVATE rigscope_warnings)
+# src/session: the GL-free editor model (rig session, editor state, playback, the loaders and the
+# import isolation, the inspect report, camera views, picking, size limits). Knows rig/, io/ and
+# render/'s GL-free parts; never ImGui, GLFW or the command line.
+add_library(rigscope_session STATIC
+  session/async_loader.cpp
+  session/camera_view.cpp
+  session/editor_state.cpp
+  session/inspect_report.cpp
+  session/isolated_load.cpp
+  session/missing_parts.cpp
+  session/playback.cpp
+  session/rig_session.cpp
+  session/rig_source.cpp
+  session/size_limits.cpp
+  session/vertex_pick.cpp)
+target_link_libraries(rigscope_session PUBLIC rigscope_io rigscope_render Threads::Threads PRIVATE rigscope_warnings)
+target_compile_definitions(rigscope_session PRIVATE RIGSCOPE_IMPORT_HELPER_BUILD_PATH="$<TARGET_FILE:rigscope-import>")
+
+# The import helper: the process that reads files. From the session library it needs only the
+# import isolation (a static library lends only the objects used), so it links no GL or ImGui.
 add_executable(rigscope-import app/import_helper_main.cpp)
-target_link_libraries(rigscope-import PRIVATE rigscope_import rigscope_warnings)
-target_compile_definitions(rigscope_import PRIVATE RIGSCOPE_IMPORT_HELPER_BUILD_PATH="$<TARGET_FILE:rigscope-import>")
+target_link_libraries(rigscope-import PRIVATE rigscope_session rigscope_warnings)
 
-# src/app: command line.
-add_library(rigscope_app STATIC
-  app/async_loader.cpp
-  app/camera_view.cpp
-  app/editor_state.cpp
-  app/export_command.cpp
-  app/gl_context.cpp
-  app/inspect_command.cpp
-  app/inspect_report.cpp
-  app/playback.cpp
-  app/render_command.cpp
-  app/rig_json.cpp
-  app/rig_session.cpp
-  app/rig_source.cpp
-  app/missing_parts.cpp
-  app/size_limits.cpp
-  app/atomic_file.cpp
-  app/output_file.cpp
-  app/temp_files.cpp
-  app/vertex_pick.cpp
-  app/weights_command.cpp)
-target_link_libraries(rigscope_app PUBLIC rigscope_import rigscope_io rigscope_render nlohmann_json::nlohmann_json glfw Threads::Threads
-  PRIVATE rigscope_warnings)
-
-# src/ui: ImGui panels, one per file (knows rig/ and the editor state, never GL).
+# src/ui: ImGui panels, one per file (knows the session, never GL).
 add_library(rigscope_ui STATIC
   ui/file_panel.cpp
   ui/layout.cpp
@@ -123,13 +114,24 @@ add_library(rigscope_ui STATIC
   ui/vertex_inspector_panel.cpp
   ui/view_panel.cpp
   ui/weights_panel.cpp)
-target_link_libraries(rigscope_ui PUBLIC rigscope_app imgui_backends PRIVATE rigscope_warnings)
+target_link_libraries(rigscope_ui PUBLIC rigscope_session imgui_backends PRIVATE rigscope_warnings)
 
-# The editor loop: app-level, but it draws the ui panels, so it is its own library above ui.
-add_library(rigscope_editor STATIC app/editor.cpp)
-target_link_libraries(rigscope_editor PUBLIC rigscope_ui PRIVATE rigscope_warnings)
+# src/app: the command line, the editor loop, the GL context and the output writer: the top.
+add_library(rigscope_app STATIC
+  app/atomic_file.cpp
+  app/editor.cpp
+  app/export_command.cpp
+  app/gl_context.cpp
+  app/inspect_command.cpp
+  app/output_file.cpp
+  app/render_command.cpp
+  app/rig_json.cpp
+  app/temp_files.cpp
+  app/weights_command.cpp)
+target_link_libraries(rigscope_app PUBLIC rigscope_ui nlohmann_json::nlohmann_json glfw Threads::Threads
+  PRIVATE rigscope_warnings)
 
 add_executable(rigscope app/main.cpp)
 add_dependencies(rigscope rigscope-import)
-target_link_libraries(rigscope PRIVATE rigscope_editor CLI11::CLI11 rigscope_warnings)
+target_link_libraries(rigscope PRIVATE rigscope_app CLI11::CLI11 rigscope_warnings)
 add_dependencies(rigscope rigscope_shaders)

@@ -65,21 +65,27 @@ rigscope_test(io_tests
     io/unit_scale_test.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)
 
+rigscope_test(session_tests
+  SOURCES
+    session/editor_state_test.cpp
+    session/inspect_report_test.cpp
+    session/isolated_load_test.cpp
+    session/missing_parts_test.cpp
+    session/playback_test.cpp
+    session/size_limits_test.cpp
+    session/vertex_pick_test.cpp
+    io/test_models.cpp
+  LIBS rigscope_session assimp::assimp)
+add_dependencies(session_tests rigscope-import)
+
 rigscope_test(app_tests
   SOURCES
     app/atomic_file_test.cpp
     app/cli_test.cpp
-    app/editor_state_test.cpp
-    app/inspect_report_test.cpp
-    app/isolated_load_test.cpp
-    app/missing_parts_test.cpp
     app/output_cli_test.cpp
     app/output_file_test.cpp
-    app/playback_test.cpp
     app/rig_json_test.cpp
-    app/size_limits_test.cpp
     app/temp_files_test.cpp
-    app/vertex_pick_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
   LIBS rigscope_app assimp::assimp)
@@ -156,7 +162,7 @@ endif()
 add_executable(editor_alloc_test app/editor_alloc_test.cpp)
 target_include_directories(editor_alloc_test PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_options(editor_alloc_test PRIVATE -rdynamic)  # named frames in RIGSCOPE_ALLOC_TRACE stacks
-target_link_libraries(editor_alloc_test PRIVATE rigscope_editor GTest::gtest GTest::gtest_main rigscope_warnings)
+target_link_libraries(editor_alloc_test PRIVATE rigscope_app GTest::gtest GTest::gtest_main rigscope_warnings)
 set_source_files_properties(app/editor_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -Wno-mismatched-new-delete)
 # The screen is larger than the editor's 1280x720 window so that the X pointer, which starts at
 # the screen's centre, lies outside it: no hover tooltip can appear (and allocate its window the

@@ -4,9 +4,9 @@
 
 #include <string>
 
-#include "app/camera_view.h"
 #include "render/vertex_colors.h"
 #include "rig/schemes.h"
+#include "session/camera_view.h"
 
 namespace app {
 

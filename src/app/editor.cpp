@@ -15,15 +15,15 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
-#include "app/camera_view.h"
-#include "app/editor_state.h"
 #include "app/gl_context.h"
 #include "app/output_file.h"
-#include "app/vertex_pick.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
+#include "session/camera_view.h"
+#include "session/editor_state.h"
+#include "session/vertex_pick.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 

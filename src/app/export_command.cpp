@@ -3,8 +3,8 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
-#include "app/rig_source.h"
 #include "io/export.h"
+#include "session/rig_source.h"
 
 namespace app {
 

@@ -6,7 +6,7 @@
 #include <cstdlib>
 #include <cstring>
 
-#include "app/isolated_load.h"
+#include "session/isolated_load.h"
 
 int main(int argc, char** argv) {
   if (argc != 4) {

@@ -2,9 +2,9 @@
 #include <iostream>
 
 #include "app/commands.h"
-#include "app/inspect_report.h"
 #include "app/rig_json.h"
-#include "app/rig_source.h"
+#include "session/inspect_report.h"
+#include "session/rig_source.h"
 
 namespace app {
 

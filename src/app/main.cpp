@@ -11,9 +11,9 @@
 
 #include "app/commands.h"
 #include "app/editor.h"
-#include "app/rig_source.h"
-#include "app/size_limits.h"
 #include "app/temp_files.h"
+#include "session/rig_source.h"
+#include "session/size_limits.h"
 
 namespace {
 

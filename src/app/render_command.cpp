@@ -1,16 +1,16 @@
 #include <cstdio>
 #include <iostream>
 
-#include "app/camera_view.h"
 #include "app/commands.h"
 #include "app/gl_context.h"
 #include "app/output_file.h"
-#include "app/rig_session.h"
-#include "app/rig_source.h"
 #include "render/offscreen.h"
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
+#include "session/camera_view.h"
+#include "session/rig_session.h"
+#include "session/rig_source.h"
 
 namespace app {
 

@@ -1,6 +1,6 @@
 #include "app/rig_json.h"
 
-#include "app/missing_parts.h"
+#include "session/missing_parts.h"
 
 namespace app {
 

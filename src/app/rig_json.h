@@ -6,10 +6,10 @@
 
 #include <nlohmann/json.hpp>
 
-#include "app/inspect_report.h"
 #include "rig/rig.h"
 #include "rig/schemes.h"
 #include "rig/weights.h"
+#include "session/inspect_report.h"
 
 namespace app {
 

@@ -3,7 +3,7 @@
 #include "app/commands.h"
 #include "app/output_file.h"
 #include "app/rig_json.h"
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace app {
 

@@ -5,7 +5,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
-#include "app/editor_state.h"
+#include "session/editor_state.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 

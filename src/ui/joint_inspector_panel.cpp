@@ -3,8 +3,8 @@
 
 #include <imgui.h>
 
-#include "app/editor_state.h"
 #include "rig/sampler.h"
+#include "session/editor_state.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 

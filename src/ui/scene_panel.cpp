@@ -3,8 +3,8 @@
 
 #include <imgui.h>
 
-#include "app/editor_state.h"
-#include "app/missing_parts.h"
+#include "session/editor_state.h"
+#include "session/missing_parts.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 

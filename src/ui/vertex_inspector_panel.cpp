@@ -1,6 +1,6 @@
 #include <imgui.h>
 
-#include "app/editor_state.h"
+#include "session/editor_state.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 

@@ -8,7 +8,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace {
 
@@ -85,6 +85,16 @@ TEST(WeightsJsonText, IsTheJsonValuesTextForEmptyAndOddRigs) {
   expect_same_text(r, rig::Scheme::kAuthored, rig::Candidates::kAllJoints, w);
   r.meshes = {odd, empty};
   expect_same_text(r, rig::Scheme::kNearest, rig::Candidates::kBones, {odd.authored, empty.authored});
+}
+
+// The inspect report as JSON: joints, clips and per-scheme statistics of the demo arm.
+TEST(InspectJson, DemoArmHasItsJointsClipAndSchemes) {
+  const io::LoadResult loaded = app::load_source("demo:arm");
+  ASSERT_TRUE(loaded.ok());
+  const nlohmann::json j = app::to_json(app::make_inspect_report(*loaded.rig, rig::Candidates::kBones));
+  EXPECT_EQ(j["joints"].size(), 5u);
+  EXPECT_EQ(j["clips"][0]["name"], "bend_twist");
+  EXPECT_EQ(j["schemes"]["nearest"]["unweighted"], 0);
 }
 
 }  // namespace

@@ -19,11 +19,11 @@
 #include <stb/stb_image_write.h>
 #include <glm/glm.hpp>
 
-#include "app/camera_view.h"
 #include "render/bounds.h"
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "session/camera_view.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "app/playback.h"
+#include "session/playback.h"
 
 #include <cmath>
 

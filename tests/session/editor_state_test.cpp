@@ -1,7 +1,7 @@
 // The editor's state logic without a window: loading, selection, scheme switching, picking and
 // the inspector's derived data.
 
-#include "app/editor_state.h"
+#include "session/editor_state.h"
 
 #include <algorithm>
 #include <chrono>
@@ -10,7 +10,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace {
 

@@ -1,4 +1,4 @@
-#include "app/isolated_load.h"
+#include "session/isolated_load.h"
 
 #include <cstdlib>
 #include <fstream>

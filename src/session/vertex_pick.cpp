@@ -1,4 +1,4 @@
-#include "app/vertex_pick.h"
+#include "session/vertex_pick.h"
 
 #include "render/picking.h"
 #include "rig/skinning.h"

@@ -1,19 +1,19 @@
 // The editor's vertex pick: it skins with the packed top-4 weights the GPU draws with, and on
 // rigs of up to 4 influences per vertex it picks what the general skinner's pick did before.
 
-#include "app/vertex_pick.h"
+#include "session/vertex_pick.h"
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "app/rig_source.h"
 #include "io/test_models.h"
 #include "render/bounds.h"
 #include "render/orbit_camera.h"
 #include "render/picking.h"
 #include "rig/skinning.h"
+#include "session/rig_source.h"
 
 namespace {
 

@@ -5,11 +5,11 @@
 #include <string>
 #include <vector>
 
-#include "app/async_loader.h"
-#include "app/inspect_report.h"
-#include "app/playback.h"
-#include "app/rig_session.h"
 #include "render/orbit_camera.h"
+#include "session/async_loader.h"
+#include "session/inspect_report.h"
+#include "session/playback.h"
+#include "session/rig_session.h"
 
 namespace app {
 

@@ -1,8 +1,8 @@
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
-#include "app/size_limits.h"
 #include "rig/demo_rig.h"
 #include "rig/synthetic_rig.h"
+#include "session/size_limits.h"
 
 namespace app {
 

@@ -6,7 +6,7 @@
 
 #include <glm/glm.hpp>
 
-#include "app/rig_session.h"
+#include "session/rig_session.h"
 
 namespace app {
 

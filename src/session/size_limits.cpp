@@ -1,4 +1,4 @@
-#include "app/size_limits.h"
+#include "session/size_limits.h"
 
 #include <charconv>
 #include <limits>

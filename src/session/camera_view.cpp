@@ -1,4 +1,4 @@
-#include "app/camera_view.h"
+#include "session/camera_view.h"
 
 #include "rig/skinning.h"
 

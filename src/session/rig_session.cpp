@@ -1,4 +1,4 @@
-#include "app/rig_session.h"
+#include "session/rig_session.h"
 
 #include <chrono>
 

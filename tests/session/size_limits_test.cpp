@@ -1,7 +1,7 @@
 // The sizes given up front: synthetic rigs and image sizes, the good ones at and inside every
 // limit and the bad ones (malformed, zero, one over each limit, too large for 64 bits).
 
-#include "app/size_limits.h"
+#include "session/size_limits.h"
 
 #include <gtest/gtest.h>
 

@@ -1,4 +1,4 @@
-#include "app/missing_parts.h"
+#include "session/missing_parts.h"
 
 namespace app {
 

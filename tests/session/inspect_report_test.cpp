@@ -1,4 +1,4 @@
-#include "app/inspect_report.h"
+#include "session/inspect_report.h"
 
 #include <sstream>
 #include <string>
@@ -7,8 +7,7 @@
 
 #include <gtest/gtest.h>
 
-#include "app/rig_json.h"
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace {
 
@@ -19,10 +18,6 @@ TEST(InspectReport, DemoArmReportsEveryScheme) {
   ASSERT_EQ(report.schemes.size(), 3u);
   EXPECT_EQ(report.schemes[1].stats.max_influences, 1u);  // nearest
   EXPECT_EQ(report.schemes[2].stats.max_influences, 2u);  // two-bone
-  const nlohmann::json j = app::to_json(report);
-  EXPECT_EQ(j["joints"].size(), 5u);
-  EXPECT_EQ(j["clips"][0]["name"], "bend_twist");
-  EXPECT_EQ(j["schemes"]["nearest"]["unweighted"], 0);
   const std::string text = app::format_text(report);
   EXPECT_NE(text.find("bend_twist"), std::string::npos);
   EXPECT_NE(text.find("two-bone"), std::string::npos);

@@ -1,8 +1,8 @@
-#include "app/async_loader.h"
+#include "session/async_loader.h"
 
 #include <new>
 
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace app {
 

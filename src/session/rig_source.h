@@ -3,8 +3,8 @@
 
 #include <string>
 
-#include "app/isolated_load.h"
 #include "io/load.h"
+#include "session/isolated_load.h"
 
 namespace app {
 

@@ -1,11 +1,11 @@
-#include "app/missing_parts.h"
+#include "session/missing_parts.h"
 
 #include <string>
 #include <vector>
 
 #include <gtest/gtest.h>
 
-#include "app/rig_source.h"
+#include "session/rig_source.h"
 
 namespace {
 

@@ -1,6 +1,6 @@
-#include "app/inspect_report.h"
+#include "session/inspect_report.h"
 
-#include "app/missing_parts.h"
+#include "session/missing_parts.h"
 
 #include <chrono>
 #include <cstdio>

@@ -1,4 +1,4 @@
-#include "app/editor_state.h"
+#include "session/editor_state.h"
 
 #include <algorithm>
 #include <cstdio>
