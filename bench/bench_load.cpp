@@ -35,11 +35,11 @@ void rigscope_load(benchmark::State& state, std::string path) {
   }
 }
 
-// The same load in a forked child with the rig handed back (app::load_isolated): what the
+// The same load in a forked child with the rig handed back (session::load_isolated): what the
 // isolation costs on top (fork, encoding, the pipe, decoding, validation).
 void isolated_load(benchmark::State& state, std::string path) {
   for (auto _ : state) {
-    io::LoadResult r = app::load_isolated(path, {}, {});
+    io::LoadResult r = session::load_isolated(path, {}, {});
     if (!r.ok()) state.SkipWithError(r.error.c_str());
     benchmark::DoNotOptimize(r);
   }

@@ -44,7 +44,7 @@ struct RenderArgs {
   bool animation_index_set = false;
   float animation_time_s = 0.0f;
   bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = true;
-  CameraView camera = CameraView::kThreeQuarter;
+  session::CameraView camera = session::CameraView::kThreeQuarter;
 };
 
 // `rigscope render`: draws one frame offscreen through the editor's renderer and writes a PNG,

@@ -29,6 +29,16 @@
 
 namespace app {
 
+using session::apply_load_result;
+using session::EditorState;
+using session::framing_bounds;
+using session::pick_posed_vertex;
+using session::pick_vertex;
+using session::request_load;
+using session::select_joint;
+using session::switch_scheme;
+using session::VertexHit;
+
 namespace {
 
 // Mouse gesture state of the viewport.

@@ -8,6 +8,8 @@
 
 namespace app {
 
+using session::load_source;
+
 int run_export(const ExportArgs& args) {
   const std::string format = args.format.empty() ? io::export_format_for(args.output) : args.format;
   if (format.empty()) {

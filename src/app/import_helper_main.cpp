@@ -15,5 +15,5 @@ int main(int argc, char** argv) {
   }
   io::LoadOptions options;
   options.preserve_fbx_pivots = std::strcmp(argv[2], "1") == 0;
-  app::serve_import(3, argv[3], options, std::strtoull(argv[1], nullptr, 10));
+  session::serve_import(3, argv[3], options, std::strtoull(argv[1], nullptr, 10));
 }

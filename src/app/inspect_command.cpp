@@ -8,6 +8,11 @@
 
 namespace app {
 
+using session::format_text;
+using session::InspectReport;
+using session::load_source;
+using session::make_inspect_report;
+
 int report_load_failure(const std::string& source, const std::string& reason) {
   std::fprintf(stderr, "rigscope: cannot load '%s': %s\n", source.c_str(), reason.c_str());
   return kExitBadInput;

@@ -27,10 +27,10 @@ const std::map<std::string, render::ViewMode> kViewNames = {{"shaded", render::V
                                                             {"dominant", render::ViewMode::kDominant},
                                                             {"influences", render::ViewMode::kInfluences},
                                                             {"weight-sum", render::ViewMode::kWeightSum}};
-const std::map<std::string, app::CameraView> kCameraNames = {{"three-quarter", app::CameraView::kThreeQuarter},
-                                                             {"front", app::CameraView::kFront},
-                                                             {"side", app::CameraView::kSide},
-                                                             {"top", app::CameraView::kTop}};
+const std::map<std::string, session::CameraView> kCameraNames = {{"three-quarter", session::CameraView::kThreeQuarter},
+                                                                 {"front", session::CameraView::kFront},
+                                                                 {"side", session::CameraView::kSide},
+                                                                 {"top", session::CameraView::kTop}};
 
 // Accepts the names in `names` (any case) and stores their values. --help and the error for any
 // other word list the names alone: CLI11's own text would print the enum values, single bytes, as
@@ -75,7 +75,7 @@ int main(int argc, char** argv) {
       "Without a subcommand it opens the editor on FILE (default demo:arm)."};
   cli.require_subcommand(0, 1);
   app::EditorArgs editor;
-  editor.source = app::kDefaultSource;
+  editor.source = session::kDefaultSource;
   cli.add_option("FILE", editor.source, "Model file to open in the editor, or demo:arm / demo:mannequin")
       ->capture_default_str();
   cli.add_option("--frames", editor.frames, "Editor: exit after N frames (0: run until closed)")->capture_default_str();
@@ -94,14 +94,14 @@ int main(int argc, char** argv) {
   cli.add_flag("--timing", editor.timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");
 
   app::InspectArgs inspect;
-  inspect.source = app::kDefaultSource;
+  inspect.source = session::kDefaultSource;
   CLI::App* inspect_cmd = cli.add_subcommand("inspect", "Print meshes, joints, clips, weight statistics and warnings");
   add_source(inspect_cmd, &inspect.source);
   inspect_cmd->add_flag("--json", inspect.json, "Print JSON instead of text");
   add_candidates(inspect_cmd, &inspect.candidates);
 
   app::WeightsArgs weights;
-  weights.source = app::kDefaultSource;
+  weights.source = session::kDefaultSource;
   CLI::App* weights_cmd = cli.add_subcommand("weights", "Write every vertex's weights under one scheme as JSON");
   add_source(weights_cmd, &weights.source);
   add_scheme(weights_cmd, &weights.scheme, "two-bone");
@@ -109,7 +109,7 @@ int main(int argc, char** argv) {
   weights_cmd->add_option("--output,-o", weights.output, "JSON file to write")->required();
 
   app::RenderArgs render;
-  render.source = app::kDefaultSource;
+  render.source = session::kDefaultSource;
   std::string resolution = "800,600";
   CLI::App* render_cmd =
       cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
@@ -136,7 +136,7 @@ int main(int argc, char** argv) {
       ->default_str("three-quarter");
 
   app::ExportArgs exporting;
-  exporting.source = app::kDefaultSource;
+  exporting.source = session::kDefaultSource;
   CLI::App* export_cmd =
       cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
   add_source(export_cmd, &exporting.source);
@@ -160,7 +160,8 @@ int main(int argc, char** argv) {
     if (*weights_cmd) return app::run_weights(weights);
     if (*export_cmd) return app::run_export(exporting);
     if (*render_cmd) {
-      if (const std::string error = app::parse_image_size("--resolution", resolution, &render.width, &render.height);
+      if (const std::string error =
+              session::parse_image_size("--resolution", resolution, &render.width, &render.height);
           !error.empty()) {
         std::fprintf(stderr, "rigscope: %s\n", error.c_str());
         return app::kExitBadInput;
@@ -169,7 +170,8 @@ int main(int argc, char** argv) {
       return app::run_render(render);
     }
     if (*inspect_cmd) return app::run_inspect(inspect);
-    if (const std::string error = app::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
+    if (const std::string error =
+            session::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
         !error.empty()) {
       std::fprintf(stderr, "rigscope: %s\n", error.c_str());
       return app::kExitBadInput;

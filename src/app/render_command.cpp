@@ -14,6 +14,11 @@
 
 namespace app {
 
+using session::frame_camera;
+using session::framing_bounds;
+using session::load_source;
+using session::RigSession;
+
 int run_render(const RenderArgs& args) {
   if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
     return fail(refused);

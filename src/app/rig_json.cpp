@@ -4,6 +4,11 @@
 
 namespace app {
 
+using session::InspectReport;
+using session::kMaxMissingParts;
+using session::missing_parts;
+using session::SchemeReport;
+
 using nlohmann::json;
 
 namespace {

@@ -16,7 +16,7 @@ namespace app {
 // The inspect report as JSON: "source", "meshes", "joints" (name, parent index, bone flag),
 // "clips" (duration_s, duration_ticks, ticks_per_second, ticks_per_second_raw, channels),
 // "schemes" (per scheme its statistics and "dominant" {joint name: vertices}), "warnings".
-nlohmann::json to_json(const InspectReport& report);
+nlohmann::json to_json(const session::InspectReport& report);
 
 // Every mesh's vertices with their bind position (model space) and influences as
 // {"joint": name, "weight": w}, with "source", "scheme" and "candidates"; `weights` holds one

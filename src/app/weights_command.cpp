@@ -7,6 +7,8 @@
 
 namespace app {
 
+using session::load_source;
+
 int run_weights(const WeightsArgs& args) {
   if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
     return fail(refused);

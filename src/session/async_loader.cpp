@@ -4,7 +4,7 @@
 
 #include "session/rig_source.h"
 
-namespace app {
+namespace session {
 
 AsyncLoader::~AsyncLoader() {
   if (future_.valid()) future_.wait();
@@ -39,4 +39,4 @@ std::optional<io::LoadResult> AsyncLoader::poll() {
   return future_.get();
 }
 
-}  // namespace app
+}  // namespace session

@@ -9,7 +9,7 @@
 
 #include "io/load.h"
 
-namespace app {
+namespace session {
 
 class AsyncLoader {
  public:
@@ -32,4 +32,4 @@ class AsyncLoader {
   std::chrono::steady_clock::time_point started_;
 };
 
-}  // namespace app
+}  // namespace session

@@ -2,7 +2,7 @@
 
 #include "rig/skinning.h"
 
-namespace app {
+namespace session {
 
 render::Bounds framing_bounds(const rig::Rig& rig, const rig::Pose& pose, std::vector<glm::vec3>* scratch) {
   render::Bounds b = render::mesh_bounds(rig);
@@ -35,4 +35,4 @@ void frame_camera(const render::Bounds& bounds, CameraView view, float aspect, r
   camera->frame(bounds, aspect);
 }
 
-}  // namespace app
+}  // namespace session

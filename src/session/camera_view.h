@@ -11,7 +11,7 @@
 #include "rig/pose.h"
 #include "rig/rig.h"
 
-namespace app {
+namespace session {
 
 // Camera directions: three-quarter (default), front (looking along -Z), side (along -X), top.
 enum class CameraView : uint8_t { kThreeQuarter, kFront, kSide, kTop };
@@ -24,4 +24,4 @@ render::Bounds framing_bounds(const rig::Rig& rig, const rig::Pose& pose, std::v
 // Points `camera` along `view` and frames `bounds` for a viewport of `aspect` (width / height).
 void frame_camera(const render::Bounds& bounds, CameraView view, float aspect, render::OrbitCamera* camera);
 
-}  // namespace app
+}  // namespace session

@@ -5,7 +5,7 @@
 
 #include "rig/sampler.h"
 
-namespace app {
+namespace session {
 
 void apply_load_result(EditorState* s, io::LoadResult result, const std::string& source) {
   if (!result.ok()) {
@@ -138,4 +138,4 @@ void selected_key_times(const EditorState& s, std::vector<float>* out) {
   out->erase(std::unique(out->begin(), out->end()), out->end());
 }
 
-}  // namespace app
+}  // namespace session

@@ -11,7 +11,7 @@
 #include "session/playback.h"
 #include "session/rig_session.h"
 
-namespace app {
+namespace session {
 
 // The vertex the user picked, with its weights under every scheme (computed on click): one row
 // per joint that any scheme gives it, with the joint's bind-pose distance in model units.
@@ -105,4 +105,4 @@ void refresh_key_times(EditorState* state);
 // `out` (cleared; storage reused).
 void selected_key_times(const EditorState& state, std::vector<float>* out);
 
-}  // namespace app
+}  // namespace session

@@ -6,7 +6,7 @@
 #include <cstdio>
 #include <sstream>
 
-namespace app {
+namespace session {
 
 InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates) {
   InspectReport report;
@@ -106,4 +106,4 @@ std::string format_text(const InspectReport& report) {
   return o.str();
 }
 
-}  // namespace app
+}  // namespace session

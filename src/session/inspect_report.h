@@ -9,7 +9,7 @@
 #include "rig/schemes.h"
 #include "rig/weight_stats.h"
 
-namespace app {
+namespace session {
 
 // Statistics of one weighting scheme over every mesh of the rig.
 struct SchemeReport {
@@ -32,4 +32,4 @@ InspectReport make_inspect_report(const rig::Rig& rig, rig::Candidates candidate
 // Writes the report for a person: one section per topic, the joint tree indented by depth.
 std::string format_text(const InspectReport& report);
 
-}  // namespace app
+}  // namespace session

@@ -19,7 +19,7 @@
 #include "rig/parallel_for.h"
 #include "rig/rig_codec.h"
 
-namespace app {
+namespace session {
 
 namespace {
 
@@ -226,4 +226,4 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
   return result;
 }
 
-}  // namespace app
+}  // namespace session

@@ -11,7 +11,7 @@
 
 #include "io/load.h"
 
-namespace app {
+namespace session {
 
 // How long and how much memory one import may take.
 struct ImportLimits {
@@ -35,4 +35,4 @@ io::LoadResult load_isolated(const std::string& path, const io::LoadOptions& opt
 // then forks without exec).
 std::string import_helper_path();
 
-}  // namespace app
+}  // namespace session

@@ -1,6 +1,6 @@
 #include "session/missing_parts.h"
 
-namespace app {
+namespace session {
 
 int missing_parts(const rig::Rig& r, const char* out[kMaxMissingParts]) {
   int n = 0;
@@ -18,4 +18,4 @@ int missing_parts(const rig::Rig& r, const char* out[kMaxMissingParts]) {
   return n;
 }
 
-}  // namespace app
+}  // namespace session

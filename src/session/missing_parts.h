@@ -4,7 +4,7 @@
 
 #include "rig/rig.h"
 
-namespace app {
+namespace session {
 
 inline constexpr int kMaxMissingParts = 4;
 
@@ -12,4 +12,4 @@ inline constexpr int kMaxMissingParts = 4;
 // kMaxMissingParts. Allocates nothing, so the panel calls it every frame.
 int missing_parts(const rig::Rig& rig, const char* out[kMaxMissingParts]);
 
-}  // namespace app
+}  // namespace session

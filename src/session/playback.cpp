@@ -3,7 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
-namespace app {
+namespace session {
 
 void Playback::update(float dt_s, float duration_s) {
   if (!(duration_s > 0.0f) || !std::isfinite(duration_s)) {
@@ -31,4 +31,4 @@ void Playback::set_speed(float speed) {
   if (std::isfinite(speed)) speed_ = std::clamp(speed, -10.0f, 10.0f);
 }
 
-}  // namespace app
+}  // namespace session

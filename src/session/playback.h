@@ -2,7 +2,7 @@
 // The playback controller shared by the timeline panel and the keyboard shortcuts (ozz's
 // PlaybackController): a time in seconds that advances by speed while playing.
 
-namespace app {
+namespace session {
 
 class Playback {
  public:
@@ -28,4 +28,4 @@ class Playback {
   bool playing_ = false;
 };
 
-}  // namespace app
+}  // namespace session

@@ -2,7 +2,7 @@
 
 #include <chrono>
 
-namespace app {
+namespace session {
 
 void RigSession::reset(rig::Rig r) {
   rig_ = std::move(r);
@@ -85,4 +85,4 @@ bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
   return true;
 }
 
-}  // namespace app
+}  // namespace session

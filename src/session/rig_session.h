@@ -2,7 +2,7 @@
 // The loaded rig and everything derived from it for display: the weights of the chosen scheme,
 // their packed GPU form, per-vertex colours for the view mode and the pose. Shared by the editor
 // and the headless renderer; no GL, so it is tested without a window. What the user selected is
-// editor state (app::EditorState); the session only knows which joint the heatmap paints.
+// editor state (session::EditorState); the session only knows which joint the heatmap paints.
 
 #include <cstdint>
 #include <vector>
@@ -15,7 +15,7 @@
 #include "rig/rig.h"
 #include "rig/schemes.h"
 
-namespace app {
+namespace session {
 
 class RigSession {
  public:
@@ -40,7 +40,7 @@ class RigSession {
   // each recolours the meshes. The heatmap joint is a joint index: -1 paints every vertex as
   // weight 0, and an index outside the rig (or any index before a rig is loaded) is taken as -1.
   // reset() keeps it when the new rig has that joint and clears it otherwise; the editor sets it
-  // from its selection (app::select_joint), `rigscope render` from --joint.
+  // from its selection (session::select_joint), `rigscope render` from --joint.
   void set_view_mode(render::ViewMode mode);
   void set_heatmap_joint(int joint);
   void set_dark_zero_weight(bool dark);
@@ -87,4 +87,4 @@ class RigSession {
   double last_compute_ms_ = 0.0;
 };
 
-}  // namespace app
+}  // namespace session

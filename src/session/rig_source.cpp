@@ -4,7 +4,7 @@
 #include "rig/synthetic_rig.h"
 #include "session/size_limits.h"
 
-namespace app {
+namespace session {
 
 io::LoadResult load_source(const std::string& source, const io::LoadOptions& options, const ImportLimits& limits) {
   const std::string synthetic = "synthetic:";
@@ -34,4 +34,4 @@ io::LoadResult load_source(const std::string& source, const io::LoadOptions& opt
   return result;
 }
 
-}  // namespace app
+}  // namespace session

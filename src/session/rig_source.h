@@ -6,7 +6,7 @@
 #include "io/load.h"
 #include "session/isolated_load.h"
 
-namespace app {
+namespace session {
 
 // The rig used when no file is given.
 inline constexpr const char* kDefaultSource = "demo:arm";
@@ -19,4 +19,4 @@ inline constexpr const char* kDefaultSource = "demo:arm";
 io::LoadResult load_source(const std::string& source, const io::LoadOptions& options = {},
                            const ImportLimits& limits = {});
 
-}  // namespace app
+}  // namespace session

@@ -4,7 +4,7 @@
 #include <limits>
 #include <string_view>
 
-namespace app {
+namespace session {
 
 namespace {
 
@@ -72,4 +72,4 @@ std::string parse_image_size(const std::string& option, const std::string& text,
   return {};
 }
 
-}  // namespace app
+}  // namespace session

@@ -8,7 +8,7 @@
 #include <cstdint>
 #include <string>
 
-namespace app {
+namespace session {
 
 // Most vertices a synthetic rig may ask for. Measured on 1,000,000 (RelWithDebInfo, 2 cores,
 // other builds running): inspect 2 s, weights 4 s and 0.7 GB, render at 8192 x 8192 15 s and
@@ -55,4 +55,4 @@ std::string parse_synthetic_size(const std::string& text, SyntheticSize* out);
 // sentence naming the option, the limits and the text given, and leaves both alone.
 std::string parse_image_size(const std::string& option, const std::string& text, int* width, int* height);
 
-}  // namespace app
+}  // namespace session

@@ -3,7 +3,7 @@
 #include "render/picking.h"
 #include "rig/skinning.h"
 
-namespace app {
+namespace session {
 
 VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_projection, const glm::vec2& viewport,
                             const glm::vec2& pixel, float max_px, std::vector<glm::vec3>* scratch) {
@@ -30,4 +30,4 @@ VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_pro
   return hit;
 }
 
-}  // namespace app
+}  // namespace session

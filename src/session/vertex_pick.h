@@ -8,7 +8,7 @@
 
 #include "session/rig_session.h"
 
-namespace app {
+namespace session {
 
 // A vertex of one of the rig's meshes; both -1 when nothing was picked.
 struct VertexHit {
@@ -26,4 +26,4 @@ struct VertexHit {
 VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_projection, const glm::vec2& viewport,
                             const glm::vec2& pixel, float max_px, std::vector<glm::vec3>* scratch);
 
-}  // namespace app
+}  // namespace session

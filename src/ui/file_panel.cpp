@@ -24,16 +24,16 @@ bool is_model_file(const std::filesystem::path& p) {
 
 }  // namespace
 
-void draw_file_panel(app::EditorState& s) {
+void draw_file_panel(session::EditorState& s) {
   place_next(Slot::kFiles);
   ImGui::Begin("Open");
   ImGui::SetNextItemWidth(-60.0f);
   const bool enter = ImGui::InputText("##path", &s.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) app::request_load(&s, s.open_path);
-  if (ImGui::Button("demo:arm")) app::request_load(&s, "demo:arm");
+  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) session::request_load(&s, s.open_path);
+  if (ImGui::Button("demo:arm")) session::request_load(&s, "demo:arm");
   ImGui::SameLine();
-  if (ImGui::Button("demo:mannequin")) app::request_load(&s, "demo:mannequin");
+  if (ImGui::Button("demo:mannequin")) session::request_load(&s, "demo:mannequin");
 
   // The folder listing is read when the folder changes, not every frame.
   std::vector<std::pair<std::string, bool>>& entries = s.browse_entries;
@@ -62,7 +62,7 @@ void draw_file_panel(app::EditorState& s) {
         s.browse_dir = full;
       } else {
         s.open_path = full;
-        app::request_load(&s, full);
+        session::request_load(&s, full);
       }
     }
   }

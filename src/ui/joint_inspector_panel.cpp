@@ -53,7 +53,7 @@ void matrix(const char* label, const glm::mat4& m) {
 
 }  // namespace
 
-void draw_joint_inspector_panel(app::EditorState& s) {
+void draw_joint_inspector_panel(session::EditorState& s) {
   place_next(Slot::kJoint);
   ImGui::Begin("Joint");
   const int j = s.selected_joint();
@@ -100,8 +100,8 @@ void draw_joint_inspector_panel(app::EditorState& s) {
       probe_row("result", probe, [](CP pr, bool rot, Cell out) { vec_text(pr.result, rot, out); });
       ImGui::EndTable();
     }
-    app::refresh_curves(&s);
-    const int n = app::EditorState::kCurveSamples;
+    session::refresh_curves(&s);
+    const int n = session::EditorState::kCurveSamples;
     const char* names[3] = {"T", "R (deg)", "S"};
     const float marker = c->duration_s > 0.0f ? t / c->duration_s : 0.0f;
     for (int channel = 0; channel < 3; ++channel) {

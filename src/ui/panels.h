@@ -2,28 +2,28 @@
 // The editor's ImGui panels, one per file. Each reads and changes the EditorState it is given
 // and owns no data; none calls GL.
 
-namespace app {
+namespace session {
 struct EditorState;
 }
 
 namespace ui {
 
 // File, meshes, counts, clips and the load warnings; the load progress and the last error.
-void draw_scene_panel(app::EditorState& state);
+void draw_scene_panel(session::EditorState& state);
 // A folder browser and a path field that start a background load.
-void draw_file_panel(app::EditorState& state);
+void draw_file_panel(session::EditorState& state);
 // Scheme switch, candidate joints, view mode and per-scheme statistics.
-void draw_weights_panel(app::EditorState& state);
+void draw_weights_panel(session::EditorState& state);
 // The joint tree with a search filter; selecting here selects everywhere.
-void draw_skeleton_panel(app::EditorState& state);
+void draw_skeleton_panel(session::EditorState& state);
 // Clip choice, play/pause, loop, speed, the scrub bar with the selected joint's key ticks.
-void draw_timeline_panel(app::EditorState& state);
+void draw_timeline_panel(session::EditorState& state);
 // Per channel of the selected joint at the current time: keys, factors, method, result; its
 // matrices; and a plot of each channel over the clip.
-void draw_joint_inspector_panel(app::EditorState& state);
+void draw_joint_inspector_panel(session::EditorState& state);
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.
-void draw_vertex_inspector_panel(app::EditorState& state);
+void draw_vertex_inspector_panel(session::EditorState& state);
 // The display toggles (bones, x-ray, wireframe, grid, bind pose) and camera views.
-void draw_view_panel(app::EditorState& state);
+void draw_view_panel(session::EditorState& state);
 
 }  // namespace ui

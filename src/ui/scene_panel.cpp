@@ -23,7 +23,7 @@ void show_wrapped(const std::string& text) {
 
 }  // namespace
 
-void draw_scene_panel(app::EditorState& s) {
+void draw_scene_panel(session::EditorState& s) {
   place_next(Slot::kScene);
   ImGui::Begin("Scene");
   if (s.loader.busy()) {
@@ -50,8 +50,8 @@ void draw_scene_panel(app::EditorState& s) {
   for (int j = 0; j < r.skeleton.joint_count(); ++j) bones += r.skeleton.is_bone(j) ? 1 : 0;
   ImGui::Text("%zu meshes, %zu vertices, %zu triangles", r.meshes.size(), r.vertex_count(), r.triangle_count());
   ImGui::Text("%d joints (%d bones), %zu clips", r.skeleton.joint_count(), bones, r.clips.size());
-  const char* missing[app::kMaxMissingParts];
-  const int missing_count = app::missing_parts(r, missing);
+  const char* missing[session::kMaxMissingParts];
+  const int missing_count = session::missing_parts(r, missing);
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
   for (int i = 0; i < missing_count; ++i) ImGui::TextWrapped("%s", missing[i]);
   ImGui::PopStyleColor();

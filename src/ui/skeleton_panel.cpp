@@ -7,7 +7,7 @@
 
 namespace ui {
 
-void draw_skeleton_panel(app::EditorState& s) {
+void draw_skeleton_panel(session::EditorState& s) {
   place_next(Slot::kSkeleton);
   ImGui::Begin("Skeleton");
   if (!s.session.loaded()) {
@@ -23,7 +23,7 @@ void draw_skeleton_panel(app::EditorState& s) {
     for (int j = 0; j < sk.joint_count(); ++j) {
       if (sk.names[j].find(s.skeleton_filter) == std::string::npos) continue;
       ImGui::PushID(j);
-      if (ImGui::Selectable(sk.names[j].c_str(), j == selected)) app::select_joint(&s, j);
+      if (ImGui::Selectable(sk.names[j].c_str(), j == selected)) session::select_joint(&s, j);
       ImGui::PopID();
     }
   } else {
@@ -44,7 +44,7 @@ void draw_skeleton_panel(app::EditorState& s) {
       if (j == selected) flags |= ImGuiTreeNodeFlags_Selected;
       const bool open = ImGui::TreeNodeEx(reinterpret_cast<void*>(static_cast<intptr_t>(j)), flags, "%s%s",
                                           sk.names[j].c_str(), sk.is_bone(j) ? "" : "  (no weights)");
-      if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) app::select_joint(&s, j);
+      if (ImGui::IsItemClicked() && !ImGui::IsItemToggledOpen()) session::select_joint(&s, j);
       if (open && !leaf) ++open_levels;
     }
     while (open_levels-- > 0) ImGui::TreePop();

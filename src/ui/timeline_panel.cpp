@@ -12,7 +12,7 @@ namespace ui {
 namespace {
 
 // The pose held joints whose matrices overflowed (rig::Pose::held_joints): say so.
-void draw_held_joints(const app::EditorState& s) {
+void draw_held_joints(const session::EditorState& s) {
   if (const int held = s.session.pose().held_joints())
     ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f),
                        "%d joints overflowed the float range in this pose (huge keys or transforms): each is held at "
@@ -22,7 +22,7 @@ void draw_held_joints(const app::EditorState& s) {
 
 }  // namespace
 
-void draw_timeline_panel(app::EditorState& s) {
+void draw_timeline_panel(session::EditorState& s) {
   place_next(Slot::kTimeline);
   ImGui::Begin("Timeline");
   if (!s.session.loaded() || s.session.rig().clips.empty()) {
@@ -53,10 +53,10 @@ void draw_timeline_panel(app::EditorState& s) {
     return;
   }
   const float duration = c->duration_s;
-  app::Playback& p = s.playback;
+  session::Playback& p = s.playback;
   if (ImGui::Button("|<")) p.set_time(0.0f, duration);
   ImGui::SameLine();
-  app::refresh_key_times(&s);
+  session::refresh_key_times(&s);
   const float now = p.time_s();
   if (ImGui::Button("< key")) {
     auto it = std::lower_bound(s.key_times.begin(), s.key_times.end(), now - 1e-5f);

@@ -6,10 +6,10 @@
 
 namespace ui {
 
-void draw_vertex_inspector_panel(app::EditorState& s) {
+void draw_vertex_inspector_panel(session::EditorState& s) {
   place_next(Slot::kVertex);
   ImGui::Begin("Vertex");
-  const app::PickedVertex& v = s.picked;
+  const session::PickedVertex& v = s.picked;
   if (!s.session.loaded() || v.mesh < 0) {
     ImGui::TextDisabled("Click the mesh to pick the nearest vertex of the current pose.");
     ImGui::End();
@@ -22,13 +22,13 @@ void draw_vertex_inspector_panel(app::EditorState& s) {
   if (ImGui::BeginTable("weights", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
     for (const char* h : {"joint", "authored", "nearest", "two-bone", "distance"}) ImGui::TableSetupColumn(h);
     ImGui::TableHeadersRow();
-    for (const app::PickedVertex::Row& row : v.rows) {
+    for (const session::PickedVertex::Row& row : v.rows) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       const int j = static_cast<int>(row.joint);
       if (ImGui::Selectable(r.skeleton.names[row.joint].c_str(), j == s.selected_joint(),
                             ImGuiSelectableFlags_SpanAllColumns))
-        app::select_joint(&s, j);
+        session::select_joint(&s, j);
       for (int k = 0; k < 3; ++k) {
         ImGui::TableNextColumn();
         if (row.has[k]) {

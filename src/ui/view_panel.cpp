@@ -6,7 +6,7 @@
 
 namespace ui {
 
-void draw_view_panel(app::EditorState& s) {
+void draw_view_panel(session::EditorState& s) {
   place_next(Slot::kView);
   ImGui::Begin("View");
   ImGui::Checkbox("bones", &s.show_bones);

@@ -6,7 +6,7 @@
 
 namespace ui {
 
-void draw_weights_panel(app::EditorState& s) {
+void draw_weights_panel(session::EditorState& s) {
   place_next(Slot::kWeights);
   ImGui::Begin("Weights");
   if (!s.session.loaded()) {
@@ -17,12 +17,12 @@ void draw_weights_panel(app::EditorState& s) {
   for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
     ImGui::SameLine();
     if (ImGui::RadioButton(rig::to_string(scheme), s.session.scheme() == scheme) && s.session.scheme() != scheme)
-      app::switch_scheme(&s, scheme);
+      session::switch_scheme(&s, scheme);
   }
   bool all = s.session.candidates() == rig::Candidates::kAllJoints;
   if (ImGui::Checkbox("computed schemes may use every joint (not only bones)", &all)) {
     s.session.set_candidates(all ? rig::Candidates::kAllJoints : rig::Candidates::kBones);
-    s.report = app::make_inspect_report(s.session.rig(), s.session.candidates());
+    s.report = session::make_inspect_report(s.session.rig(), s.session.candidates());
   }
   if (s.session.scheme() != rig::Scheme::kAuthored)
     ImGui::Text("last switch: %.3f ms for %zu vertices", s.session.last_compute_ms(), s.session.rig().vertex_count());
@@ -50,7 +50,7 @@ void draw_weights_panel(app::EditorState& s) {
     ImGui::TableSetupColumn("unweighted");
     ImGui::TableSetupColumn("ms");
     ImGui::TableHeadersRow();
-    for (const app::SchemeReport& r : s.report.schemes) {
+    for (const session::SchemeReport& r : s.report.schemes) {
       ImGui::TableNextRow();
       ImGui::TableNextColumn();
       ImGui::TextUnformatted(rig::to_string(r.scheme));

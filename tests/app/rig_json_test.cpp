@@ -50,7 +50,7 @@ void expect_same_text(const rig::Rig& r, rig::Scheme scheme, rig::Candidates can
 
 TEST(WeightsJsonText, IsTheJsonValuesTextForEveryDemoAndScheme) {
   for (const char* source : {"demo:arm", "demo:mannequin", "demo:tentacle", "synthetic:2000x9"}) {
-    const io::LoadResult loaded = app::load_source(source);
+    const io::LoadResult loaded = session::load_source(source);
     ASSERT_TRUE(loaded.ok()) << loaded.error;
     for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone})
       for (rig::Candidates c : {rig::Candidates::kBones, rig::Candidates::kAllJoints}) {
@@ -89,9 +89,9 @@ TEST(WeightsJsonText, IsTheJsonValuesTextForEmptyAndOddRigs) {
 
 // The inspect report as JSON: joints, clips and per-scheme statistics of the demo arm.
 TEST(InspectJson, DemoArmHasItsJointsClipAndSchemes) {
-  const io::LoadResult loaded = app::load_source("demo:arm");
+  const io::LoadResult loaded = session::load_source("demo:arm");
   ASSERT_TRUE(loaded.ok());
-  const nlohmann::json j = app::to_json(app::make_inspect_report(*loaded.rig, rig::Candidates::kBones));
+  const nlohmann::json j = app::to_json(session::make_inspect_report(*loaded.rig, rig::Candidates::kBones));
   EXPECT_EQ(j["joints"].size(), 5u);
   EXPECT_EQ(j["clips"][0]["name"], "bend_twist");
   EXPECT_EQ(j["schemes"]["nearest"]["unweighted"], 0);

@@ -69,8 +69,8 @@ Image render_arm(const std::string& args, int width = kWidth, int height = kHeig
 glm::ivec2 project(const rig::Rig& rig, const rig::Pose& pose, const glm::vec3& p, int width, int height) {
   render::OrbitCamera camera;
   std::vector<glm::vec3> scratch;
-  app::frame_camera(app::framing_bounds(rig, pose, &scratch), app::CameraView::kFront,
-                    static_cast<float>(width) / static_cast<float>(height), &camera);
+  session::frame_camera(session::framing_bounds(rig, pose, &scratch), session::CameraView::kFront,
+                        static_cast<float>(width) / static_cast<float>(height), &camera);
   const glm::vec4 clip =
       camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() * glm::vec4(p, 1.0f);
   const glm::vec2 ndc = glm::vec2(clip) / clip.w;

@@ -14,23 +14,23 @@
 
 namespace {
 
-void load(app::EditorState* s, const std::string& source) {
-  app::apply_load_result(s, app::load_source(source), source);
+void load(session::EditorState* s, const std::string& source) {
+  session::apply_load_result(s, session::load_source(source), source);
 }
 
 TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
   ASSERT_TRUE(s.session.loaded());
   EXPECT_TRUE(s.error.empty());
   EXPECT_EQ(s.report.schemes.size(), 3u);
   EXPECT_EQ(s.joint_depth, (std::vector<int>{0, 1, 2, 3, 4}));
-  app::select_joint(&s, 2);
-  app::apply_load_result(&s, app::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
+  session::select_joint(&s, 2);
+  session::apply_load_result(&s, session::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
   EXPECT_EQ(s.session.rig().source, "demo:arm");
   EXPECT_EQ(s.selected_joint(), 2);
   EXPECT_NE(s.error.find("no such file"), std::string::npos);
-  app::apply_load_result(&s, app::load_source("demo:mannequin"), "demo:mannequin");
+  session::apply_load_result(&s, session::load_source("demo:mannequin"), "demo:mannequin");
   EXPECT_EQ(s.session.rig().source, "demo:mannequin");
   EXPECT_EQ(s.selected_joint(), -1);
   EXPECT_TRUE(s.error.empty());
@@ -39,15 +39,15 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
 // The messages of a failed load: the reason whole, and "kept" only when a model is there to keep
 // (the Scene panel says "No model loaded." itself when there is none).
 TEST(EditorState, AFailedLoadSaysItKeptTheModelOnlyWhenThereIsOne) {
-  app::EditorState s;
-  app::apply_load_result(&s, app::load_source("/nonexistent/rig.fbx"), "/nonexistent/rig.fbx");
+  session::EditorState s;
+  session::apply_load_result(&s, session::load_source("/nonexistent/rig.fbx"), "/nonexistent/rig.fbx");
   EXPECT_FALSE(s.session.loaded());
   EXPECT_EQ(s.error, "cannot load '/nonexistent/rig.fbx': no such file");
   EXPECT_EQ(s.status, "");
   load(&s, "demo:arm");
   EXPECT_EQ(s.error, "");
   EXPECT_EQ(s.status, "loaded 'demo:arm'");
-  app::apply_load_result(&s, app::load_source("synthetic:0x2"), "synthetic:0x2");
+  session::apply_load_result(&s, session::load_source("synthetic:0x2"), "synthetic:0x2");
   EXPECT_TRUE(s.session.loaded());
   const std::string reason = "cannot load 'synthetic:0x2': a rig needs at least 1 vertex: synthetic:VERTICESxJOINTS";
   EXPECT_EQ(s.error.rfind(reason, 0), 0u) << s.error;
@@ -57,31 +57,31 @@ TEST(EditorState, AFailedLoadSaysItKeptTheModelOnlyWhenThereIsOne) {
 // A second load requested while one runs (a file dropped during a load) starts nothing, says so,
 // and leaves both the current rig and the running load alone.
 TEST(EditorState, ALoadRequestedDuringAnotherIsRefusedWithAMessage) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
-  app::request_load(&s, "synthetic:1000000x65");  // takes a while to build
+  session::request_load(&s, "synthetic:1000000x65");  // takes a while to build
   ASSERT_TRUE(s.loader.busy());
-  app::request_load(&s, "demo:mannequin");
+  session::request_load(&s, "demo:mannequin");
   EXPECT_NE(s.status.find("still loading (synthetic:1000000x65)"), std::string::npos) << s.status;
   EXPECT_EQ(s.session.rig().source, "demo:arm");
   std::optional<io::LoadResult> done;
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
-  app::apply_load_result(&s, std::move(*done), s.loader.source());
+  session::apply_load_result(&s, std::move(*done), s.loader.source());
   EXPECT_GT(s.session.rig().vertex_count(), 900000u);
-  app::request_load(&s, "demo:mannequin");  // idle again: starts
+  session::request_load(&s, "demo:mannequin");  // idle again: starts
   EXPECT_TRUE(s.loader.busy());
   while (!(done = s.loader.poll())) std::this_thread::sleep_for(std::chrono::milliseconds(5));
   EXPECT_TRUE(done->ok());
 }
 
 TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
   s.session.set_view_mode(render::ViewMode::kHeatmap);
-  app::select_joint(&s, 1);
+  session::select_joint(&s, 1);
   const uint64_t weights = s.session.weights_version(), colors = s.session.colors_version();
   const std::vector<glm::u8vec4> authored_colors = s.session.colors()[0];
-  app::switch_scheme(&s, rig::Scheme::kNearest);
+  session::switch_scheme(&s, rig::Scheme::kNearest);
   EXPECT_EQ(s.session.scheme(), rig::Scheme::kNearest);
   EXPECT_GT(s.session.weights_version(), weights);
   EXPECT_GT(s.session.colors_version(), colors);
@@ -91,16 +91,16 @@ TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {
 }
 
 TEST(EditorState, SelectionIsOneValueForEveryPanel) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
-  app::select_joint(&s, 3);
+  session::select_joint(&s, 3);
   EXPECT_EQ(s.selected_joint(), 3);
-  app::select_joint(&s, 99);  // out of range clears
+  session::select_joint(&s, 99);  // out of range clears
   EXPECT_EQ(s.selected_joint(), -1);
 }
 
 TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
   // A vertex on the ring nearest x = 1.7: between the elbow (1) and the forearm (2).
   const rig::Mesh& m = s.session.rig().meshes[0];
@@ -108,7 +108,7 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   for (size_t v = 0; v < m.vertex_count(); ++v)
     if (std::abs(m.positions[v].x - 1.7f) < std::abs(m.positions[static_cast<size_t>(vertex)].x - 1.7f))
       vertex = static_cast<int>(v);
-  app::pick_vertex(&s, 0, vertex);
+  session::pick_vertex(&s, 0, vertex);
   ASSERT_EQ(s.picked.vertex, vertex);
   ASSERT_GE(s.picked.rows.size(), 2u);
   float sums[3] = {0, 0, 0};
@@ -118,22 +118,22 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   EXPECT_LE(s.picked.rows[0].distance, s.picked.rows[1].distance);  // nearest joint first
   EXPECT_EQ(s.picked.rows[0].joint, 2u);
   EXPECT_TRUE(s.picked.rows[0].has[static_cast<int>(rig::Scheme::kNearest)]);
-  app::pick_vertex(&s, 5, 0);  // a mesh that does not exist clears the pick
+  session::pick_vertex(&s, 5, 0);  // a mesh that does not exist clears the pick
   EXPECT_EQ(s.picked.mesh, -1);
 }
 
 TEST(EditorState, KeyTimesAndCurvesFollowTheSelection) {
-  app::EditorState s;
+  session::EditorState s;
   load(&s, "demo:arm");
-  app::selected_key_times(s, &s.key_times);
+  session::selected_key_times(s, &s.key_times);
   EXPECT_TRUE(s.key_times.empty());
-  app::select_joint(&s, 1);
-  app::selected_key_times(s, &s.key_times);
+  session::select_joint(&s, 1);
+  session::selected_key_times(s, &s.key_times);
   EXPECT_EQ(s.key_times.size(), 61u);  // 2 s at 30 keys per second
-  app::refresh_curves(&s);
-  ASSERT_EQ(s.curves.size(), static_cast<size_t>(9 * app::EditorState::kCurveSamples));
+  session::refresh_curves(&s);
+  ASSERT_EQ(s.curves.size(), static_cast<size_t>(9 * session::EditorState::kCurveSamples));
   // The elbow bends about Z: its rotation curve varies, its translation does not.
-  const int n = app::EditorState::kCurveSamples;
+  const int n = session::EditorState::kCurveSamples;
   const auto [zmin, zmax] = std::minmax_element(s.curves.begin() + 5 * n, s.curves.begin() + 6 * n);
   EXPECT_GT(*zmax - *zmin, 30.0f);
   const auto [xmin, xmax] = std::minmax_element(s.curves.begin(), s.curves.begin() + n);

@@ -12,13 +12,13 @@
 namespace {
 
 TEST(InspectReport, DemoArmReportsEveryScheme) {
-  const io::LoadResult loaded = app::load_source("demo:arm");
+  const io::LoadResult loaded = session::load_source("demo:arm");
   ASSERT_TRUE(loaded.ok());
-  const app::InspectReport report = app::make_inspect_report(*loaded.rig, rig::Candidates::kBones);
+  const session::InspectReport report = session::make_inspect_report(*loaded.rig, rig::Candidates::kBones);
   ASSERT_EQ(report.schemes.size(), 3u);
   EXPECT_EQ(report.schemes[1].stats.max_influences, 1u);  // nearest
   EXPECT_EQ(report.schemes[2].stats.max_influences, 2u);  // two-bone
-  const std::string text = app::format_text(report);
+  const std::string text = session::format_text(report);
   EXPECT_NE(text.find("bend_twist"), std::string::npos);
   EXPECT_NE(text.find("two-bone"), std::string::npos);
 }
@@ -43,10 +43,10 @@ std::vector<std::pair<std::string, std::string>> printed_tree(const std::string&
 }
 
 TEST(InspectReport, MannequinTextShowsEveryJointUnderItsParent) {
-  const io::LoadResult loaded = app::load_source("demo:mannequin");
+  const io::LoadResult loaded = session::load_source("demo:mannequin");
   ASSERT_TRUE(loaded.ok());
-  const app::InspectReport report = app::make_inspect_report(*loaded.rig, rig::Candidates::kBones);
-  const std::string text = app::format_text(report);
+  const session::InspectReport report = session::make_inspect_report(*loaded.rig, rig::Candidates::kBones);
+  const std::string text = session::format_text(report);
   const std::vector<std::pair<std::string, std::string>> tree = printed_tree(text);
   const std::vector<std::pair<std::string, std::string>> expected = {{"hips", ""},
                                                                      {"spine", "hips"},
@@ -70,11 +70,11 @@ TEST(InspectReport, MannequinTextShowsEveryJointUnderItsParent) {
 // Every rig rigscope builds prints each joint under its own parent.
 TEST(InspectReport, GeneratedRigsPrintEveryJointUnderItsParent) {
   for (const char* source : {"demo:arm", "demo:mannequin", "demo:tentacle", "synthetic:2000x65"}) {
-    const io::LoadResult loaded = app::load_source(source);
+    const io::LoadResult loaded = session::load_source(source);
     ASSERT_TRUE(loaded.ok()) << source << ": " << loaded.error;
     const rig::Skeleton& s = loaded.rig->skeleton;
     const std::vector<std::pair<std::string, std::string>> tree =
-        printed_tree(app::format_text(app::make_inspect_report(*loaded.rig, rig::Candidates::kBones)));
+        printed_tree(session::format_text(session::make_inspect_report(*loaded.rig, rig::Candidates::kBones)));
     ASSERT_EQ(tree.size(), static_cast<size_t>(s.joint_count())) << source;
     for (int j = 0; j < s.joint_count(); ++j) {
       const int p = s.parents[static_cast<size_t>(j)];
@@ -86,7 +86,7 @@ TEST(InspectReport, GeneratedRigsPrintEveryJointUnderItsParent) {
 }
 
 TEST(RigSource, UnknownDemoFailsWithTheKnownNames) {
-  const io::LoadResult r = app::load_source("demo:dragon");
+  const io::LoadResult r = session::load_source("demo:dragon");
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("demo:arm"), std::string::npos);
 }

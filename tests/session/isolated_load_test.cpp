@@ -18,7 +18,7 @@ TEST(IsolatedLoad, GivesTheSameRigAsLoadingInProcess) {
   for (const test_models::Model& m : test_models::skinned_models()) {
     if (!test_models::available(m)) continue;
     const io::LoadResult here = io::load_rig(m.path);
-    const io::LoadResult there = app::load_isolated(m.path, {}, {});
+    const io::LoadResult there = session::load_isolated(m.path, {}, {});
     ASSERT_TRUE(here.ok()) << here.error;
     ASSERT_TRUE(there.ok()) << m.label << ": " << there.error;
     EXPECT_EQ(here.rig->skeleton.names, there.rig->skeleton.names) << m.label;
@@ -34,10 +34,10 @@ TEST(IsolatedLoad, GivesTheSameRigAsLoadingInProcess) {
 // The child is the rigscope-import helper this build made (a fresh process, not a fork of a
 // threaded one); a helper that gives no answer is a clear failure, not a hang.
 TEST(IsolatedLoad, ReadsInTheImportHelper) {
-  const std::string helper = app::import_helper_path();
+  const std::string helper = session::import_helper_path();
   EXPECT_NE(helper.find("rigscope-import"), std::string::npos) << helper;
   ::setenv("RIGSCOPE_IMPORT_HELPER", "/bin/true", 1);
-  const io::LoadResult r = app::load_isolated(kModels + "/X/anim_test.x", {}, {});
+  const io::LoadResult r = session::load_isolated(kModels + "/X/anim_test.x", {}, {});
   ::unsetenv("RIGSCOPE_IMPORT_HELPER");
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("without a complete answer"), std::string::npos) << r.error;
@@ -45,7 +45,7 @@ TEST(IsolatedLoad, ReadsInTheImportHelper) {
 
 TEST(IsolatedLoad, PassesTheImportersReasonOn) {
   const io::LoadResult here = io::load_rig("/nonexistent/model.fbx");
-  const io::LoadResult there = app::load_isolated("/nonexistent/model.fbx", {}, {});
+  const io::LoadResult there = session::load_isolated("/nonexistent/model.fbx", {}, {});
   EXPECT_FALSE(there.ok());
   EXPECT_EQ(there.error, here.error);
 }
@@ -63,7 +63,7 @@ std::string truncated_copy(const std::string& path, double fraction, const std::
 // caller (docs/ROBUSTNESS.md); isolated it is a sentence.
 TEST(IsolatedLoad, AnImporterCrashBecomesAReason) {
   const std::string path = truncated_copy(kModels + "/MD5/SimpleCube.md5mesh", 0.5, "truncated.md5mesh");
-  const io::LoadResult r = app::load_isolated(path, {}, {});
+  const io::LoadResult r = session::load_isolated(path, {}, {});
   EXPECT_FALSE(r.ok());
   // Under AddressSanitizer the fault is reported and the child aborts (signal 6) instead.
   EXPECT_NE(r.error.find("the importer crashed (signal"), std::string::npos) << r.error;
@@ -92,15 +92,15 @@ TEST(IsolatedLoad, TheGltfCrashTheFuzzerFoundBecomesAReason) {
   EXPECT_EQ(changed, 35);
   const std::string path = ::testing::TempDir() + "fuzzed_rigged_simple.gltf";
   std::ofstream(path, std::ios::binary).write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
-  const io::LoadResult r = app::load_isolated(path, {}, {});
+  const io::LoadResult r = session::load_isolated(path, {}, {});
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("the importer crashed (signal"), std::string::npos) << r.error;
 }
 
 TEST(IsolatedLoad, ARunawayImportIsStoppedAtTheTimeLimit) {
-  app::ImportLimits limits;
+  session::ImportLimits limits;
   limits.timeout_s = 0.0;
-  const io::LoadResult r = app::load_isolated(kModels + "/X/Testwuson.X", {}, limits);
+  const io::LoadResult r = session::load_isolated(kModels + "/X/Testwuson.X", {}, limits);
   EXPECT_FALSE(r.ok());
   EXPECT_NE(r.error.find("was stopped"), std::string::npos) << r.error;
 }
@@ -109,9 +109,9 @@ TEST(IsolatedLoad, ARunawayImportIsStoppedAtTheTimeLimit) {
 // limit the allocation fails at once. (The child may also reuse heap its parent freed, so a
 // small budget on an ordinary file proves nothing.)
 TEST(IsolatedLoad, TheMemoryLimitHolds) {
-  app::ImportLimits limits;
+  session::ImportLimits limits;
   limits.memory_mib = 64;
-  const io::LoadResult r = app::load_isolated(kModels + "/invalid/OutOfMemory.off", {}, limits);
+  const io::LoadResult r = session::load_isolated(kModels + "/invalid/OutOfMemory.off", {}, limits);
   EXPECT_FALSE(r.ok());
 #if RIGSCOPE_ADDRESS_SANITIZER
   // AddressSanitizer's operator new cannot throw: when the limit refuses it memory it reports

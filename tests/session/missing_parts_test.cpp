@@ -10,11 +10,11 @@
 namespace {
 
 std::vector<std::string> missing_of(const std::string& source) {
-  const io::LoadResult r = app::load_source(source);
+  const io::LoadResult r = session::load_source(source);
   EXPECT_TRUE(r.ok()) << source << ": " << r.error;
   if (!r.ok()) return {};
-  const char* parts[app::kMaxMissingParts];
-  const int n = app::missing_parts(*r.rig, parts);
+  const char* parts[session::kMaxMissingParts];
+  const int n = session::missing_parts(*r.rig, parts);
   return std::vector<std::string>(parts, parts + n);
 }
 

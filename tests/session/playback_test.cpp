@@ -7,7 +7,7 @@
 namespace {
 
 TEST(Playback, AdvancesOnlyWhilePlaying) {
-  app::Playback p;
+  session::Playback p;
   p.update(0.5f, 2.0f);
   EXPECT_EQ(p.time_s(), 0.0f);
   p.toggle();
@@ -16,7 +16,7 @@ TEST(Playback, AdvancesOnlyWhilePlaying) {
 }
 
 TEST(Playback, LoopsForwardAndBackward) {
-  app::Playback p;
+  session::Playback p;
   p.set_playing(true);
   p.update(2.5f, 2.0f);
   EXPECT_FLOAT_EQ(p.time_s(), 0.5f);
@@ -26,7 +26,7 @@ TEST(Playback, LoopsForwardAndBackward) {
 }
 
 TEST(Playback, WithoutLoopStopsAtTheEnds) {
-  app::Playback p;
+  session::Playback p;
   p.set_loop(false);
   p.set_playing(true);
   p.update(5.0f, 2.0f);
@@ -40,7 +40,7 @@ TEST(Playback, WithoutLoopStopsAtTheEnds) {
 }
 
 TEST(Playback, RejectsBadInput) {
-  app::Playback p;
+  session::Playback p;
   p.set_playing(true);
   p.update(std::nanf(""), 2.0f);
   EXPECT_EQ(p.time_s(), 0.0f);

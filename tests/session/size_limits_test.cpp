@@ -7,19 +7,19 @@
 
 namespace {
 
-using app::parse_image_size;
-using app::parse_synthetic_size;
+using session::parse_image_size;
+using session::parse_synthetic_size;
 
 TEST(SyntheticSize, AcceptsSizesUpToEveryLimit) {
-  app::SyntheticSize size;
+  session::SyntheticSize size;
   EXPECT_EQ(parse_synthetic_size("10000x65", &size), "");
   EXPECT_EQ(size.vertices, 10000u);
   EXPECT_EQ(size.joints, 65);
   EXPECT_EQ(parse_synthetic_size("1x2", &size), "");
   EXPECT_EQ(parse_synthetic_size("16384x2", &size), "");  // one bone, as dense as allowed
   EXPECT_EQ(parse_synthetic_size("1000000x4096", &size), "");
-  EXPECT_EQ(size.vertices, app::kMaxSyntheticVertices);
-  EXPECT_EQ(size.joints, app::kMaxSyntheticJoints);
+  EXPECT_EQ(size.vertices, session::kMaxSyntheticVertices);
+  EXPECT_EQ(size.joints, session::kMaxSyntheticJoints);
   EXPECT_EQ(parse_synthetic_size("1000000x63", &size), "");  // 62 bones: 16129 a bone
 }
 
@@ -38,7 +38,7 @@ TEST(SyntheticSize, RefusesEachLimitByOneAndNamesAllOfThem) {
       {"99999999999999999999999x65", "99999999999999999999999 vertices is over the limit of 1000000: "},
   };
   for (const auto& [text, reason] : cases) {
-    app::SyntheticSize size;
+    session::SyntheticSize size;
     EXPECT_EQ(parse_synthetic_size(text, &size), reason + limits) << text;
     EXPECT_EQ(size.vertices, 0u) << text;  // left alone
   }
@@ -47,7 +47,7 @@ TEST(SyntheticSize, RefusesEachLimitByOneAndNamesAllOfThem) {
 TEST(SyntheticSize, RefusesWhatIsNotTwoNumbers) {
   for (const char* text : {"", "x", "10x", "x10", "10", "10x10x", "10x10x10", "-5x10", "+5x10", " 5x10", "5x 10",
                            "5X10", "0x10x10", "5.0x10", "1e3x10", "10x65 "}) {
-    app::SyntheticSize size;
+    session::SyntheticSize size;
     const std::string error = parse_synthetic_size(text, &size);
     EXPECT_EQ(error.rfind("'" + std::string(text) + "' is not VERTICESxJOINTS: synthetic:VERTICESxJOINTS takes", 0), 0u)
         << text << ": " << error;

@@ -19,7 +19,7 @@ namespace {
 
 // Every mesh of `s` posed as the editor's pick posed it before: by rig::skin_linear_blend from
 // the scheme's full weight lists.
-std::vector<std::vector<glm::vec3>> general_posed(const app::RigSession& s) {
+std::vector<std::vector<glm::vec3>> general_posed(const session::RigSession& s) {
   std::vector<std::vector<glm::vec3>> posed(s.rig().meshes.size());
   for (size_t m = 0; m < posed.size(); ++m) {
     const rig::Mesh& mesh = s.rig().meshes[m];
@@ -31,9 +31,9 @@ std::vector<std::vector<glm::vec3>> general_posed(const app::RigSession& s) {
 }
 
 // The pick as the editor made it before, over the `posed` meshes; its depth in *depth.
-app::VertexHit general_pick(const std::vector<std::vector<glm::vec3>>& posed, const glm::mat4& vp,
-                            const glm::vec2& viewport, const glm::vec2& pixel, float max_px, float* depth) {
-  app::VertexHit hit;
+session::VertexHit general_pick(const std::vector<std::vector<glm::vec3>>& posed, const glm::mat4& vp,
+                                const glm::vec2& viewport, const glm::vec2& pixel, float max_px, float* depth) {
+  session::VertexHit hit;
   *depth = 2.0f;
   for (size_t m = 0; m < posed.size(); ++m) {
     float d = 0.0f;
@@ -47,7 +47,7 @@ app::VertexHit general_pick(const std::vector<std::vector<glm::vec3>>& posed, co
 }
 
 // The number of vertices of `s` with more than 4 positive influences under its scheme.
-size_t over_four(const app::RigSession& s) {
+size_t over_four(const session::RigSession& s) {
   size_t n = 0;
   for (const rig::PackedWeights& p : s.packed()) n += p.truncated_vertices;
   return n;
@@ -55,7 +55,7 @@ size_t over_four(const app::RigSession& s) {
 
 // Clicks on about 200 vertices of every mesh, each at its posed, projected pixel, and on one
 // empty corner; the packed pick must equal the general one at each, but for rounding ties.
-void expect_same_picks(const app::RigSession& s, const std::string& what) {
+void expect_same_picks(const session::RigSession& s, const std::string& what) {
   render::OrbitCamera cam;
   std::vector<glm::vec3> scratch;
   const glm::vec2 viewport(300, 300);
@@ -83,9 +83,9 @@ void expect_same_picks(const app::RigSession& s, const std::string& what) {
       float depth;
       if (!render::project_to_pixels(vp, viewport, posed[v], &px, &depth)) continue;
       ++clicks;
-      const app::VertexHit fast = app::pick_posed_vertex(s, vp, viewport, px, 10.0f, &scratch);
+      const session::VertexHit fast = session::pick_posed_vertex(s, vp, viewport, px, 10.0f, &scratch);
       float before_depth;
-      const app::VertexHit before = general_pick(general, vp, viewport, px, 10.0f, &before_depth);
+      const session::VertexHit before = general_pick(general, vp, viewport, px, 10.0f, &before_depth);
       if (fast.mesh != before.mesh || fast.vertex != before.vertex) {
         // A tie: two vertices under the cursor at the same depth to float rounding (seam
         // duplicates, neighbours seen edge-on), which the last bits of either skinner decide.
@@ -105,13 +105,14 @@ void expect_same_picks(const app::RigSession& s, const std::string& what) {
   EXPECT_GT(clicks, 0) << what;
   EXPECT_EQ(hits, clicks) << what;       // a click on a vertex always picks one
   EXPECT_LE(ties * 20, clicks) << what;  // ties are rare, or the comparison says little
-  const app::VertexHit none = app::pick_posed_vertex(s, glm::mat4(1.0f), viewport, glm::vec2(-100.0f), 10.0f, &scratch);
+  const session::VertexHit none =
+      session::pick_posed_vertex(s, glm::mat4(1.0f), viewport, glm::vec2(-100.0f), 10.0f, &scratch);
   EXPECT_EQ(none.mesh, -1) << what;
   EXPECT_EQ(none.vertex, -1) << what;
 }
 
-app::RigSession posed_session(const rig::Rig& r) {
-  app::RigSession s;
+session::RigSession posed_session(const rig::Rig& r) {
+  session::RigSession s;
   s.reset(r);
   const rig::Clip* c = s.current_clip();
   s.evaluate(c ? 0.37f * c->duration_s : 0.0f, true, false);
@@ -119,19 +120,20 @@ app::RigSession posed_session(const rig::Rig& r) {
 }
 
 TEST(VertexPick, NothingLoadedPicksNothing) {
-  app::RigSession s;
+  session::RigSession s;
   std::vector<glm::vec3> scratch;
-  const app::VertexHit hit = app::pick_posed_vertex(s, glm::mat4(1.0f), glm::vec2(100), glm::vec2(50), 10.0f, &scratch);
+  const session::VertexHit hit =
+      session::pick_posed_vertex(s, glm::mat4(1.0f), glm::vec2(100), glm::vec2(50), 10.0f, &scratch);
   EXPECT_EQ(hit.mesh, -1);
   EXPECT_EQ(hit.vertex, -1);
 }
 
 TEST(VertexPick, PicksWhatTheGeneralSkinnerPickedOnDemoAndSyntheticRigs) {
   for (const std::string source : {"demo:arm", "demo:mannequin", "demo:tentacle", "synthetic:20000x65"}) {
-    io::LoadResult loaded = app::load_source(source);
+    io::LoadResult loaded = session::load_source(source);
     ASSERT_TRUE(loaded.ok()) << source;
     for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest}) {
-      app::RigSession s = posed_session(*loaded.rig);
+      session::RigSession s = posed_session(*loaded.rig);
       s.set_scheme(scheme);
       ASSERT_EQ(over_four(s), 0u) << source;
       expect_same_picks(s, source + " scheme " + std::to_string(static_cast<int>(scheme)));
@@ -144,9 +146,9 @@ class VertexPickModel : public testing::TestWithParam<test_models::Model> {};
 TEST_P(VertexPickModel, PicksWhatTheGeneralSkinnerPickedWithAtMostFourInfluences) {
   const test_models::Model& model = GetParam();
   if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not on this machine";
-  io::LoadResult loaded = app::load_source(model.path);
+  io::LoadResult loaded = session::load_source(model.path);
   ASSERT_TRUE(loaded.ok()) << model.path;
-  app::RigSession s = posed_session(*loaded.rig);
+  session::RigSession s = posed_session(*loaded.rig);
   // Where the file has vertices with more than 4 influences, the GPU draws them from their top 4
   // and the pick follows it (the next test): compare under the nearest scheme (one each) there.
   if (over_four(s) > 0) s.set_scheme(rig::Scheme::kNearest);
@@ -181,7 +183,7 @@ TEST(VertexPick, AVertexWithMoreThanFourInfluencesIsPickedWhereTheGpuDrawsIt) {
   w.add(1, 0, 1.0f);
   mesh.authored = w.build(2);
   r.meshes.push_back(mesh);
-  app::RigSession s;
+  session::RigSession s;
   s.reset(r);
   s.evaluate(0.0f, true, false);
   ASSERT_EQ(over_four(s), 1u);
@@ -202,8 +204,8 @@ TEST(VertexPick, AVertexWithMoreThanFourInfluencesIsPickedWhereTheGpuDrawsIt) {
   ASSERT_TRUE(render::project_to_pixels(vp, viewport, top4[0], &drawn, &depth));
   ASSERT_TRUE(render::project_to_pixels(vp, viewport, all5[0], &elsewhere, &depth));
   ASSERT_GT(glm::length(drawn - elsewhere), 20.0f);
-  EXPECT_EQ(app::pick_posed_vertex(s, vp, viewport, drawn, 5.0f, &scratch).vertex, 0);
-  EXPECT_EQ(app::pick_posed_vertex(s, vp, viewport, elsewhere, 5.0f, &scratch).vertex, -1);
+  EXPECT_EQ(session::pick_posed_vertex(s, vp, viewport, drawn, 5.0f, &scratch).vertex, 0);
+  EXPECT_EQ(session::pick_posed_vertex(s, vp, viewport, elsewhere, 5.0f, &scratch).vertex, -1);
 }
 
 }  // namespace
