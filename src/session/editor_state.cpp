@@ -52,6 +52,12 @@ void switch_scheme(EditorState* s, rig::Scheme scheme) {
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
 }
 
+void switch_candidates(EditorState* s, rig::Candidates candidates) {
+  s->session.set_candidates(candidates);
+  s->report = make_inspect_report(s->session.rig(), s->session.candidates());
+  if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
+}
+
 void pick_vertex(EditorState* s, int mesh, int vertex) {
   const rig::Rig& r = s->session.rig();
   s->picked = PickedVertex{};

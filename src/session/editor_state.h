@@ -92,6 +92,11 @@ void select_joint(EditorState* state, int joint);
 // Switches the scheme and records how long the recomputation took in `status`.
 void switch_scheme(EditorState* state, rig::Scheme scheme);
 
+// Switches which joints the computed schemes may bind to, and refreshes what derives from it at
+// once: the weights and colours (through the session), the inspect report, and the picked
+// vertex's per-scheme weights.
+void switch_candidates(EditorState* state, rig::Candidates candidates);
+
 // Picks vertex `vertex` of mesh `mesh` and computes its weights under the three schemes.
 void pick_vertex(EditorState* state, int mesh, int vertex);
 

@@ -20,10 +20,8 @@ void draw_weights_panel(session::EditorState& s) {
       session::switch_scheme(&s, scheme);
   }
   bool all = s.session.candidates() == rig::Candidates::kAllJoints;
-  if (ImGui::Checkbox("computed schemes may use every joint (not only bones)", &all)) {
-    s.session.set_candidates(all ? rig::Candidates::kAllJoints : rig::Candidates::kBones);
-    s.report = session::make_inspect_report(s.session.rig(), s.session.candidates());
-  }
+  if (ImGui::Checkbox("computed schemes may use every joint (not only bones)", &all))
+    session::switch_candidates(&s, all ? rig::Candidates::kAllJoints : rig::Candidates::kBones);
   if (s.session.scheme() != rig::Scheme::kAuthored)
     ImGui::Text("last switch: %.3f ms for %zu vertices", s.session.last_compute_ms(), s.session.rig().vertex_count());
 

@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -120,6 +121,49 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   EXPECT_TRUE(s.picked.rows[0].has[static_cast<int>(rig::Scheme::kNearest)]);
   session::pick_vertex(&s, 5, 0);  // a mesh that does not exist clears the pick
   EXPECT_EQ(s.picked.mesh, -1);
+}
+
+bool same_rows(const session::PickedVertex& a, const session::PickedVertex& b) {
+  if (a.rows.size() != b.rows.size()) return false;
+  for (size_t i = 0; i < a.rows.size(); ++i)
+    for (int k = 0; k < 3; ++k)
+      if (a.rows[i].joint != b.rows[i].joint || a.rows[i].weight[k] != b.rows[i].weight[k] ||
+          a.rows[i].has[k] != b.rows[i].has[k])
+        return false;
+  return true;
+}
+
+// Toggling the candidate joints refreshes the picked vertex's weights at once (the Vertex panel
+// showed the old ones until the next pick): on CesiumMan, whose skeleton has joints that are not
+// bones, a vertex near such a joint changes its computed weights, and the toggled state equals a
+// fresh pick.
+TEST(EditorState, TogglingTheCandidatesRefreshesThePickedVertex) {
+  const std::string model = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " is absent";
+  session::EditorState s;
+  load(&s, model);
+  ASSERT_TRUE(s.status.find("cannot") == std::string::npos) << s.status;
+  const rig::Rig& r = s.session.rig();
+  const rig::Mesh& m = r.meshes[0];
+  const std::vector<glm::vec3> joints = rig::bind_joint_positions(r.skeleton);
+  bool checked = false;
+  for (size_t j = 0; j < joints.size() && !checked; ++j) {
+    if (r.skeleton.flags[j] & rig::kJointIsBone) continue;
+    int vertex = 0;  // the vertex nearest this non-bone joint
+    for (size_t v = 0; v < m.vertex_count(); ++v)
+      if (glm::distance(m.positions[v], joints[j]) < glm::distance(m.positions[static_cast<size_t>(vertex)], joints[j]))
+        vertex = static_cast<int>(v);
+    session::switch_candidates(&s, rig::Candidates::kBones);
+    session::pick_vertex(&s, 0, vertex);
+    const session::PickedVertex with_bones = s.picked;
+    session::switch_candidates(&s, rig::Candidates::kAllJoints);
+    const session::PickedVertex toggled = s.picked;
+    if (same_rows(with_bones, toggled)) continue;  // this joint changes nothing here: try another
+    session::pick_vertex(&s, 0, vertex);
+    EXPECT_TRUE(same_rows(toggled, s.picked)) << "vertex " << vertex;
+    checked = true;
+  }
+  EXPECT_TRUE(checked) << "no vertex near a non-bone joint changed its weights with the candidates";
 }
 
 TEST(EditorState, KeyTimesAndCurvesFollowTheSelection) {
