@@ -47,16 +47,11 @@ struct EditorState {
   // The selected joint's index into the rig's skeleton, or -1 when none is selected (also after a
   // load).
   int selected_joint() const { return selected_joint_; }
-  std::string skeleton_filter;
 
   // Loading and messages.
   AsyncLoader loader;
-  std::string status;         // the last event, shown in the Scene panel
-  std::string error;          // the last failure (load, shader, ...), shown until the next success
-  std::string open_path;      // the file panel's path field
-  std::string browse_dir;     // folder shown by the file panel
-  std::string browse_listed;  // the folder `browse_entries` was read from
-  std::vector<std::pair<std::string, bool>> browse_entries;  // name, is a folder
+  std::string status;            // the last event, shown in the Scene panel
+  std::string error;             // the last failure (load, shader, ...), shown until the next success
   std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change
   int key_times_joint = -2, key_times_clip = -2;
   std::vector<int> joint_depth;  // depth of each joint in the tree, set on load

@@ -1,6 +1,9 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <string>
+#include <utility>
+#include <vector>
 
 #include <imgui.h>
 #include <imgui_stdlib.h>
@@ -22,46 +25,61 @@ bool is_model_file(const std::filesystem::path& p) {
   return std::find(std::begin(kExtensions), std::end(kExtensions), ext) != std::end(kExtensions);
 }
 
+// The panel's own scratch, not editor state: its path field and the folder it shows with that
+// folder's listing, read again only when the folder changes. The editor has one file panel.
+struct FilePanel {
+  std::string path;
+  std::string dir;
+  std::string listed;                                 // the folder `entries` was read from
+  std::vector<std::pair<std::string, bool>> entries;  // name, is a folder
+};
+
+FilePanel& file_panel() {
+  static FilePanel panel;
+  return panel;
+}
+
 }  // namespace
 
 void draw_file_panel(session::EditorState& s) {
+  FilePanel& p = file_panel();
   place_next(Slot::kFiles);
   ImGui::Begin("Open");
   ImGui::SetNextItemWidth(-60.0f);
-  const bool enter = ImGui::InputText("##path", &s.open_path, ImGuiInputTextFlags_EnterReturnsTrue);
+  const bool enter = ImGui::InputText("##path", &p.path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
-  if ((ImGui::Button("Open") || enter) && !s.open_path.empty()) session::request_load(&s, s.open_path);
+  if ((ImGui::Button("Open") || enter) && !p.path.empty()) session::request_load(&s, p.path);
   if (ImGui::Button("demo:arm")) session::request_load(&s, "demo:arm");
   ImGui::SameLine();
   if (ImGui::Button("demo:mannequin")) session::request_load(&s, "demo:mannequin");
 
   // The folder listing is read when the folder changes, not every frame.
-  std::vector<std::pair<std::string, bool>>& entries = s.browse_entries;
-  if (s.browse_dir.empty()) s.browse_dir = std::filesystem::current_path().string();
-  if (s.browse_listed != s.browse_dir) {
-    s.browse_listed = s.browse_dir;
+  std::vector<std::pair<std::string, bool>>& entries = p.entries;
+  if (p.dir.empty()) p.dir = std::filesystem::current_path().string();
+  if (p.listed != p.dir) {
+    p.listed = p.dir;
     entries.clear();
     std::error_code ec;
-    for (const auto& e : std::filesystem::directory_iterator(s.browse_dir, ec)) {
+    for (const auto& e : std::filesystem::directory_iterator(p.dir, ec)) {
       const bool dir = e.is_directory(ec);
       if (dir || is_model_file(e.path())) entries.emplace_back(e.path().filename().string(), dir);
     }
     std::sort(entries.begin(), entries.end(),
               [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
   }
-  ImGui::TextWrapped("%s", s.browse_dir.c_str());
+  ImGui::TextWrapped("%s", p.dir.c_str());
   ImGui::BeginChild("entries", ImVec2(0, 0), true);
-  if (ImGui::Selectable("..")) s.browse_dir = std::filesystem::path(s.browse_dir).parent_path().string();
+  if (ImGui::Selectable("..")) p.dir = std::filesystem::path(p.dir).parent_path().string();
   for (const auto& [name, dir] : entries) {
     char label[512];  // not a std::string: a frame allocates nothing
     std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
     if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick) &&
         (dir || ImGui::IsMouseDoubleClicked(0))) {
-      const std::string full = (std::filesystem::path(s.browse_dir) / name).string();
+      const std::string full = (std::filesystem::path(p.dir) / name).string();
       if (dir) {
-        s.browse_dir = full;
+        p.dir = full;
       } else {
-        s.open_path = full;
+        p.path = full;
         session::request_load(&s, full);
       }
     }

@@ -1,3 +1,5 @@
+#include <string>
+
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
@@ -7,7 +9,18 @@
 
 namespace ui {
 
+namespace {
+
+// The panel's own scratch: the name filter typed into it.
+std::string& skeleton_filter() {
+  static std::string filter;
+  return filter;
+}
+
+}  // namespace
+
 void draw_skeleton_panel(session::EditorState& s) {
+  std::string& filter = skeleton_filter();
   place_next(Slot::kSkeleton);
   ImGui::Begin("Skeleton");
   if (!s.session.loaded()) {
@@ -16,12 +29,12 @@ void draw_skeleton_panel(session::EditorState& s) {
   }
   const rig::Skeleton& sk = s.session.rig().skeleton;
   ImGui::SetNextItemWidth(-1.0f);
-  ImGui::InputTextWithHint("##filter", "filter joints by name", &s.skeleton_filter);
+  ImGui::InputTextWithHint("##filter", "filter joints by name", &filter);
   const int selected = s.selected_joint();
   ImGui::BeginChild("tree");
-  if (!s.skeleton_filter.empty()) {
+  if (!filter.empty()) {
     for (int j = 0; j < sk.joint_count(); ++j) {
-      if (sk.names[j].find(s.skeleton_filter) == std::string::npos) continue;
+      if (sk.names[j].find(filter) == std::string::npos) continue;
       ImGui::PushID(j);
       if (ImGui::Selectable(sk.names[j].c_str(), j == selected)) session::select_joint(&s, j);
       ImGui::PopID();
