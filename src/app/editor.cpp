@@ -204,192 +204,244 @@ void print_timing(std::vector<double> own, std::vector<double> submit, std::vect
       own.size() - skip, om, ow, sm, sw, tm, tw);
 }
 
-}  // namespace
-
-int run_editor(const EditorArgs& args) {
+// One run of the editor: the window, the editor model and the loop's own bookkeeping. The loop
+// is ozz's Application: initialise once, then per frame update, gui and display, then finish.
+struct Run {
+  explicit Run(const EditorArgs& a) : args(a) {}
+  const EditorArgs& args;
   GlContext context;
+  GLFWwindow* window = nullptr;
+  std::unique_ptr<Editor> editor;  // made once the GL context is current
+  std::string ini;                 // the layout file, "" for smoke runs (--frames)
+  bool first_load_failed = false;
+  bool initial_applied = false;
+  double last = 0.0;
+  int frame = 0;
+  // Per frame: rigscope's own CPU work (input, playback, pose, uploads, ImGui panels), the GL
+  // submission (draw calls, which llvmpipe partly executes on this thread), and the whole frame
+  // to glFinish. Sized once: no allocation in the loop.
+  std::vector<double> own_ms, submit_ms, total_ms;
+  double frame_start = 0.0, ui_done = 0.0;
+  // This frame's framebuffer and 3D view, in framebuffer and window pixels.
+  int fb_w = 0, fb_h = 0;
+  ui::Rect area;
+  float sx = 1.0f, sy = 1.0f;
+};
+
+// Opens the window, the renderer and ImGui. Returns 0, or 2 after one line on stderr.
+int initialise(Run& r) {
   std::string error;
-  if (!context.create(args.width, args.height, "rigscope", true, &error)) {
+  if (!r.context.create(r.args.width, r.args.height, "rigscope", true, &error)) {
     std::fprintf(stderr, "rigscope: cannot open the editor: %s\n", error.c_str());
     return 2;
   }
-  GLFWwindow* window = context.window();
+  r.window = r.context.window();
   glfwSwapInterval(1);
-  auto editor = std::make_unique<Editor>();
-  Editor& e = *editor;
-  glfwSetWindowUserPointer(window, &e);
-  glfwSetDropCallback(window, on_drop);
-
+  r.editor = std::make_unique<Editor>();
+  Editor& e = *r.editor;
+  glfwSetWindowUserPointer(r.window, &e);
+  glfwSetDropCallback(r.window, on_drop);
   const std::string shader_dir = render::find_shader_dir();
   if (shader_dir.empty() || !e.renderer.init(shader_dir, &error)) {
     std::fprintf(stderr, "rigscope: %s\n",
                  shader_dir.empty() ? "cannot find the shaders folder (set RIGSCOPE_SHADER_DIR)" : error.c_str());
     return 2;
   }
-
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   // The layout is read from the settings file once and written back through
   // app::write_output, never by ImGui itself (which truncates the file in place).
-  const std::string ini = args.frames > 0 ? std::string() : settings_path();
+  r.ini = r.args.frames > 0 ? std::string() : settings_path();
   ImGui::GetIO().IniFilename = nullptr;
-  if (!ini.empty() && std::filesystem::exists(ini)) ImGui::LoadIniSettingsFromDisk(ini.c_str());
+  if (!r.ini.empty() && std::filesystem::exists(r.ini)) ImGui::LoadIniSettingsFromDisk(r.ini.c_str());
   ImGui::StyleColorsDark();
-  glfwSetScrollCallback(window, on_scroll);  // before the backend, which chains to it
-  ImGui_ImplGlfw_InitForOpenGL(window, true);
+  glfwSetScrollCallback(r.window, on_scroll);  // before the backend, which chains to it
+  ImGui_ImplGlfw_InitForOpenGL(r.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
+  e.state.loader.start(r.args.source);
+  r.last = glfwGetTime();
+  if (r.args.timing && r.args.frames > 0) {
+    r.own_ms.reserve(static_cast<size_t>(r.args.frames));
+    r.submit_ms.reserve(static_cast<size_t>(r.args.frames));
+    r.total_ms.reserve(static_cast<size_t>(r.args.frames));
+  }
+  return 0;
+}
 
+// A dropped file, and a load that finished: the new rig goes to the renderer, and the command
+// line's initial state is applied once, with the first model.
+void take_loads(Run& r) {
+  Editor& e = *r.editor;
   EditorState& s = e.state;
-  s.loader.start(args.source);
-  bool first_load_failed = false;
-  bool initial_applied = false;
-  double last = glfwGetTime();
-  int frame = 0;
-  // Per frame: rigscope's own CPU work (input, playback, pose, uploads, ImGui panels), the GL
-  // submission (draw calls, which llvmpipe partly executes on this thread), and the whole frame
-  // to glFinish. Sized once: no allocation in the loop.
-  std::vector<double> own_ms, submit_ms, total_ms;
-  if (args.timing && args.frames > 0) {
-    own_ms.reserve(static_cast<size_t>(args.frames));
-    submit_ms.reserve(static_cast<size_t>(args.frames));
-    total_ms.reserve(static_cast<size_t>(args.frames));
+  if (!e.dropped.empty()) {
+    request_load(&s, e.dropped);
+    e.dropped.clear();
   }
-  double ui_done = 0.0;
-  while (!glfwWindowShouldClose(window)) {
-    const double frame_start = glfwGetTime();
-    glfwPollEvents();
-    if (!e.dropped.empty()) {
-      request_load(&s, e.dropped);
-      e.dropped.clear();
-    }
-    if (std::optional<io::LoadResult> done = s.loader.poll()) {
-      const bool ok = done->ok();
-      if (!ok && !s.session.loaded()) first_load_failed = true;
-      apply_load_result(&s, std::move(*done), s.loader.source());
-      if (ok) {
-        e.renderer.load(s.session.rig());
-        e.uploaded_weights = e.uploaded_colors = 0;
-        if (!initial_applied) {
-          initial_applied = true;
-          apply_initial_state(args, &s);
-        }
-      }
-    }
-    const double now = glfwGetTime();
-    const float dt = args.fixed_step_s > 0.0f ? args.fixed_step_s : static_cast<float>(now - last);
-    last = now;
+  std::optional<io::LoadResult> done = s.loader.poll();
+  if (!done) return;
+  const bool ok = done->ok();
+  if (!ok && !s.session.loaded()) r.first_load_failed = true;
+  apply_load_result(&s, std::move(*done), s.loader.source());
+  if (!ok) return;
+  e.renderer.load(s.session.rig());
+  e.uploaded_weights = e.uploaded_colors = 0;
+  if (!r.initial_applied) {
+    r.initial_applied = true;
+    apply_initial_state(r.args, &s);
+  }
+}
 
-    int fb_w = 0, fb_h = 0, win_w = 0, win_h = 0;
-    glfwGetFramebufferSize(window, &fb_w, &fb_h);
-    glfwGetWindowSize(window, &win_w, &win_h);
-    const ui::Rect area =
-        ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
-    const glm::vec2 viewport(area.width, area.height);
-    // Window to framebuffer pixels (they differ on high-density displays).
-    const float sx = static_cast<float>(fb_w) / static_cast<float>(std::max(win_w, 1));
-    const float sy = static_cast<float>(fb_h) / static_cast<float>(std::max(win_h, 1));
+// Playback, the pose, a requested reframe, and the weights and colours the GPU has not seen.
+void update_pose(Editor& e, float dt, const glm::vec2& viewport) {
+  EditorState& s = e.state;
+  if (!s.session.loaded()) return;
+  const rig::Clip* clip = s.session.current_clip();
+  s.playback.update(dt, clip ? clip->duration_s : 0.0f);
+  // A refusal is a rigscope bug; say so once (the message stays until the next load) rather
+  // than play a pose from another clip's keys.
+  if (!s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose) && s.error.empty())
+    s.error = "internal error: the pose refused the current clip; showing the rest pose";
+  if (s.frame_requested) {
+    // Keep the current direction: F reframes from wherever the user looks.
+    s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), &e.pick_scratch), viewport.x / viewport.y);
+    s.frame_requested = false;
+  }
+  if (e.uploaded_weights != s.session.weights_version()) {
+    for (size_t m = 0; m < s.session.packed().size(); ++m) e.renderer.set_weights(m, s.session.packed()[m]);
+    e.uploaded_weights = s.session.weights_version();
+  }
+  if (e.uploaded_colors != s.session.colors_version()) {
+    for (size_t m = 0; m < s.session.colors().size(); ++m) e.renderer.set_colors(m, s.session.colors()[m]);
+    e.uploaded_colors = s.session.colors_version();
+  }
+}
 
-    ImGui_ImplOpenGL3_NewFrame();
-    ImGui_ImplGlfw_NewFrame();
-    ImGui::NewFrame();
-    handle_input(e, window, area);
+// Events, loads, the window's size and the 3D view's rectangle, input, and the pose.
+void update(Run& r) {
+  r.frame_start = glfwGetTime();
+  glfwPollEvents();
+  take_loads(r);
+  const double now = glfwGetTime();
+  const float dt = r.args.fixed_step_s > 0.0f ? r.args.fixed_step_s : static_cast<float>(now - r.last);
+  r.last = now;
+  int win_w = 0, win_h = 0;
+  glfwGetFramebufferSize(r.window, &r.fb_w, &r.fb_h);
+  glfwGetWindowSize(r.window, &win_w, &win_h);
+  r.area = ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
+  // Window to framebuffer pixels (they differ on high-density displays).
+  r.sx = static_cast<float>(r.fb_w) / static_cast<float>(std::max(win_w, 1));
+  r.sy = static_cast<float>(r.fb_h) / static_cast<float>(std::max(win_h, 1));
+  ImGui_ImplOpenGL3_NewFrame();
+  ImGui_ImplGlfw_NewFrame();
+  ImGui::NewFrame();
+  handle_input(*r.editor, r.window, r.area);
+  update_pose(*r.editor, dt, glm::vec2(r.area.width, r.area.height));
+}
 
-    if (s.session.loaded()) {
-      const rig::Clip* clip = s.session.current_clip();
-      s.playback.update(dt, clip ? clip->duration_s : 0.0f);
-      // A refusal is a rigscope bug; say so once (the message stays until the next load) rather
-      // than play a pose from another clip's keys.
-      if (!s.session.evaluate(s.playback.time_s(), s.playback.loop(), s.bind_pose) && s.error.empty())
-        s.error = "internal error: the pose refused the current clip; showing the rest pose";
-      if (s.frame_requested) {
-        // Keep the current direction: F reframes from wherever the user looks.
-        s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), &e.pick_scratch), viewport.x / viewport.y);
-        s.frame_requested = false;
-      }
-      if (e.uploaded_weights != s.session.weights_version()) {
-        for (size_t m = 0; m < s.session.packed().size(); ++m) e.renderer.set_weights(m, s.session.packed()[m]);
-        e.uploaded_weights = s.session.weights_version();
-      }
-      if (e.uploaded_colors != s.session.colors_version()) {
-        for (size_t m = 0; m < s.session.colors().size(); ++m) e.renderer.set_colors(m, s.session.colors()[m]);
-        e.uploaded_colors = s.session.colors_version();
-      }
-    }
+// The panels, one call each, then ImGui's draw lists.
+void gui(Run& r) {
+  EditorState& s = r.editor->state;
+  ui::draw_scene_panel(s);
+  ui::draw_file_panel(s);
+  ui::draw_view_panel(s);
+  ui::draw_weights_panel(s);
+  ui::draw_skeleton_panel(s);
+  ui::draw_timeline_panel(s);
+  ui::draw_joint_inspector_panel(s);
+  ui::draw_vertex_inspector_panel(s);
+  ImGui::Render();
+  r.ui_done = glfwGetTime();
+}
 
-    ui::draw_scene_panel(s);
-    ui::draw_file_panel(s);
-    ui::draw_view_panel(s);
-    ui::draw_weights_panel(s);
-    ui::draw_skeleton_panel(s);
-    ui::draw_timeline_panel(s);
-    ui::draw_joint_inspector_panel(s);
-    ui::draw_vertex_inspector_panel(s);
-    ImGui::Render();
-    ui_done = glfwGetTime();
-
-    glBindFramebuffer(GL_FRAMEBUFFER, 0);
-    glViewport(0, 0, fb_w, fb_h);
-    glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+// The 3D view inside its rectangle, then the panels over everything.
+void display(Run& r) {
+  Editor& e = *r.editor;
+  const EditorState& s = e.state;
+  glBindFramebuffer(GL_FRAMEBUFFER, 0);
+  glViewport(0, 0, r.fb_w, r.fb_h);
+  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  const int vx = static_cast<int>(r.area.x * r.sx), vw = static_cast<int>(r.area.width * r.sx);
+  const int vh = static_cast<int>(r.area.height * r.sy), vy = r.fb_h - static_cast<int>(r.area.y * r.sy) - vh;
+  glViewport(vx, vy, vw, vh);
+  glEnable(GL_SCISSOR_TEST);
+  glScissor(vx, vy, vw, vh);
+  render::DrawOptions options;
+  options.look_through(s.camera, r.area.width / r.area.height);
+  options.show_grid = s.show_grid;
+  options.show_bones = s.show_bones;
+  options.xray = s.xray;
+  options.wireframe = s.wireframe;
+  options.selected_joint = s.selected_joint();
+  if (s.session.loaded()) {
+    e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
+  } else {
+    glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    const int vx = static_cast<int>(area.x * sx), vw = static_cast<int>(area.width * sx);
-    const int vh = static_cast<int>(area.height * sy), vy = fb_h - static_cast<int>(area.y * sy) - vh;
-    glViewport(vx, vy, vw, vh);
-    glEnable(GL_SCISSOR_TEST);
-    glScissor(vx, vy, vw, vh);
-    render::DrawOptions options;
-    options.look_through(s.camera, viewport.x / viewport.y);
-    options.show_grid = s.show_grid;
-    options.show_bones = s.show_bones;
-    options.xray = s.xray;
-    options.wireframe = s.wireframe;
-    options.selected_joint = s.selected_joint();
-    if (s.session.loaded()) {
-      e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
-    } else {
-      glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
-      glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-    }
-    glDisable(GL_SCISSOR_TEST);
-    glViewport(0, 0, fb_w, fb_h);
-    ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
-    if (args.timing && initial_applied) {
-      const double submitted = glfwGetTime();
-      glFinish();
-      if (own_ms.size() < own_ms.capacity()) {
-        own_ms.push_back((ui_done - frame_start) * 1000.0);
-        submit_ms.push_back((submitted - ui_done) * 1000.0);
-        total_ms.push_back((glfwGetTime() - frame_start) * 1000.0);
-      }
-    }
-    ++frame;
-    const bool last_frame = args.frames > 0 && frame >= args.frames && !s.loader.busy();
-    if (last_frame && !args.screenshot.empty()) {
-      std::vector<uint8_t> pixels;
-      glReadBuffer(GL_BACK);
-      render::read_pixels_top_down(fb_w, fb_h, &pixels);
-      std::string png;
-      error = render::encode_png(fb_w, fb_h, pixels, &png)
-                  ? write_output(args.screenshot, png, s.session.rig().source_files)
-                  : "cannot encode '" + args.screenshot + "'";
-      if (!error.empty()) {
-        std::fprintf(stderr, "rigscope: %s\n", error.c_str());
-        return 2;
-      }
-    }
-    glfwSwapBuffers(window);
-    if (ImGui::GetIO().WantSaveIniSettings) {
-      save_settings(ini, s.session.rig().source_files);
-      ImGui::GetIO().WantSaveIniSettings = false;
-    }
-    if (args.on_frame && initial_applied) args.on_frame(frame);
-    if (last_frame) break;
   }
-  if (args.timing) print_timing(own_ms, submit_ms, total_ms);
-  save_settings(ini, s.session.rig().source_files);
+  glDisable(GL_SCISSOR_TEST);
+  glViewport(0, 0, r.fb_w, r.fb_h);
+  ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
+}
+
+// With --timing: this frame's three figures, into the buffers sized at start.
+void record_timing(Run& r) {
+  if (!r.args.timing || !r.initial_applied) return;
+  const double submitted = glfwGetTime();
+  glFinish();
+  if (r.own_ms.size() >= r.own_ms.capacity()) return;
+  r.own_ms.push_back((r.ui_done - r.frame_start) * 1000.0);
+  r.submit_ms.push_back((submitted - r.ui_done) * 1000.0);
+  r.total_ms.push_back((glfwGetTime() - r.frame_start) * 1000.0);
+}
+
+// The screenshot of the last smoke frame, the swap, the layout when ImGui asks, and the test
+// hook. Sets `*last` on the last frame. Returns 0, or 2 after one line when the screenshot fails.
+int finish_frame(Run& r, bool* last) {
+  const EditorState& s = r.editor->state;
+  ++r.frame;
+  *last = r.args.frames > 0 && r.frame >= r.args.frames && !s.loader.busy();
+  if (*last && !r.args.screenshot.empty()) {
+    std::vector<uint8_t> pixels;
+    glReadBuffer(GL_BACK);
+    render::read_pixels_top_down(r.fb_w, r.fb_h, &pixels);
+    std::string png;
+    const std::string error = render::encode_png(r.fb_w, r.fb_h, pixels, &png)
+                                  ? write_output(r.args.screenshot, png, s.session.rig().source_files)
+                                  : "cannot encode '" + r.args.screenshot + "'";
+    if (!error.empty()) {
+      std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+      return 2;
+    }
+  }
+  glfwSwapBuffers(r.window);
+  if (ImGui::GetIO().WantSaveIniSettings) {
+    save_settings(r.ini, s.session.rig().source_files);
+    ImGui::GetIO().WantSaveIniSettings = false;
+  }
+  if (r.args.on_frame && r.initial_applied) r.args.on_frame(r.frame);
+  return 0;
+}
+
+}  // namespace
+
+int run_editor(const EditorArgs& args) {
+  Run r(args);
+  if (const int failed = initialise(r)) return failed;
+  bool last = false;
+  while (!last && !glfwWindowShouldClose(r.window)) {
+    update(r);
+    gui(r);
+    display(r);
+    record_timing(r);
+    if (const int failed = finish_frame(r, &last)) return failed;
+  }
+  if (args.timing) print_timing(r.own_ms, r.submit_ms, r.total_ms);
+  save_settings(r.ini, r.editor->state.session.rig().source_files);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
-  return (args.frames > 0 && first_load_failed) ? 2 : 0;
+  return (args.frames > 0 && r.first_load_failed) ? 2 : 0;
 }
 
 }  // namespace app
