@@ -25,11 +25,6 @@ mode_t mode_for(const std::string& path) {
   return 0666 & ~mask;
 }
 
-std::string folder_of(const std::string& path) {
-  const size_t slash = path.rfind('/');
-  return slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-}
-
 // Writes one part to a new temporary file, flushed to disk. Returns its name, or sets `*error`.
 std::string write_temp(const FilePart& part, std::string* error) {
   std::string temp;

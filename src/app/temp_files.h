@@ -13,6 +13,10 @@ namespace app {
 // The marker between an output's file name and the writer's process id in a temporary name.
 inline constexpr const char* kTempMarker = ".rigscope-tmp-";
 
+// The folder part of `path` ("." for a bare name, "/" for a file in the root): where its
+// temporary files go and whose entry a rename changes.
+std::string folder_of(const std::string& path);
+
 // Installs the handlers for SIGINT, SIGTERM and SIGHUP (remove every live temporary file, print
 // "rigscope: interrupted (SIG...)" on stderr, then die of the same signal, so the shell sees it)
 // and ignores SIGXFSZ and SIGPIPE, so that a file size limit or a closed pipe is a failed write
