@@ -13,6 +13,7 @@
 #include "rig/sampler.h"
 #include "rig/schemes.h"
 #include "rig/skinning.h"
+#include "rig/skinning_methods.h"
 
 namespace fuzz {
 
@@ -37,10 +38,10 @@ inline void exercise(const rig::Rig& rig) {
   std::vector<std::vector<rig::PackedWeights>> packed(rig.meshes.size());
   const rig::CandidateSet candidates = rig::make_candidates(s, rig::Candidates::kBones);
   for (size_t m = 0; m < rig.meshes.size(); ++m) {
-    for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
-      weights[m].push_back(rig::compute_weights(scheme, rig.meshes[m], candidates));
+    for (const rig::SchemeInfo& scheme : rig::schemes()) {
+      weights[m].push_back(rig::compute_weights(scheme.id, rig.meshes[m], candidates));
       for (const rig::Influence& i : weights[m].back().influences)
-        if (scheme != rig::Scheme::kAuthored && !std::isfinite(i.weight)) fail("a computed weight is not finite");
+        if (scheme.work != rig::SchemeWork::kFile && !std::isfinite(i.weight)) fail("a computed weight is not finite");
       packed[m].emplace_back();
       rig::pack_weights(weights[m].back(), &packed[m].back());
     }
@@ -69,8 +70,9 @@ inline void exercise(const rig::Rig& rig) {
         for (size_t k = 0; k < weights[m].size(); ++k) {
           rig::skin_linear_blend(pose.skinning().data(), s.joint_count(), weights[m][k], mesh.positions.data(),
                                  mesh.normals.data(), mesh.vertex_count(), p.data(), n.data());
-          rig::skin_packed(pose.skinning().data(), packed[m][k], mesh.positions.data(), mesh.normals.data(),
-                           mesh.vertex_count(), p.data(), n.data());
+          for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
+            method.skin(pose.skinning().data(), packed[m][k], mesh.positions.data(), mesh.normals.data(),
+                        mesh.vertex_count(), p.data(), n.data());
         }
       }
     }

@@ -1,5 +1,6 @@
 # src/rig: core data and algorithms (C++17 + GLM only).
 add_library(rigscope_rig STATIC
+  rig/candidates.cpp
   rig/clip.cpp
   rig/demo_rig.cpp
   rig/diagnostics.cpp
@@ -15,9 +16,12 @@ add_library(rigscope_rig STATIC
   rig/sampler.cpp
   rig/sampling_lanes.cpp
   rig/synthetic_rig.cpp
+  rig/scheme_nearest.cpp
+  rig/scheme_two_bone.cpp
   rig/schemes.cpp
   rig/skeleton.cpp
   rig/skinning.cpp
+  rig/skinning_methods.cpp
   rig/transform.cpp
   rig/weight_stats.cpp
   rig/weights.cpp)
@@ -64,12 +68,15 @@ add_library(rigscope_render STATIC
   render/picking.cpp
   render/scene_renderer.cpp
   render/shader_source.cpp
-  render/vertex_colors.cpp)
+  render/vertex_colors.cpp
+  render/view_mode_colors.cpp
+  render/view_modes.cpp)
 target_link_libraries(rigscope_render PUBLIC rigscope_rig glad PRIVATE PkgConfig::STB rigscope_warnings)
 target_compile_definitions(rigscope_render PRIVATE RIGSCOPE_SOURCE_SHADER_DIR="${PROJECT_SOURCE_DIR}/shaders")
 
 # The shaders are read at run time from "shaders" next to the executable: keep a copy there.
-file(GLOB rigscope_shader_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag)
+file(GLOB rigscope_shader_files CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/shaders/*.vert ${PROJECT_SOURCE_DIR}/shaders/*.frag
+  ${PROJECT_SOURCE_DIR}/shaders/*.glsl)
 set(rigscope_shader_copies "")
 foreach(shader IN LISTS rigscope_shader_files)
   get_filename_component(name ${shader} NAME)

@@ -38,6 +38,7 @@ rigscope_test(rig_tests
     rig/mat4_product_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
+    rig/skinning_methods_test.cpp
     rig/skinning_test.cpp
     rig/synthetic_rig_test.cpp
     rig/transform_test.cpp
@@ -88,6 +89,7 @@ rigscope_test(app_tests
     app/temp_files_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
+    render/view_modes_test.cpp
   LIBS rigscope_app assimp::assimp)
 add_dependencies(app_tests rigscope)
 
@@ -124,8 +126,9 @@ rigscope_render_test(RenderArm.BonesShowThroughTheMeshWithXray)
 rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
 rigscope_render_test(Views/RenderBaseline.*)
-rigscope_render_test(RenderErrors.ABrokenShaderNamesFileAndLineAndExitsTwo)
+rigscope_render_test(RenderErrors.*)
 rigscope_render_test(EditorErrors.*)
+rigscope_render_test(EditorTables.*)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 

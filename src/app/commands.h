@@ -4,8 +4,9 @@
 
 #include <string>
 
-#include "render/vertex_colors.h"
+#include "render/view_modes.h"
 #include "rig/schemes.h"
+#include "rig/skinning_methods.h"
 #include "session/camera_view.h"
 
 namespace app {
@@ -39,6 +40,7 @@ struct RenderArgs {
   rig::Scheme scheme = rig::Scheme::kAuthored;
   rig::Candidates candidates = rig::Candidates::kBones;
   render::ViewMode view = render::ViewMode::kShaded;
+  rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   std::string joint;        // selected joint by name ("" = none; heatmaps need one)
   int animation_index = 0;  // clip to pose; ignored for a rig without clips unless set
   bool animation_index_set = false;

@@ -170,12 +170,12 @@ void save_settings(const std::string& path, const std::vector<std::string>& inpu
   }
 }
 
-// The command line's initial selection, scheme and view, applied once the first model is in.
+// The command line's initial selection, scheme, view and skinning method, applied once the first
+// model is in.
 void apply_initial_state(const EditorArgs& args, EditorState* s) {
-  rig::Scheme scheme;
-  if (rig::parse_scheme(args.scheme, &scheme) && scheme != rig::Scheme::kAuthored) switch_scheme(s, scheme);
-  render::ViewMode mode;
-  if (render::parse_view_mode(args.view, &mode)) s->session.set_view_mode(mode);
+  if (args.scheme != s->session.scheme()) switch_scheme(s, args.scheme);
+  s->session.set_view_mode(args.view);
+  s->session.set_skinning_method(args.skinning);
   if (!args.joint.empty()) select_joint(s, rig::find_joint(s->session.rig().skeleton, args.joint));
   s->playback.set_playing(args.play);
   s->show_bones = args.bones;
@@ -373,6 +373,7 @@ void display(Run& r) {
   options.xray = s.xray;
   options.wireframe = s.wireframe;
   options.selected_joint = s.selected_joint();
+  options.skinning_method = s.session.skinning_method();
   if (s.session.loaded()) {
     e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
   } else {

@@ -4,6 +4,10 @@
 #include <functional>
 #include <string>
 
+#include "render/view_modes.h"
+#include "rig/schemes.h"
+#include "rig/skinning_methods.h"
+
 namespace app {
 
 struct EditorArgs {
@@ -13,8 +17,9 @@ struct EditorArgs {
   std::string screenshot;  // with frames: write the last frame's window as a PNG here
   // Initial state, as the panels would set it.
   std::string joint;  // selected joint by name ("" none)
-  std::string scheme = "authored";
-  std::string view = "shaded";
+  rig::Scheme scheme = rig::Scheme::kAuthored;
+  render::ViewMode view = render::ViewMode::kShaded;
+  rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   bool play = false;
   bool bones = true;       // bone gizmos (and their hover names) shown at start
   float fixed_step_s = 0;  // > 0: playback advances this much per frame instead of by wall time

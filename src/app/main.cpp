@@ -1,4 +1,6 @@
-// rigscope's command line: subcommands parsed with CLI11.
+// rigscope's command line: subcommands parsed with CLI11. The names --scheme, --view and
+// --skinning accept, and their --help text, come from the tables of rig/schemes.h,
+// render/view_modes.h and rig/skinning_methods.h.
 
 #include <algorithm>
 #include <cctype>
@@ -12,6 +14,9 @@
 #include "app/commands.h"
 #include "app/editor.h"
 #include "app/temp_files.h"
+#include "render/view_modes.h"
+#include "rig/schemes.h"
+#include "rig/skinning_methods.h"
 #include "session/rig_source.h"
 #include "session/size_limits.h"
 
@@ -19,18 +24,26 @@ namespace {
 
 const std::map<std::string, rig::Candidates> kCandidateNames = {{"bones", rig::Candidates::kBones},
                                                                 {"all", rig::Candidates::kAllJoints}};
-const std::map<std::string, rig::Scheme> kSchemeNames = {
-    {"authored", rig::Scheme::kAuthored}, {"nearest", rig::Scheme::kNearest}, {"two-bone", rig::Scheme::kTwoBone}};
-
-const std::map<std::string, render::ViewMode> kViewNames = {{"shaded", render::ViewMode::kShaded},
-                                                            {"heatmap", render::ViewMode::kHeatmap},
-                                                            {"dominant", render::ViewMode::kDominant},
-                                                            {"influences", render::ViewMode::kInfluences},
-                                                            {"weight-sum", render::ViewMode::kWeightSum}};
 const std::map<std::string, session::CameraView> kCameraNames = {{"three-quarter", session::CameraView::kThreeQuarter},
                                                                  {"front", session::CameraView::kFront},
                                                                  {"side", session::CameraView::kSide},
                                                                  {"top", session::CameraView::kTop}};
+
+// The names of a table's rows and their ids.
+template <class Row, size_t N>
+auto names_of(const std::array<Row, N>& rows) {
+  std::map<std::string, decltype(Row::id)> names;
+  for (const Row& row : rows) names[row.name] = row.id;
+  return names;
+}
+
+// "TOPIC: NAME (what it is), NAME (...)" for --help, in table order; `what` gives a row's text.
+template <class Row, size_t N, class What>
+std::string described(const char* topic, const std::array<Row, N>& rows, What what) {
+  std::string out = std::string(topic) + ":";
+  for (const Row& row : rows) out += std::string(&row == rows.data() ? " " : ", ") + row.name + " (" + what(row) + ")";
+  return out;
+}
 
 // Accepts the names in `names` (any case) and stores their values. --help and the error for any
 // other word list the names alone: CLI11's own text would print the enum values, single bytes, as
@@ -50,20 +63,118 @@ CLI::Validator one_of(const std::map<std::string, T>& names) {
       shown);
 }
 
-// The options several subcommands share, defined once.
+// The options several subcommands share, defined once. `prefix` starts the help text ("Editor: ").
 void add_source(CLI::App* cmd, std::string* source) {
   cmd->add_option("FILE", *source, "Model file, demo:arm / demo:mannequin / demo:tentacle, or synthetic:VxJ")
       ->capture_default_str();
 }
-void add_scheme(CLI::App* cmd, rig::Scheme* scheme, const char* default_name) {
-  cmd->add_option("--scheme", *scheme, "Weighting scheme: authored, nearest or two-bone")
-      ->transform(one_of(kSchemeNames))
-      ->default_str(default_name);
+void add_scheme(CLI::App* cmd, rig::Scheme* scheme, const std::string& prefix) {
+  const std::string help =
+      prefix + described("Weighting scheme", rig::schemes(), [](const rig::SchemeInfo& r) { return r.summary; });
+  cmd->add_option("--scheme", *scheme, help)
+      ->transform(one_of(names_of(rig::schemes())))
+      ->default_str(rig::to_string(*scheme));
+}
+void add_view(CLI::App* cmd, render::ViewMode* view, const std::string& prefix) {
+  const std::string help = prefix + described("What the mesh colour shows", render::view_modes(),
+                                              [](const render::ViewModeInfo& r) { return r.label; });
+  cmd->add_option("--view", *view, help)
+      ->transform(one_of(names_of(render::view_modes())))
+      ->default_str(render::to_string(*view));
+}
+void add_skinning(CLI::App* cmd, rig::SkinningMethod* method, const std::string& prefix) {
+  const std::string help = prefix + described("Skinning method", rig::skinning_methods(),
+                                              [](const rig::SkinningMethodInfo& r) { return r.summary; });
+  cmd->add_option("--skinning", *method, help)
+      ->transform(one_of(names_of(rig::skinning_methods())))
+      ->default_str(rig::to_string(*method));
 }
 void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
   cmd->add_option("--candidates", *candidates, "Joints the computed schemes may bind to: bones or all")
       ->transform(one_of(kCandidateNames))
       ->default_str("bones");
+}
+
+// The editor's options, on the top-level command (no subcommand opens the editor).
+void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* window_size) {
+  editor->source = session::kDefaultSource;
+  cli->add_option("FILE", editor->source, "Model file to open in the editor, or demo:arm / demo:mannequin")
+      ->capture_default_str();
+  cli->add_option("--frames", editor->frames, "Editor: exit after N frames (0: run until closed)")
+      ->capture_default_str();
+  cli->add_option("--screenshot", editor->screenshot, "Editor, with --frames: save the last frame as a PNG");
+  cli->add_option("--joint", editor->joint, "Editor: select this joint at start");
+  add_scheme(cli, &editor->scheme, "Editor, at start: ");
+  add_view(cli, &editor->view, "Editor, at start: ");
+  add_skinning(cli, &editor->skinning, "Editor, at start: ");
+  cli->add_flag("--play", editor->play, "Editor: start playing");
+  cli->add_flag("!--no-bones", editor->bones, "Editor: start with the bone gizmos hidden");
+  cli->add_option("--window-size", *window_size, "Editor: window size W,H in pixels")->capture_default_str();
+  cli->add_flag("--timing", editor->timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");
+}
+
+CLI::App* add_inspect_command(CLI::App* cli, app::InspectArgs* inspect) {
+  inspect->source = session::kDefaultSource;
+  CLI::App* cmd = cli->add_subcommand("inspect", "Print meshes, joints, clips, weight statistics and warnings");
+  add_source(cmd, &inspect->source);
+  cmd->add_flag("--json", inspect->json, "Print JSON instead of text");
+  add_candidates(cmd, &inspect->candidates);
+  return cmd;
+}
+
+CLI::App* add_weights_command(CLI::App* cli, app::WeightsArgs* weights) {
+  weights->source = session::kDefaultSource;
+  CLI::App* cmd = cli->add_subcommand("weights", "Write every vertex's weights under one scheme as JSON");
+  add_source(cmd, &weights->source);
+  add_scheme(cmd, &weights->scheme, "");
+  add_candidates(cmd, &weights->candidates);
+  cmd->add_option("--output,-o", weights->output, "JSON file to write")->required();
+  return cmd;
+}
+
+CLI::App* add_render_command(CLI::App* cli, app::RenderArgs* render, std::string* resolution) {
+  render->source = session::kDefaultSource;
+  CLI::App* cmd =
+      cli->add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
+  add_source(cmd, &render->source);
+  cmd->add_option("--output,-o", render->output, "PNG file to write")->required();
+  cmd->add_option("--resolution", *resolution, "Image size W,H in pixels")->capture_default_str();
+  add_scheme(cmd, &render->scheme, "");
+  add_candidates(cmd, &render->candidates);
+  add_view(cmd, &render->view, "");
+  add_skinning(cmd, &render->skinning, "");
+  cmd->add_option("--joint", render->joint, "Selected joint (by name): the heatmap's joint, highlighted bones");
+  cmd->add_option("--animation-index", render->animation_index, "Clip to pose (0-based)")->capture_default_str();
+  cmd->add_option("--animation-time", render->animation_time_s, "Time in the clip, seconds (clamped to the clip)")
+      ->capture_default_str();
+  cmd->add_flag("--bones", render->bones, "Draw bone gizmos");
+  cmd->add_flag("--xray", render->xray, "Draw bones over the mesh");
+  cmd->add_flag("--wireframe", render->wireframe, "Draw triangle edges over the mesh");
+  cmd->add_flag("--bind-pose", render->bind_pose, "Draw the bind pose instead of the clip");
+  cmd->add_flag("!--no-grid", render->grid, "Hide the ground grid");
+  cmd->add_flag("!--show-zero-weight", render->dark_zero, "Heatmap: paint zero-weight vertices blue, not dark");
+  cmd->add_option("--camera", render->camera, "Camera direction")
+      ->transform(one_of(kCameraNames))
+      ->default_str("three-quarter");
+  return cmd;
+}
+
+CLI::App* add_export_command(CLI::App* cli, app::ExportArgs* exporting) {
+  exporting->source = session::kDefaultSource;
+  CLI::App* cmd =
+      cli->add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
+  add_source(cmd, &exporting->source);
+  cmd->add_option("--output,-o", exporting->output, "File to write")->required();
+  cmd->add_option("--format", exporting->format, "Assimp export id (default: from the extension)");
+  return cmd;
+}
+
+// Parses "W,H" of `option` into `width` and `height`; prints the reason and returns false when
+// it is not a valid size.
+bool image_size(const char* option, const std::string& text, int* width, int* height) {
+  const std::string error = session::parse_image_size(option, text, width, height);
+  if (!error.empty()) std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+  return error.empty();
 }
 
 }  // namespace
@@ -75,73 +186,16 @@ int main(int argc, char** argv) {
       "Without a subcommand it opens the editor on FILE (default demo:arm)."};
   cli.require_subcommand(0, 1);
   app::EditorArgs editor;
-  editor.source = session::kDefaultSource;
-  cli.add_option("FILE", editor.source, "Model file to open in the editor, or demo:arm / demo:mannequin")
-      ->capture_default_str();
-  cli.add_option("--frames", editor.frames, "Editor: exit after N frames (0: run until closed)")->capture_default_str();
-  cli.add_option("--screenshot", editor.screenshot, "Editor, with --frames: save the last frame as a PNG");
-  cli.add_option("--joint", editor.joint, "Editor: select this joint at start");
-  cli.add_option("--scheme", editor.scheme, "Editor: weighting scheme at start")
-      ->check(CLI::IsMember({"authored", "nearest", "two-bone"}))
-      ->capture_default_str();
-  cli.add_option("--view", editor.view, "Editor: view mode at start")
-      ->check(CLI::IsMember({"shaded", "heatmap", "dominant", "influences", "weight-sum"}))
-      ->capture_default_str();
-  cli.add_flag("--play", editor.play, "Editor: start playing");
-  cli.add_flag("!--no-bones", editor.bones, "Editor: start with the bone gizmos hidden");
-  std::string window_size = "1400,900";
-  cli.add_option("--window-size", window_size, "Editor: window size W,H in pixels")->capture_default_str();
-  cli.add_flag("--timing", editor.timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");
-
+  std::string window_size = "1400,900", resolution = "800,600";
+  add_editor_options(&cli, &editor, &window_size);
   app::InspectArgs inspect;
-  inspect.source = session::kDefaultSource;
-  CLI::App* inspect_cmd = cli.add_subcommand("inspect", "Print meshes, joints, clips, weight statistics and warnings");
-  add_source(inspect_cmd, &inspect.source);
-  inspect_cmd->add_flag("--json", inspect.json, "Print JSON instead of text");
-  add_candidates(inspect_cmd, &inspect.candidates);
-
+  CLI::App* inspect_cmd = add_inspect_command(&cli, &inspect);
   app::WeightsArgs weights;
-  weights.source = session::kDefaultSource;
-  CLI::App* weights_cmd = cli.add_subcommand("weights", "Write every vertex's weights under one scheme as JSON");
-  add_source(weights_cmd, &weights.source);
-  add_scheme(weights_cmd, &weights.scheme, "two-bone");
-  add_candidates(weights_cmd, &weights.candidates);
-  weights_cmd->add_option("--output,-o", weights.output, "JSON file to write")->required();
-
+  CLI::App* weights_cmd = add_weights_command(&cli, &weights);
   app::RenderArgs render;
-  render.source = session::kDefaultSource;
-  std::string resolution = "800,600";
-  CLI::App* render_cmd =
-      cli.add_subcommand("render", "Draw one frame offscreen and write a PNG (needs a display or xvfb-run)");
-  add_source(render_cmd, &render.source);
-  render_cmd->add_option("--output,-o", render.output, "PNG file to write")->required();
-  render_cmd->add_option("--resolution", resolution, "Image size W,H in pixels")->capture_default_str();
-  add_scheme(render_cmd, &render.scheme, "authored");
-  add_candidates(render_cmd, &render.candidates);
-  render_cmd->add_option("--view", render.view, "What the mesh colour shows")
-      ->transform(one_of(kViewNames))
-      ->default_str("shaded");
-  render_cmd->add_option("--joint", render.joint, "Selected joint (by name): the heatmap's joint, highlighted bones");
-  render_cmd->add_option("--animation-index", render.animation_index, "Clip to pose (0-based)")->capture_default_str();
-  render_cmd->add_option("--animation-time", render.animation_time_s, "Time in the clip, seconds (clamped to the clip)")
-      ->capture_default_str();
-  render_cmd->add_flag("--bones", render.bones, "Draw bone gizmos");
-  render_cmd->add_flag("--xray", render.xray, "Draw bones over the mesh");
-  render_cmd->add_flag("--wireframe", render.wireframe, "Draw triangle edges over the mesh");
-  render_cmd->add_flag("--bind-pose", render.bind_pose, "Draw the bind pose instead of the clip");
-  render_cmd->add_flag("!--no-grid", render.grid, "Hide the ground grid");
-  render_cmd->add_flag("!--show-zero-weight", render.dark_zero, "Heatmap: paint zero-weight vertices blue, not dark");
-  render_cmd->add_option("--camera", render.camera, "Camera direction")
-      ->transform(one_of(kCameraNames))
-      ->default_str("three-quarter");
-
+  CLI::App* render_cmd = add_render_command(&cli, &render, &resolution);
   app::ExportArgs exporting;
-  exporting.source = session::kDefaultSource;
-  CLI::App* export_cmd =
-      cli.add_subcommand("export", "Write the rig through Assimp's exporters (glb, gltf, dae, fbx, assbin)");
-  add_source(export_cmd, &exporting.source);
-  export_cmd->add_option("--output,-o", exporting.output, "File to write")->required();
-  export_cmd->add_option("--format", exporting.format, "Assimp export id (default: from the extension)");
+  CLI::App* export_cmd = add_export_command(&cli, &exporting);
 
   try {
     cli.parse(argc, argv);
@@ -160,22 +214,12 @@ int main(int argc, char** argv) {
     if (*weights_cmd) return app::run_weights(weights);
     if (*export_cmd) return app::run_export(exporting);
     if (*render_cmd) {
-      if (const std::string error =
-              session::parse_image_size("--resolution", resolution, &render.width, &render.height);
-          !error.empty()) {
-        std::fprintf(stderr, "rigscope: %s\n", error.c_str());
-        return app::kExitBadInput;
-      }
+      if (!image_size("--resolution", resolution, &render.width, &render.height)) return app::kExitBadInput;
       render.animation_index_set = render_cmd->count("--animation-index") > 0;
       return app::run_render(render);
     }
     if (*inspect_cmd) return app::run_inspect(inspect);
-    if (const std::string error =
-            session::parse_image_size("--window-size", window_size, &editor.width, &editor.height);
-        !error.empty()) {
-      std::fprintf(stderr, "rigscope: %s\n", error.c_str());
-      return app::kExitBadInput;
-    }
+    if (!image_size("--window-size", window_size, &editor.width, &editor.height)) return app::kExitBadInput;
     return app::run_editor(editor);
   } catch (const std::bad_alloc&) {
     std::fprintf(stderr, "rigscope: needs more memory than is available\n");

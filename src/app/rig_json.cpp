@@ -54,8 +54,12 @@ json to_json(const InspectReport& report) {
   json schemes = json::object();
   for (const SchemeReport& sr : report.schemes) {
     json js = stats_json(sr.stats, s);
+    const rig::SchemeInfo& row = rig::scheme_info(sr.scheme);
     js["compute_ms"] = sr.compute_ms;
-    schemes[rig::to_string(sr.scheme)] = js;
+    js["label"] = row.label;
+    js["work"] = rig::to_string(row.work);
+    js["slow"] = row.slow;
+    schemes[row.name] = js;
   }
   json warnings = json::array();
   for (const rig::Diagnostic& d : r.warnings) warnings.push_back({{"code", d.code}, {"message", d.message}});
@@ -68,7 +72,7 @@ json to_json(const InspectReport& report) {
           {"meshes", meshes},
           {"joints", joints},
           {"clips", clips},
-          {"candidates", report.candidates == rig::Candidates::kBones ? "bones" : "all"},
+          {"candidates", rig::to_string(report.candidates)},
           {"candidate_joints", report.candidate_count},
           {"schemes", schemes},
           {"missing", missing},
@@ -94,7 +98,7 @@ std::string weights_json_text(const rig::Rig& r, rig::Scheme scheme, rig::Candid
   names.reserve(r.skeleton.names.size());
   for (const std::string& name : r.skeleton.names) names.push_back(scalar(name));
   std::string out = "{\n \"candidates\": ";
-  out += scalar(candidates == rig::Candidates::kBones ? "bones" : "all");
+  out += scalar(rig::to_string(candidates));
   out += ",\n \"meshes\": ";
   if (r.meshes.empty()) out += "[]";
   for (size_t m = 0; m < r.meshes.size(); ++m) {

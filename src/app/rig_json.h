@@ -15,7 +15,8 @@ namespace app {
 
 // The inspect report as JSON: "source", "meshes", "joints" (name, parent index, bone flag),
 // "clips" (duration_s, duration_ticks, ticks_per_second, ticks_per_second_raw, channels),
-// "schemes" (per scheme its statistics and "dominant" {joint name: vertices}), "warnings".
+// "schemes" (keyed by each row's name of rig::schemes(): its statistics, "dominant" {joint name:
+// vertices}, "compute_ms", the row's "label", "work" and "slow"), "missing", "warnings".
 nlohmann::json to_json(const session::InspectReport& report);
 
 // Every mesh's vertices with their bind position (model space) and influences as

@@ -9,14 +9,18 @@
 namespace render {
 
 bool SceneRenderer::init(const std::string& shader_dir, std::string* error) {
-  if (!mesh_program_.load(shader_dir, "skinned.vert", "skinned.frag", error)) return false;
+  for (const rig::SkinningMethodInfo& row : rig::skinning_methods()) {
+    MeshProgram& p = mesh_programs_[static_cast<size_t>(row.id)];
+    const std::vector<std::string> vertex_files = {"skinned.vert", row.shader_file};
+    if (!p.program.load(shader_dir, vertex_files, "skinned.frag", error)) return false;
+    p.u_vp = p.program.uniform("u_view_projection");
+    p.u_skinning = p.program.uniform("u_skinning");
+    p.u_skin = p.program.uniform("u_skin");
+    p.u_light = p.program.uniform("u_light_dir");
+    p.u_flat = p.program.uniform("u_flat");
+    p.u_flat_color = p.program.uniform("u_flat_color");
+  }
   if (!flat_program_.load(shader_dir, "flat.vert", "flat.frag", error)) return false;
-  u_mesh_vp_ = mesh_program_.uniform("u_view_projection");
-  u_skinning_ = mesh_program_.uniform("u_skinning");
-  u_skin_ = mesh_program_.uniform("u_skin");
-  u_light_ = mesh_program_.uniform("u_light_dir");
-  u_flat_ = mesh_program_.uniform("u_flat");
-  u_flat_color_ = mesh_program_.uniform("u_flat_color");
   u_flat_vp_ = flat_program_.uniform("u_view_projection");
   return true;
 }
@@ -65,18 +69,24 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
     grid_.draw(GL_LINES);
   }
 
-  joints_.upload(skinning.data(), static_cast<int>(skinning.size()));
-  glUseProgram(mesh_program_.id());
-  glUniformMatrix4fv(u_mesh_vp_, 1, GL_FALSE, &vp[0][0]);
+  const rig::SkinningMethodInfo& method = rig::skinning_method_info(o.skinning_method);
+  const MeshProgram& p = mesh_programs_[static_cast<size_t>(method.id)];
+  switch (method.palette) {
+    case rig::JointPalette::kSkinningMatrices:
+      joints_.upload(skinning.data(), static_cast<int>(skinning.size()));
+      break;
+  }
+  glUseProgram(p.program.id());
+  glUniformMatrix4fv(p.u_vp, 1, GL_FALSE, &vp[0][0]);
   joints_.bind(0);
-  glUniform1i(u_skinning_, 0);
-  glUniform1i(u_skin_, skinning.empty() ? 0 : 1);
-  glUniform3fv(u_light_, 1, &o.light_dir[0]);
-  glUniform1i(u_flat_, 0);
+  glUniform1i(p.u_skinning, 0);
+  glUniform1i(p.u_skin, skinning.empty() ? 0 : 1);
+  glUniform3fv(p.u_light, 1, &o.light_dir[0]);
+  glUniform1i(p.u_flat, 0);
   for (const GpuMesh& m : meshes_) m.draw();
   if (o.wireframe) {
-    glUniform1i(u_flat_, 1);
-    glUniform4f(u_flat_color_, 0.05f, 0.05f, 0.05f, 1.0f);
+    glUniform1i(p.u_flat, 1);
+    glUniform4f(p.u_flat_color, 0.05f, 0.05f, 0.05f, 1.0f);
     glPolygonMode(GL_FRONT_AND_BACK, GL_LINE);
     glEnable(GL_POLYGON_OFFSET_LINE);
     glPolygonOffset(-1.0f, -1.0f);

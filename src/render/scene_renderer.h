@@ -1,8 +1,10 @@
 #pragma once
 // Draws a rig: GPU-skinned meshes coloured by the view mode, a ground grid, and bone gizmos
-// (optionally through the mesh). Owns every GL resource it draws with, sized at load; a frame
-// allocates nothing. Needs a current GL 3.3 context.
+// (optionally through the mesh). One mesh program per row of the skinning-method table, all
+// compiled at init. Owns every GL resource it draws with, sized at load; a frame allocates
+// nothing. Needs a current GL 3.3 context.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -15,6 +17,7 @@
 #include "render/gpu_mesh.h"
 #include "render/orbit_camera.h"
 #include "rig/rig.h"
+#include "rig/skinning_methods.h"
 
 namespace render {
 
@@ -28,6 +31,7 @@ struct DrawOptions {
   bool xray = false;       // bones drawn over the mesh instead of depth-tested
   bool wireframe = false;  // triangle edges over the shaded mesh
   int selected_joint = -1;
+  rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
 
   // Sets view, projection and a headlight from `camera` for a viewport of `aspect` (width / height).
   void look_through(const OrbitCamera& camera, float aspect) {
@@ -39,7 +43,8 @@ struct DrawOptions {
 
 class SceneRenderer {
  public:
-  // Compiles the programs from `shader_dir`. Returns false with "FILE:LINE: message" lines.
+  // Compiles the programs from `shader_dir`: skinned.vert with each skinning method's file, and
+  // the flat one. Returns false with "FILE:LINE: message" lines.
   bool init(const std::string& shader_dir, std::string* error);
   // Creates the GPU meshes and buffers for `rig` (its meshes' authored weights are uploaded
   // until set_weights replaces them). Allocates; call per load.
@@ -47,8 +52,8 @@ class SceneRenderer {
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
-  // Draws into the bound framebuffer (viewport set by the caller). `skinning` and `model` hold
-  // one matrix per joint of `skeleton`, from the same pose.
+  // Draws into the bound framebuffer (viewport set by the caller) with options.skinning_method's
+  // program. `skinning` and `model` hold one matrix per joint of `skeleton`, from the same pose.
   void draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning, const std::vector<glm::mat4>& model,
             const DrawOptions& options);
 
@@ -56,8 +61,13 @@ class SceneRenderer {
   const Bounds& bounds() const { return bounds_; }
 
  private:
-  Program mesh_program_, flat_program_;
-  int u_mesh_vp_ = -1, u_skinning_ = -1, u_skin_ = -1, u_light_ = -1, u_flat_ = -1, u_flat_color_ = -1;
+  // A skinning method's mesh program and its uniform locations.
+  struct MeshProgram {
+    Program program;
+    int u_vp = -1, u_skinning = -1, u_skin = -1, u_light = -1, u_flat = -1, u_flat_color = -1;
+  };
+  std::array<MeshProgram, rig::kSkinningMethodCount> mesh_programs_;
+  Program flat_program_;
   int u_flat_vp_ = -1;
   std::vector<GpuMesh> meshes_;
   JointTexture joints_;

@@ -48,17 +48,28 @@ bool read_text_file(const std::string& path, std::string* out, std::string* erro
 }
 
 std::string format_shader_log(const std::string& file, const std::string& log) {
-  static const std::regex mesa(R"(^\s*\d+:(\d+)\(\d+\):\s*(.*)$)");
-  static const std::regex nvidia(R"(^\s*\d+\((\d+)\)\s*:\s*(.*)$)");
+  return format_shader_log(std::vector<ShaderFile>{{file, 1}}, log);
+}
+
+std::string format_shader_log(const std::vector<ShaderFile>& files, const std::string& log) {
+  static const std::regex mesa(R"(^\s*(\d+):(\d+)\(\d+\):\s*(.*)$)");
+  static const std::regex nvidia(R"(^\s*(\d+)\((\d+)\)\s*:\s*(.*)$)");
   std::istringstream in(log);
   std::string line, out;
   while (std::getline(in, line)) {
     if (line.empty()) continue;
     std::smatch m;
     if (std::regex_match(line, m, mesa) || std::regex_match(line, m, nvidia)) {
-      out += file + ":" + m[1].str() + ": " + m[2].str() + "\n";
+      const size_t n = std::stoul(m[1].str().substr(0, 9));
+      long number = std::stol(m[2].str().substr(0, 9));
+      size_t f = n < files.size() ? n : 0;
+      if (n == 0) {
+        while (f + 1 < files.size() && files[f + 1].first_line <= number) ++f;
+        number -= files[f].first_line - 1;
+      }
+      out += files[f].name + ":" + std::to_string(number) + ": " + m[3].str() + "\n";
     } else {
-      out += file + ": " + line + "\n";
+      out += files[0].name + ": " + line + "\n";
     }
   }
   return out;

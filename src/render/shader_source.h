@@ -3,6 +3,7 @@
 // the file and line. No GL calls here.
 
 #include <string>
+#include <vector>
 
 namespace render {
 
@@ -17,5 +18,19 @@ bool read_text_file(const std::string& path, std::string* out, std::string* erro
 // Rewrites a GLSL info log so that each line starts with "FILE:LINE: ". Understands Mesa's
 // "0:12(5): error: ..." and NVIDIA's "0(12) : error ..."; other lines get "FILE: ".
 std::string format_shader_log(const std::string& file, const std::string& log);
+
+// One of several files compiled as one shader: its name as shown in messages and the line at
+// which it starts when the files are numbered as one text (1 for the first).
+struct ShaderFile {
+  std::string name;
+  int first_line = 1;
+};
+
+// The same for a shader compiled from several source strings, in order of first_line. A log
+// line with a source number n > 0 (NVIDIA's "1(12)", which counts lines per string) names
+// files[n] and its line; source 0 with line L, the form of drivers that number lines across
+// the strings (Mesa), names the last file starting at or before L and L's line in it. Lines
+// without a number name files[0]. `files` must not be empty.
+std::string format_shader_log(const std::vector<ShaderFile>& files, const std::string& log);
 
 }  // namespace render

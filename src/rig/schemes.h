@@ -1,67 +1,47 @@
 #pragma once
-// Weighting schemes computed from the skeleton's bind pose: each vertex bound to its nearest
-// joint, or to its two nearest joints by distance. Distances are Euclidean in model space
-// (the seed project measured |offset * v|, which scaled offset matrices distort).
+// The table of weighting schemes: every source of weights a rig can be shown with, one row each.
+// The CLI's --scheme names and --help, the Weights and Vertex panels, inspect (text and JSON),
+// the fuzzer and the tests read this table and nothing else, so a new scheme is its own file
+// (a SchemeFunction) plus one row in schemes.cpp and one enumerator here.
 
+#include <array>
+#include <cstddef>
 #include <cstdint>
 #include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
 
+#include "rig/candidates.h"
 #include "rig/mesh.h"
 #include "rig/nearest_joints.h"
-#include "rig/skeleton.h"
 #include "rig/weights.h"
 
 namespace rig {
 
-// The three sources of weights a rig can be shown with.
+// A scheme's id: its row in schemes(), in table order.
 enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone };
+inline constexpr size_t kSchemeCount = 3;
 
-// Returns "authored", "nearest" or "two-bone".
-const char* to_string(Scheme scheme);
-
-// Parses the names to_string returns; returns false and leaves `out` alone otherwise.
-bool parse_scheme(const std::string& name, Scheme* out);
-
-// Which joints a computed scheme may bind to.
-enum class Candidates : uint8_t {
-  kBones,      // the joints the file binds vertices to (every joint when it binds none)
-  kAllJoints,  // every joint of the skeleton
+// What a scheme needs to compute a vertex's weights.
+enum class SchemeWork : uint8_t {
+  kFile,         // nothing: the weights stored in the file, copied
+  kPerVertex,    // the vertex's own bind position and the candidates: one vertex can be computed alone
+  kGlobalSolve,  // the whole mesh at once (a solve over its surface): no vertex can be computed alone
 };
 
-// Returns the candidate joint indices in ascending order.
-std::vector<uint32_t> candidate_joints(const Skeleton& skeleton, Candidates which);
+// Returns "file", "per-vertex" or "global-solve" (the JSON value of inspect's "work").
+const char* to_string(SchemeWork work);
 
-// Joint positions used by the schemes: candidates[i] sits at positions[i] (model units).
-struct CandidateSet {
-  std::vector<uint32_t> joints;
-  std::vector<glm::vec3> positions;
+// What a scheme computes from: `count` bind positions (model space); the mesh they belong to
+// (its authored weights and triangles), or null when the positions are a lone picked vertex,
+// which only kPerVertex schemes accept; the candidate joints.
+struct SchemeInput {
+  const glm::vec3* positions = nullptr;
+  size_t count = 0;
+  const Mesh* mesh = nullptr;
+  const CandidateSet* candidates = nullptr;
 };
-
-// Builds the candidate set from the bind-time joint positions (bind_joint_positions).
-CandidateSet make_candidates(const Skeleton& skeleton, Candidates which);
-
-// Nearest: every vertex gets weight 1 on the candidate joint nearest to it; ties go to the lower
-// joint index. With no candidate, every vertex gets no influence. Runs on every core with AVX2
-// where available (see nearest_joints.h).
-VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-
-// Two-bone: the two nearest candidates j1, j2 at distances d1 <= d2 get
-// w1 = d2 / (d1 + d2) and w2 = d1 / (d1 + d2). A vertex on a joint gets (1, 0); equal distances
-// (coincident joints included) give (0.5, 0.5); a single candidate gets weight 1. Influences
-// of weight 0 are dropped, so a vertex has one or two influences, always summing to 1.
-VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-
-// compute_nearest and compute_two_bone through the plain one-thread scalar search: the reference
-// their SIMD, multi-threaded path is tested against (same joints, same weights).
-VertexWeights reference_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-
-// Returns the weights of `mesh` under `scheme`: a copy of the authored weights, or the computed
-// ones over `candidates`.
-VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates);
 
 // Working memory of the computed schemes, kept between calls so that switching allocates nothing
 // once the buffers have grown to the mesh.
@@ -69,9 +49,52 @@ struct SchemeScratch {
   std::vector<NearestPair> pairs;
 };
 
+// Computes the weights of every input vertex into `out` (storage reused): weights in [0, 1]
+// summing to 1 per vertex, or no influence where the scheme has nothing to bind to (no
+// candidate). Never throws except std::bad_alloc.
+using SchemeFunction = void (*)(const SchemeInput& input, SchemeScratch* scratch, VertexWeights* out);
+
+// One row of the table.
+struct SchemeInfo {
+  Scheme id;
+  const char* name;     // the CLI's --scheme value and the JSON "scheme" value: lower case, no spaces
+  const char* label;    // for people: panel buttons and headings
+  const char* summary;  // one sentence for --help and the panel's tooltip
+  SchemeWork work;
+  // True when a switch may take longer than a frame (about 16 ms) on a mesh of 50,000 vertices;
+  // the Weights panel marks such a scheme and inspect's JSON says it ("slow").
+  bool slow;
+  SchemeFunction compute;
+};
+
+// The table: kSchemeCount rows, row i has id Scheme(i).
+const std::array<SchemeInfo, kSchemeCount>& schemes();
+
+// The row of `scheme` (any value of the enum).
+const SchemeInfo& scheme_info(Scheme scheme);
+
+// Returns the row's name ("authored", "nearest", "two-bone", ...).
+const char* to_string(Scheme scheme);
+
+// Parses a row's name (exact, lower case); returns false and leaves `out` alone otherwise.
+bool parse_scheme(const std::string& name, Scheme* out);
+
+// The names of every row joined by `separator` in table order ("authored, nearest, two-bone"):
+// what --help and error messages list.
+std::string scheme_names(const char* separator);
+
+// Returns the weights of `mesh` under `scheme`: a copy of the authored weights, or the computed
+// ones over `candidates`. Allocates.
+VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates);
+
 // compute_weights into caller-owned storage: `out`'s and `scratch`'s vectors are reused, so a
 // live switch on a loaded mesh neither allocates nor faults in fresh pages. Same results.
 void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
                      VertexWeights* out);
+
+// The weights of one vertex at bind position `position` under a kPerVertex scheme, into `out`
+// (one vertex; storage reused). Returns false, leaving `out` alone, for a scheme of another kind.
+bool compute_one_vertex(Scheme scheme, const glm::vec3& position, const CandidateSet& candidates,
+                        SchemeScratch* scratch, VertexWeights* out);
 
 }  // namespace rig

@@ -67,21 +67,24 @@ void pick_vertex(EditorState* s, int mesh, int vertex) {
   s->picked.mesh = mesh;
   s->picked.vertex = vertex;
   s->picked.bind_position = m.positions[static_cast<size_t>(vertex)];
-  const rig::CandidateSet& candidates = s->session.candidate_set();
-  const std::vector<glm::vec3> one{s->picked.bind_position};
   const std::vector<glm::vec3> joint_positions = rig::bind_joint_positions(r.skeleton);
-  for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
-    rig::VertexWeights single;
-    const rig::VertexWeights* w = &single;
-    size_t v = 0;
-    if (scheme == rig::Scheme::kAuthored) {
+  rig::SchemeScratch scratch;
+  rig::VertexWeights single;
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    const rig::VertexWeights* w = nullptr;
+    size_t v = static_cast<size_t>(vertex);
+    if (scheme.work == rig::SchemeWork::kFile) {
       w = &m.authored;
-      v = static_cast<size_t>(vertex);
-    } else {
-      single = scheme == rig::Scheme::kNearest ? rig::compute_nearest(one, candidates)
-                                               : rig::compute_two_bone(one, candidates);
+    } else if (rig::compute_one_vertex(scheme.id, s->picked.bind_position, s->session.candidate_set(), &scratch,
+                                       &single)) {
+      w = &single;
+      v = 0;
+    } else if (scheme.id == s->session.scheme()) {
+      w = &s->session.weights()[static_cast<size_t>(mesh)];
     }
-    const int k = static_cast<int>(scheme);
+    if (!w) continue;
+    const size_t k = static_cast<size_t>(scheme.id);
+    s->picked.known[k] = true;
     for (const rig::Influence* i = w->begin(v); i != w->end(v); ++i) {
       auto row = std::find_if(s->picked.rows.begin(), s->picked.rows.end(),
                               [&](const PickedVertex::Row& x) { return x.joint == i->joint; });

@@ -2,6 +2,7 @@
 // Everything the editor's panels read and change: the rig session, playback, display toggles,
 // selection, load status and messages. Panels never own data; the editor loop owns this.
 
+#include <array>
 #include <string>
 #include <vector>
 
@@ -13,24 +14,28 @@
 
 namespace session {
 
-// The vertex the user picked, with its weights under every scheme (computed on click): one row
-// per joint that any scheme gives it, with the joint's bind-pose distance in model units.
+// The vertex the user picked, with its weights under every scheme of the table (computed on
+// click): one row per joint that any scheme gives it, with the joint's bind-pose distance in model
+// units. Arrays are indexed by rig::Scheme.
 struct PickedVertex {
   struct Row {
     uint32_t joint = 0;
-    float weight[3] = {0, 0, 0};  // indexed by rig::Scheme
-    bool has[3] = {false, false, false};
+    std::array<float, rig::kSchemeCount> weight{};
+    std::array<bool, rig::kSchemeCount> has{};  // the scheme gives this joint an influence
     float distance = 0.0f;
   };
   int mesh = -1;
   int vertex = -1;
   glm::vec3 bind_position{0.0f};
+  // Whether each scheme's weights are known for the vertex: a global solve's only while it is
+  // the session's scheme (it cannot be computed for one vertex alone).
+  std::array<bool, rig::kSchemeCount> known{};
   std::vector<Row> rows;
 };
 
 struct EditorState {
   RigSession session;
-  InspectReport report;  // statistics of all three schemes for the Weights panel
+  InspectReport report;  // statistics of every scheme of the table, for the Weights panel
   Playback playback;
   render::OrbitCamera camera;
 
@@ -92,7 +97,9 @@ void switch_scheme(EditorState* state, rig::Scheme scheme);
 // vertex's per-scheme weights.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
 
-// Picks vertex `vertex` of mesh `mesh` and computes its weights under the three schemes.
+// Picks vertex `vertex` of mesh `mesh` and gathers its weights under every scheme of the table:
+// the file's, a per-vertex scheme's computed for the vertex alone, a global solve's from the
+// session's weights when it is the current scheme (else not known). Allocates; called per click.
 void pick_vertex(EditorState* state, int mesh, int vertex);
 
 // Refreshes `curves` for the selected joint and current clip if either changed.

@@ -15,16 +15,16 @@ InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates)
   const rig::CandidateSet set = rig::make_candidates(r.skeleton, candidates);
   report.candidate_count = r.skeleton.joint_count() > 0 ? set.joints.size() : 0;
   const int joints = r.skeleton.joint_count();
-  for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
     SchemeReport s;
-    s.scheme = scheme;
-    if (scheme == rig::Scheme::kAuthored) {
+    s.scheme = scheme.id;
+    if (scheme.work == rig::SchemeWork::kFile) {
       for (const rig::Mesh& m : r.meshes) rig::accumulate(m.authored, joints, &s.stats);
     } else {
       const auto start = std::chrono::steady_clock::now();
       std::vector<rig::VertexWeights> weights;
       weights.reserve(r.meshes.size());
-      for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(scheme, m, set));
+      for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(scheme.id, m, set));
       s.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       for (const rig::VertexWeights& w : weights) rig::accumulate(w, joints, &s.stats);
     }
@@ -88,7 +88,8 @@ std::string format_text(const InspectReport& report) {
     const rig::WeightStats& st = sr.stats;
     o << "  " << rig::to_string(sr.scheme) << ": max influences " << st.max_influences << ", >4: " << st.over_four
       << ", sum off 1: " << st.sum_off << ", outside [0,1]: " << st.out_of_range << ", unweighted: " << st.unweighted;
-    if (sr.scheme != rig::Scheme::kAuthored) o << ", computed in " << fmt("%.3f", sr.compute_ms) << " ms";
+    if (rig::scheme_info(sr.scheme).work != rig::SchemeWork::kFile)
+      o << ", computed in " << fmt("%.3f", sr.compute_ms) << " ms";
     o << "\n    vertices per dominant joint:";
     bool any = false;
     for (size_t j = 0; j < st.dominant.size(); ++j) {

@@ -15,14 +15,14 @@ namespace session {
 struct SchemeReport {
   rig::Scheme scheme;
   rig::WeightStats stats;
-  double compute_ms = 0.0;  // wall time to compute the weights of every mesh (0 for authored)
+  double compute_ms = 0.0;  // wall time to compute the weights of every mesh (0 for the file's)
 };
 
 struct InspectReport {
   const rig::Rig* rig = nullptr;
   rig::Candidates candidates = rig::Candidates::kBones;
   size_t candidate_count = 0;
-  std::vector<SchemeReport> schemes;  // authored, nearest, two-bone
+  std::vector<SchemeReport> schemes;  // one per row of rig::schemes(), in table order
 };
 
 // Computes every scheme's weights over `candidates` and their statistics. `rig` must outlive

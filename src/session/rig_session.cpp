@@ -70,6 +70,15 @@ void RigSession::set_clip(int clip) {
   pose_.reset(rig_.skeleton, current_clip());
 }
 
+bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const {
+  if (!loaded_ || mesh >= rig_.meshes.size()) return false;
+  const rig::Mesh& m = rig_.meshes[mesh];
+  rig::skinning_method_info(skinning_method_)
+      .skin(pose_.skinning().data(), packed_[mesh], m.positions.data(), out_normals ? m.normals.data() : nullptr,
+            m.vertex_count(), out_positions, out_normals);
+  return true;
+}
+
 bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
   if (bind_pose) {
     pose_.evaluate_bind(rig_.skeleton);

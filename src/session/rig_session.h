@@ -14,6 +14,7 @@
 #include "rig/pose.h"
 #include "rig/rig.h"
 #include "rig/schemes.h"
+#include "rig/skinning_methods.h"
 
 namespace session {
 
@@ -48,6 +49,17 @@ class RigSession {
   int heatmap_joint() const { return color_options_.selected_joint; }
   bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
 
+  // The skinning method the renderer draws with and skin_mesh uses (a row of
+  // rig::skinning_methods()). Changes no weights or colours.
+  void set_skinning_method(rig::SkinningMethod method) { skinning_method_ = method; }
+  rig::SkinningMethod skinning_method() const { return skinning_method_; }
+
+  // Writes mesh `mesh`'s posed positions (and normals, when out_normals is not null) at the last
+  // evaluated pose to the arrays, which hold the mesh's vertex count: the current skinning
+  // method's CPU path over the packed top-4 weights, so they land where the GPU draws them.
+  // Returns false, writing nothing, for a mesh index outside the rig. Allocates nothing.
+  bool skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const;
+
   // Chooses the clip to play (-1 or out of range: none, the rest pose) and resets its cursor.
   void set_clip(int clip);
   int clip() const { return clip_; }
@@ -75,6 +87,7 @@ class RigSession {
   bool loaded_ = false;
   rig::Scheme scheme_ = rig::Scheme::kAuthored;
   rig::Candidates candidates_ = rig::Candidates::kBones;
+  rig::SkinningMethod skinning_method_ = rig::SkinningMethod::kLinearBlend;
   rig::CandidateSet candidate_set_;
   render::ColorOptions color_options_;
   int clip_ = -1;

@@ -1,7 +1,6 @@
 #include "session/vertex_pick.h"
 
 #include "render/picking.h"
-#include "rig/skinning.h"
 
 namespace session {
 
@@ -17,8 +16,7 @@ VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_pro
     if (scratch->size() < n) scratch->resize(n);
     // The packed weights rather than the scheme's full lists: a vertex with more than 4
     // influences is drawn from its top 4, and the pick must land where the user sees it.
-    rig::skin_packed(session.pose().skinning().data(), session.packed()[m], mesh.positions.data(), nullptr, n,
-                     scratch->data(), nullptr);
+    session.skin_mesh(m, scratch->data(), nullptr);
     float depth = 0.0f;
     const int v = render::pick_vertex(scratch->data(), n, view_projection, viewport, pixel, max_px, &depth);
     if (v >= 0 && depth < best_depth) {

@@ -16,8 +16,8 @@ struct VertexHit {
   int vertex = -1;
 };
 
-// Skins every mesh of `session` at its current pose from the packed top-4 weights the GPU draws
-// with (session.packed(), rig::skin_packed on the fastest SIMD loop this CPU has) and returns the
+// Skins every mesh of `session` at its current pose as the GPU draws it (RigSession::skin_mesh:
+// the session's skinning method on the packed top-4 weights, fastest kernel) and returns the
 // vertex that projects within `max_px` pixels of `pixel` and lies nearest the camera, over all
 // meshes. `view_projection` and `viewport` (pixels, width and height > 0) are the 3D view's;
 // pixels count from its top-left corner. Returns {-1, -1} when no rig is loaded or no vertex is

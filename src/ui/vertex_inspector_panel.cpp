@@ -19,8 +19,11 @@ void draw_vertex_inspector_panel(session::EditorState& s) {
   ImGui::Text("mesh '%s', vertex %d, bind position (%.4f, %.4f, %.4f)",
               r.meshes[static_cast<size_t>(v.mesh)].name.c_str(), v.vertex, v.bind_position.x, v.bind_position.y,
               v.bind_position.z);
-  if (ImGui::BeginTable("weights", 5, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
-    for (const char* h : {"joint", "authored", "nearest", "two-bone", "distance"}) ImGui::TableSetupColumn(h);
+  if (ImGui::BeginTable("weights", static_cast<int>(rig::kSchemeCount) + 2,
+                        ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {
+    ImGui::TableSetupColumn("joint");
+    for (const rig::SchemeInfo& scheme : rig::schemes()) ImGui::TableSetupColumn(scheme.name);
+    ImGui::TableSetupColumn("distance");
     ImGui::TableHeadersRow();
     for (const session::PickedVertex::Row& row : v.rows) {
       ImGui::TableNextRow();
@@ -29,12 +32,13 @@ void draw_vertex_inspector_panel(session::EditorState& s) {
       if (ImGui::Selectable(r.skeleton.names[row.joint].c_str(), j == s.selected_joint(),
                             ImGuiSelectableFlags_SpanAllColumns))
         session::select_joint(&s, j);
-      for (int k = 0; k < 3; ++k) {
+      for (size_t k = 0; k < rig::kSchemeCount; ++k) {
         ImGui::TableNextColumn();
         if (row.has[k]) {
           ImGui::Text("%.4f", row.weight[k]);
         } else {
-          ImGui::TextDisabled("-");
+          // "-": no influence; "?": a global solve that is not the current scheme.
+          ImGui::TextDisabled(v.known[k] ? "-" : "?");
         }
       }
       ImGui::TableNextColumn();

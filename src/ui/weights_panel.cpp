@@ -14,10 +14,19 @@ void draw_weights_panel(session::EditorState& s) {
     return;
   }
   ImGui::TextUnformatted("Scheme");
-  for (rig::Scheme scheme : {rig::Scheme::kAuthored, rig::Scheme::kNearest, rig::Scheme::kTwoBone}) {
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
     ImGui::SameLine();
-    if (ImGui::RadioButton(rig::to_string(scheme), s.session.scheme() == scheme) && s.session.scheme() != scheme)
-      session::switch_scheme(&s, scheme);
+    if (ImGui::RadioButton(scheme.name, s.session.scheme() == scheme.id) && s.session.scheme() != scheme.id)
+      session::switch_scheme(&s, scheme.id);
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s: %s%s", scheme.label, scheme.summary, scheme.slow ? " (may take seconds)" : "");
+  }
+  ImGui::TextUnformatted("Skinning");
+  for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
+    ImGui::SameLine();
+    if (ImGui::RadioButton(method.label, s.session.skinning_method() == method.id))
+      s.session.set_skinning_method(method.id);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--skinning=%s)", method.summary, method.name);
   }
   bool all = s.session.candidates() == rig::Candidates::kAllJoints;
   if (ImGui::Checkbox("computed schemes may use every joint (not only bones)", &all))
@@ -26,18 +35,18 @@ void draw_weights_panel(session::EditorState& s) {
     ImGui::Text("last switch: %.3f ms for %zu vertices", s.session.last_compute_ms(), s.session.rig().vertex_count());
 
   ImGui::Separator();
-  int mode = static_cast<int>(s.session.view_mode());
-  const char* kModes[] = {"shaded", "heatmap of the selected joint", "dominant joint", "influence count",
-                          "weight-sum error"};
-  if (ImGui::Combo("view", &mode, kModes, IM_ARRAYSIZE(kModes)))
-    s.session.set_view_mode(static_cast<render::ViewMode>(mode));
+  const render::ViewModeInfo& view = render::view_mode_info(s.session.view_mode());
+  if (ImGui::BeginCombo("view", view.label)) {
+    for (const render::ViewModeInfo& row : render::view_modes())
+      if (ImGui::Selectable(row.label, row.id == view.id)) s.session.set_view_mode(row.id);
+    ImGui::EndCombo();
+  }
   bool dark = s.session.dark_zero_weight();
-  if (s.session.view_mode() == render::ViewMode::kHeatmap) {
+  if (view.uses_joint) {
     if (ImGui::Checkbox("zero weight drawn dark", &dark)) s.session.set_dark_zero_weight(dark);
     if (s.selected_joint() < 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "select a joint to see its weights");
   }
-  if (s.session.view_mode() == render::ViewMode::kInfluences)
-    ImGui::TextUnformatted("1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey");
+  if (view.legend[0] != '\0') ImGui::TextUnformatted(view.legend);
 
   ImGui::Separator();
   if (ImGui::BeginTable("stats", 6, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg)) {

@@ -20,6 +20,9 @@
 #include "app/address_sanitizer.h"
 #include "app/run_cli.h"
 #include "io/test_models.h"
+#include "render/view_modes.h"
+#include "rig/schemes.h"
+#include "rig/skinning_methods.h"
 
 namespace {
 
@@ -50,7 +53,14 @@ TEST_P(InspectReal, CountsAgreeWithAssimpInfo) {
   EXPECT_EQ(static_cast<int>(j["meshes"].size()), meshes);
   EXPECT_EQ(static_cast<int>(j["clips"].size()), animations);
   EXPECT_EQ(j["source"], model.path);
-  for (const char* scheme : {"authored", "nearest", "two-bone"}) EXPECT_TRUE(j["schemes"].contains(scheme));
+  // One entry per row of the scheme table, with the row's description.
+  ASSERT_EQ(j["schemes"].size(), rig::kSchemeCount);
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    ASSERT_TRUE(j["schemes"].contains(scheme.name)) << scheme.name;
+    EXPECT_EQ(j["schemes"][scheme.name]["label"], scheme.label);
+    EXPECT_EQ(j["schemes"][scheme.name]["work"], rig::to_string(scheme.work));
+    EXPECT_EQ(j["schemes"][scheme.name]["slow"], scheme.slow);
+  }
   // The text form too.
   const Outcome text = rigscope("inspect " + quote(model.path));
   ASSERT_EQ(text.exit_code, 0) << text.err;
@@ -62,7 +72,8 @@ TEST_P(InspectReal, WeightsJsonCoversEveryVertexWithNormalisedComputedWeights) {
   const test_models::Model& model = GetParam();
   if (!test_models::available(model)) GTEST_SKIP() << model.path << " is not installed";
   const std::string out = testing::TempDir() + "/rigscope_weights_" + std::to_string(getpid()) + ".json";
-  for (const char* scheme : {"nearest", "two-bone", "authored"}) {
+  for (const rig::SchemeInfo& row : rig::schemes()) {
+    const std::string scheme = row.name;
     std::filesystem::remove(out);
     const Outcome r = rigscope("weights " + quote(model.path) + " --scheme " + scheme + " --output " + quote(out));
     ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -75,7 +86,7 @@ TEST_P(InspectReal, WeightsJsonCoversEveryVertexWithNormalisedComputedWeights) {
     for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
       const nlohmann::json& vertices = j["meshes"][m]["vertices"];
       ASSERT_EQ(vertices.size(), scene->mMeshes[m]->mNumVertices);
-      if (std::string(scheme) == "authored") continue;
+      if (row.work == rig::SchemeWork::kFile) continue;
       for (const nlohmann::json& v : vertices) {
         ASSERT_EQ(v["position"].size(), 3u);
         double sum = 0.0;
@@ -149,6 +160,25 @@ TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   ASSERT_EQ(rigscope("weights demo:arm --scheme Two-Bone --output " + upper).exit_code, 0);
   EXPECT_EQ(slurp(lower), slurp(upper));
   EXPECT_NE(slurp(lower).find("\"scheme\": \"two-bone\""), std::string::npos);
+}
+
+// --help names every row of the scheme, view and skinning tables with its description, and the
+// commands take each row's name.
+TEST(Cli, HelpAndOptionsFollowTheTables) {
+  const Outcome help = rigscope("render --help");
+  ASSERT_EQ(help.exit_code, 0);
+  const Outcome editor_help = rigscope("--help");
+  for (const rig::SchemeInfo& row : rig::schemes()) {
+    EXPECT_NE(help.out.find(std::string(row.name) + " (" + row.summary), std::string::npos) << row.name;
+    EXPECT_NE(editor_help.out.find(std::string(row.name) + " (" + row.summary), std::string::npos) << row.name;
+  }
+  for (const render::ViewModeInfo& row : render::view_modes())
+    EXPECT_NE(help.out.find(std::string(row.name) + " (" + row.label), std::string::npos) << row.name;
+  for (const rig::SkinningMethodInfo& row : rig::skinning_methods())
+    EXPECT_NE(help.out.find(std::string(row.name) + " (" + row.summary), std::string::npos) << row.name;
+  const Outcome bad = rigscope("render demo:arm --output /tmp/never.png --skinning nope");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_NE(bad.err.find("--skinning: 'nope' is not one of {"), std::string::npos) << bad.err;
 }
 
 TEST(Cli, RenderRefusesBadArgumentsAndAMissingDisplayWithOneLine) {

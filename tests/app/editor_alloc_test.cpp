@@ -24,7 +24,7 @@ void counted_imgui_free(void* p, void*) {
 
 namespace {
 
-long allocations_over_frames(const std::string& source, const std::string& joint, const std::string& view, bool bones) {
+long allocations_over_frames(const std::string& source, const std::string& joint, render::ViewMode view, bool bones) {
   ImGui::SetAllocatorFunctions(counted_imgui_alloc, counted_imgui_free, nullptr);
   long counted = -1;
   app::EditorArgs args;
@@ -37,7 +37,7 @@ long allocations_over_frames(const std::string& source, const std::string& joint
   args.height = 720;
   args.joint = joint;
   args.view = view;
-  args.scheme = "two-bone";
+  args.scheme = rig::Scheme::kTwoBone;
   args.play = true;
   args.bones = bones;
   args.on_frame = [&](int frame) {
@@ -57,9 +57,9 @@ long allocations_over_frames(const std::string& source, const std::string& joint
 // test's X screen puts the pointer outside the editor window (tests/CMakeLists.txt), and bones
 // are hidden in one run as well, so no tooltip can appear halfway through a count.
 TEST(EditorAllocation, PlayingFramesAllocateNothing) {
-  EXPECT_EQ(allocations_over_frames("demo:mannequin", "thigh_l", "heatmap", true), 0);
-  EXPECT_EQ(allocations_over_frames("demo:arm", "", "shaded", false), 0);
-  EXPECT_EQ(allocations_over_frames("demo:tentacle", "segment_150", "dominant", true), 0);
+  EXPECT_EQ(allocations_over_frames("demo:mannequin", "thigh_l", render::ViewMode::kHeatmap, true), 0);
+  EXPECT_EQ(allocations_over_frames("demo:arm", "", render::ViewMode::kShaded, false), 0);
+  EXPECT_EQ(allocations_over_frames("demo:tentacle", "segment_150", render::ViewMode::kDominant, true), 0);
 }
 
 TEST(EditorAllocation, TheCounterSeesAllocations) {

@@ -5,6 +5,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdlib>
 #include <filesystem>
@@ -20,9 +21,13 @@
 #include <glm/glm.hpp>
 
 #include "render/bounds.h"
+#include "render/view_modes.h"
 #include "rig/demo_rig.h"
+#include "rig/packed_weights.h"
 #include "rig/pose.h"
+#include "rig/schemes.h"
 #include "rig/skinning.h"
+#include "rig/skinning_methods.h"
 #include "session/camera_view.h"
 
 namespace {
@@ -179,8 +184,8 @@ TEST(RenderArm, SameRenderTwiceIsIdentical) {
 std::string broken_shader_dir(const std::string& name, const char* file, const char* source) {
   const std::string dir = testing::TempDir() + "/" + name + "_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
-  for (const char* f : {"skinned.vert", "skinned.frag", "flat.vert", "flat.frag"})
-    std::filesystem::copy_file(std::string(RIGSCOPE_SHADER_SOURCE_DIR) + "/" + f, dir + "/" + f,
+  for (const auto& f : std::filesystem::directory_iterator(RIGSCOPE_SHADER_SOURCE_DIR))
+    std::filesystem::copy_file(f.path(), dir + "/" + f.path().filename().string(),
                                std::filesystem::copy_options::overwrite_existing);
   std::ofstream(dir + "/" + file, std::ios::trunc) << source;
   return dir;
@@ -203,6 +208,28 @@ TEST(RenderErrors, ABrokenShaderNamesFileAndLineAndExitsTwo) {
   std::filesystem::remove_all(dir);
 }
 
+// Every skinning method's GLSL file is compiled after skinned.vert; an error in it names that
+// file and its own line, not skinned.vert's.
+TEST(RenderErrors, ABrokenSkinningMethodFileIsNamedWithItsLine) {
+  for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
+    const std::string dir =
+        broken_shader_dir("rigscope_bad_method", method.shader_file,
+                          "// broken\nvoid skin(uvec4 j, vec4 w, vec3 p, vec3 n, out vec3 pp, out vec3 pn) {\n"
+                          "  pp = nope;\n  pn = n;\n}\n");
+    const std::string cmd = "RIGSCOPE_SHADER_DIR='" + dir + "' '" + RIGSCOPE_EXE + "' render demo:arm --output '" +
+                            dir + "/x.png' --skinning " + method.name;
+    const std::string err_file = dir + "/err.txt";
+    const int status = std::system((cmd + " >/dev/null 2>'" + err_file + "'").c_str());
+    ASSERT_TRUE(WIFEXITED(status));
+    EXPECT_EQ(WEXITSTATUS(status), 2) << method.name;
+    std::ifstream in(err_file);
+    const std::string message((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+    EXPECT_NE(message.find("shaders/" + std::string(method.shader_file) + ":3: "), std::string::npos) << message;
+    EXPECT_FALSE(std::filesystem::exists(dir + "/x.png"));
+    std::filesystem::remove_all(dir);
+  }
+}
+
 // Runs `command` through the shell with stderr to a file; returns the exit status and stderr.
 std::pair<int, std::string> run_with_stderr(const std::string& command) {
   const std::string err = testing::TempDir() + "/rigscope_cmd_" + std::to_string(getpid()) + ".err";
@@ -221,6 +248,22 @@ TEST(EditorErrors, ABrokenShaderIsNamedOnStderrAndTheEditorExitsTwo) {
   EXPECT_EQ(code, 2);
   EXPECT_NE(err.find("shaders/flat.vert:2: "), std::string::npos) << err;
   std::filesystem::remove_all(dir);
+}
+
+// The editor starts with every row of the scheme, view and skinning tables (run i takes row i of
+// each, wrapping), so each row's panel entries, upload and shader are drawn for a few frames.
+TEST(EditorTables, EveryRowOfEachTableOpensInTheEditor) {
+  const size_t runs = std::max({rig::kSchemeCount, render::kViewModeCount, rig::kSkinningMethodCount});
+  for (size_t i = 0; i < runs; ++i) {
+    const rig::SchemeInfo& scheme = rig::schemes()[i % rig::kSchemeCount];
+    const render::ViewModeInfo& view = render::view_modes()[i % render::kViewModeCount];
+    const rig::SkinningMethodInfo& method = rig::skinning_methods()[i % rig::kSkinningMethodCount];
+    const std::string args = std::string(" demo:mannequin --frames=4 --play --joint thigh_l --scheme ") + scheme.name +
+                             " --view " + view.name + " --skinning " + method.name;
+    const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "'" + args);
+    EXPECT_EQ(code, 0) << args << ": " << err;
+    EXPECT_TRUE(err.empty()) << args << ": " << err;
+  }
 }
 
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
@@ -326,7 +369,8 @@ TEST(EditorFiles, AScreenshotOverTheOpenedModelIsRefused) {
   std::filesystem::remove_all(dir);
 }
 
-// 300 joints: the GPU must skin the tip (joint 299) where the CPU reference puts it.
+// 300 joints: the GPU must skin the tip (joint 299) where the CPU puts it, with every skinning
+// method of the table (its CPU path over the packed weights against its shader).
 TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
   rig::Rig r;
   ASSERT_TRUE(rig::make_demo_rig("tentacle", &r));
@@ -335,27 +379,32 @@ TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
   pose.reset(r.skeleton, &r.clips[0]);
   pose.evaluate(r.skeleton, r.clips[0], 1.0f, false);
   const rig::Mesh& m = r.meshes[0];
-  std::vector<glm::vec3> skinned(m.vertex_count());
-  rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), m.authored, m.positions.data(), nullptr,
-                         m.vertex_count(), skinned.data(), nullptr);
-  const int size = 320;
-  const Image img = render_source("demo:tentacle", "--camera front --no-grid --animation-time 1", size, size);
-  const glm::ivec3 background = img.at(2, 2);
-  auto is_mesh = [&](const glm::ivec3& c) { return glm::length(glm::vec3(c - background)) > 40.0f; };
-  // Near the tip: the centre of the third ring from the end, bound to joints 298 and 299.
-  glm::vec3 tip(0.0f);
-  for (size_t v = m.vertex_count() - 30; v < m.vertex_count() - 20; ++v) tip += skinned[v] / 10.0f;
-  EXPECT_GE(count_around(img, project(r, pose, tip, size, size), 1, is_mesh), 8);
-  // Where the tip would be if joints past 255 were not skinned (left at the bind pose): empty.
-  EXPECT_EQ(count_around(img, project(r, pose, glm::vec3(14.95f, 0, 0), size, size), 2, is_mesh), 0);
+  rig::PackedWeights packed;
+  rig::pack_weights(m.authored, &packed);
+  for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
+    std::vector<glm::vec3> skinned(m.vertex_count());
+    method.skin(pose.skinning().data(), packed, m.positions.data(), nullptr, m.vertex_count(), skinned.data(), nullptr);
+    const int size = 320;
+    const Image img =
+        render_source("demo:tentacle",
+                      std::string("--camera front --no-grid --animation-time 1 --skinning ") + method.name, size, size);
+    const glm::ivec3 background = img.at(2, 2);
+    auto is_mesh = [&](const glm::ivec3& c) { return glm::length(glm::vec3(c - background)) > 40.0f; };
+    // Near the tip: the centre of the third ring from the end, bound to joints 298 and 299.
+    glm::vec3 tip(0.0f);
+    for (size_t v = m.vertex_count() - 30; v < m.vertex_count() - 20; ++v) tip += skinned[v] / 10.0f;
+    EXPECT_GE(count_around(img, project(r, pose, tip, size, size), 1, is_mesh), 8) << method.name;
+    // Where the tip would be if joints past 255 were not skinned (left at the bind pose): empty.
+    EXPECT_EQ(count_around(img, project(r, pose, glm::vec3(14.95f, 0, 0), size, size), 2, is_mesh), 0) << method.name;
+  }
 }
 
 // One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at
 // most 1% of pixels off by more than 48 in sum. RIGSCOPE_UPDATE_BASELINES=1 writes them anew.
-class RenderBaseline : public ::testing::TestWithParam<const char*> {};
+class RenderBaseline : public ::testing::TestWithParam<render::ViewModeInfo> {};
 
 TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
-  const std::string view = GetParam();
+  const std::string view = GetParam().name;
   const Image img =
       render_arm("--animation-time 0.5 --bones --joint forearm --scheme two-bone --view " + view, 160, 120);
   const std::string path = std::string(RIGSCOPE_BASELINE_DIR) + "/arm_" + view + ".png";
@@ -377,12 +426,11 @@ TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
   EXPECT_LE(differing_pixels(img, base, 48), img.width * img.height / 100);
 }
 
-INSTANTIATE_TEST_SUITE_P(Views, RenderBaseline,
-                         ::testing::Values("shaded", "heatmap", "dominant", "influences", "weight-sum"),
-                         [](const auto& p) {
-                           std::string s = p.param;
-                           for (char& c : s) c = c == '-' ? '_' : c;
-                           return s;
-                         });
+// Every row of the view-mode table; a new view fails here until its baseline is written.
+INSTANTIATE_TEST_SUITE_P(Views, RenderBaseline, ::testing::ValuesIn(render::view_modes()), [](const auto& p) {
+  std::string s = p.param.name;
+  for (char& c : s) c = c == '-' ? '_' : c;
+  return s;
+});
 
 }  // namespace

@@ -147,6 +147,17 @@ TEST(ShaderSource, LogLinesNameFileAndLine) {
   EXPECT_FALSE(render::find_shader_dir().empty());
 }
 
+// A shader of several files (skinned.vert and a skinning method's file): a driver that numbers
+// lines across the files (Mesa) and one that numbers them per file (NVIDIA) both name the file.
+TEST(ShaderSource, LogLinesOfSeveralFilesNameTheFileTheyAreIn) {
+  const std::vector<render::ShaderFile> files = {{"shaders/a.vert", 1}, {"shaders/b.glsl", 31}};
+  EXPECT_EQ(render::format_shader_log(files, "0:12(5): error: x\n"), "shaders/a.vert:12: error: x\n");
+  EXPECT_EQ(render::format_shader_log(files, "0:33(5): error: y\n"), "shaders/b.glsl:3: error: y\n");
+  EXPECT_EQ(render::format_shader_log(files, "1(4) : error C0000: z"), "shaders/b.glsl:4: error C0000: z\n");
+  EXPECT_EQ(render::format_shader_log(files, "7(4) : error C0000: z"), "shaders/a.vert:4: error C0000: z\n");
+  EXPECT_EQ(render::format_shader_log(files, "linker says no"), "shaders/a.vert: linker says no\n");
+}
+
 TEST(EncodePng, PixelsRoundTripAndMismatchedSizesAreRefused) {
   const std::vector<uint8_t> rgba = {255, 0, 0, 255, 0, 255, 0, 128, 0, 0, 255, 0};  // 3 x 1
   std::string png;

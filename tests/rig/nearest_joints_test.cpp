@@ -7,6 +7,8 @@
 
 #include <gtest/gtest.h>
 
+#include "rig/scheme_nearest.h"
+#include "rig/scheme_two_bone.h"
 #include "rig/schemes.h"
 #include "rig/synthetic_rig.h"
 

@@ -1,4 +1,6 @@
 #include "rig/schemes.h"
+#include "rig/scheme_nearest.h"
+#include "rig/scheme_two_bone.h"
 
 #include <algorithm>
 #include <cmath>
@@ -149,3 +151,100 @@ TEST(Schemes, DemoArmDiffersBetweenNearestAndTwoBoneOnlyNearJoints) {
 }
 
 }  // namespace
+
+// The scheme table, row by row: a new row is checked here without new test code.
+namespace table {
+
+// The demo rigs and a synthetic one, each with its bones as candidates.
+std::vector<rig::Rig> table_rigs() {
+  std::vector<rig::Rig> rigs;
+  for (const char* name : {"arm", "mannequin", "tentacle"}) {
+    rig::Rig r;
+    EXPECT_TRUE(rig::make_demo_rig(name, &r)) << name;
+    rigs.push_back(std::move(r));
+  }
+  return rigs;
+}
+
+TEST(SchemeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
+  ASSERT_EQ(rig::schemes().size(), rig::kSchemeCount);
+  std::string names;
+  for (size_t i = 0; i < rig::kSchemeCount; ++i) {
+    const rig::SchemeInfo& row = rig::schemes()[i];
+    EXPECT_EQ(static_cast<size_t>(row.id), i);
+    EXPECT_EQ(&rig::scheme_info(row.id), &row);
+    rig::Scheme parsed{};
+    ASSERT_TRUE(rig::parse_scheme(row.name, &parsed)) << row.name;
+    EXPECT_EQ(parsed, row.id);
+    EXPECT_STREQ(rig::to_string(row.id), row.name);
+    EXPECT_EQ(std::string(row.name).find(' '), std::string::npos) << row.name;
+    EXPECT_GT(std::string(row.label).size(), 0u);
+    EXPECT_GT(std::string(row.summary).size(), 0u);
+    EXPECT_NE(row.compute, nullptr);
+    for (size_t k = 0; k < i; ++k) EXPECT_STRNE(rig::schemes()[k].name, row.name);
+    names += (i ? ", " : "") + std::string(row.name);
+  }
+  EXPECT_EQ(rig::scheme_names(", "), names);
+  rig::Scheme untouched = rig::Scheme::kNearest;
+  EXPECT_FALSE(rig::parse_scheme("no-such-scheme", &untouched));
+  EXPECT_EQ(untouched, rig::Scheme::kNearest);
+}
+
+// Every row gives each vertex weights in [0, 1] on candidate joints; the computed ones sum to 1,
+// and the file's row gives the file's weights. The reused-storage path gives the same weights.
+TEST(SchemeTable, EveryRowGivesValidWeightsOnTheDemoRigs) {
+  for (const rig::Rig& r : table_rigs()) {
+    const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, rig::Candidates::kBones);
+    rig::SchemeScratch scratch;
+    for (const rig::SchemeInfo& row : rig::schemes()) {
+      for (const rig::Mesh& m : r.meshes) {
+        const rig::VertexWeights w = rig::compute_weights(row.id, m, candidates);
+        ASSERT_EQ(w.vertex_count(), m.vertex_count()) << row.name << " on " << r.source;
+        rig::VertexWeights reused;
+        rig::compute_weights(row.id, m, candidates, &scratch, &reused);
+        EXPECT_EQ(reused.offsets, w.offsets) << row.name;
+        if (row.work == rig::SchemeWork::kFile) {
+          EXPECT_EQ(w.offsets, m.authored.offsets) << row.name;
+          continue;
+        }
+        for (size_t v = 0; v < w.vertex_count(); ++v) {
+          float sum = 0.0f;
+          for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+            EXPECT_TRUE(i->weight >= 0.0f && i->weight <= 1.0f) << row.name << " vertex " << v;
+            EXPECT_TRUE(std::find(candidates.joints.begin(), candidates.joints.end(), i->joint) !=
+                        candidates.joints.end())
+                << row.name << " binds vertex " << v << " to joint " << i->joint;
+            sum += i->weight;
+          }
+          ASSERT_NEAR(sum, 1.0f, 1e-5f) << row.name << " vertex " << v << " of " << r.source;
+        }
+      }
+    }
+  }
+}
+
+// A per-vertex row computes a lone vertex as it does inside its mesh; other kinds refuse to.
+TEST(SchemeTable, PerVertexRowsComputeALoneVertexAsInTheMesh) {
+  for (const rig::Rig& r : table_rigs()) {
+    const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, rig::Candidates::kBones);
+    const rig::Mesh& m = r.meshes[0];
+    rig::SchemeScratch scratch;
+    for (const rig::SchemeInfo& row : rig::schemes()) {
+      const rig::VertexWeights whole = rig::compute_weights(row.id, m, candidates);
+      rig::VertexWeights one;
+      for (size_t v = 0; v < m.vertex_count(); v += 7) {
+        const bool computed = rig::compute_one_vertex(row.id, m.positions[v], candidates, &scratch, &one);
+        EXPECT_EQ(computed, row.work == rig::SchemeWork::kPerVertex) << row.name;
+        if (!computed) break;
+        ASSERT_EQ(one.vertex_count(), 1u);
+        ASSERT_EQ(one.end(0) - one.begin(0), whole.end(v) - whole.begin(v)) << row.name << " vertex " << v;
+        for (long k = 0; k < one.end(0) - one.begin(0); ++k) {
+          EXPECT_EQ(one.begin(0)[k].joint, whole.begin(v)[k].joint) << row.name;
+          EXPECT_FLOAT_EQ(one.begin(0)[k].weight, whole.begin(v)[k].weight) << row.name;
+        }
+      }
+    }
+  }
+}
+
+}  // namespace table

@@ -4,9 +4,11 @@
 #include "session/editor_state.h"
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <filesystem>
+#include <map>
 #include <thread>
 
 #include <gtest/gtest.h>
@@ -24,7 +26,7 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   load(&s, "demo:arm");
   ASSERT_TRUE(s.session.loaded());
   EXPECT_TRUE(s.error.empty());
-  EXPECT_EQ(s.report.schemes.size(), 3u);
+  EXPECT_EQ(s.report.schemes.size(), rig::kSchemeCount);
   EXPECT_EQ(s.joint_depth, (std::vector<int>{0, 1, 2, 3, 4}));
   session::select_joint(&s, 2);
   session::apply_load_result(&s, session::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
@@ -112,9 +114,9 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   session::pick_vertex(&s, 0, vertex);
   ASSERT_EQ(s.picked.vertex, vertex);
   ASSERT_GE(s.picked.rows.size(), 2u);
-  float sums[3] = {0, 0, 0};
+  std::array<float, rig::kSchemeCount> sums{};
   for (const auto& row : s.picked.rows)
-    for (int k = 0; k < 3; ++k) sums[k] += row.weight[k];
+    for (size_t k = 0; k < rig::kSchemeCount; ++k) sums[k] += row.weight[k];
   for (float sum : sums) EXPECT_NEAR(sum, 1.0f, 1e-5f);
   EXPECT_LE(s.picked.rows[0].distance, s.picked.rows[1].distance);  // nearest joint first
   EXPECT_EQ(s.picked.rows[0].joint, 2u);
@@ -123,10 +125,40 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   EXPECT_EQ(s.picked.mesh, -1);
 }
 
+// With every row of the scheme table current in turn, a picked vertex shows every scheme it can
+// know (a global solve only while current), and the current scheme's column is exactly the
+// weights the session draws with.
+TEST(EditorState, APickShowsEverySchemeOfTheTableAndTheCurrentOneAsDrawn) {
+  session::EditorState s;
+  load(&s, "demo:mannequin");
+  const rig::Mesh& m = s.session.rig().meshes[0];
+  for (const rig::SchemeInfo& current : rig::schemes()) {
+    session::switch_scheme(&s, current.id);
+    ASSERT_EQ(s.session.scheme(), current.id);
+    for (size_t v = 0; v < m.vertex_count(); v += m.vertex_count() / 7) {
+      session::pick_vertex(&s, 0, static_cast<int>(v));
+      for (const rig::SchemeInfo& row : rig::schemes())
+        EXPECT_EQ(s.picked.known[static_cast<size_t>(row.id)],
+                  row.work != rig::SchemeWork::kGlobalSolve || row.id == current.id)
+            << row.name;
+      // The drawn weights summed per joint (a file may list a joint twice for one vertex).
+      const rig::VertexWeights& drawn = s.session.weights()[0];
+      std::map<uint32_t, float> expected;
+      for (const rig::Influence* i = drawn.begin(v); i != drawn.end(v); ++i) expected[i->joint] += i->weight;
+      const size_t k = static_cast<size_t>(current.id);
+      std::map<uint32_t, float> shown;
+      for (const auto& r : s.picked.rows)
+        if (r.has[k]) shown[r.joint] = r.weight[k];
+      ASSERT_EQ(shown.size(), expected.size()) << current.name << " vertex " << v;
+      for (const auto& [joint, weight] : expected) EXPECT_FLOAT_EQ(shown[joint], weight) << current.name << " " << v;
+    }
+  }
+}
+
 bool same_rows(const session::PickedVertex& a, const session::PickedVertex& b) {
   if (a.rows.size() != b.rows.size()) return false;
   for (size_t i = 0; i < a.rows.size(); ++i)
-    for (int k = 0; k < 3; ++k)
+    for (size_t k = 0; k < rig::kSchemeCount; ++k)
       if (a.rows[i].joint != b.rows[i].joint || a.rows[i].weight[k] != b.rows[i].weight[k] ||
           a.rows[i].has[k] != b.rows[i].has[k])
         return false;

@@ -1,0 +1,66 @@
+#include "render/view_mode_colors.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "render/vertex_colors.h"
+
+namespace render {
+
+namespace {
+
+const glm::vec3 kGrey(0.45f);
+
+}  // namespace
+
+void shaded_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
+  const glm::u8vec4 c = rgba8(o.material);
+  std::fill(out, out + w.vertex_count(), c);
+}
+
+void heatmap_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
+  const glm::vec3 dark(0.08f, 0.08f, 0.1f);
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
+    float wj = 0.0f;
+    bool any = false;
+    for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+      if (static_cast<int>(i->joint) == o.selected_joint && std::isfinite(i->weight) && i->weight > 0.0f) {
+        wj += i->weight;
+        any = true;
+      }
+    }
+    out[v] = rgba8((!any && o.dark_zero_weight) ? dark : heat_color(wj));
+  }
+}
+
+void dominant_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
+    const int j = rig::dominant_joint(w, v);
+    out[v] = rgba8(j < 0 ? kGrey : joint_color(static_cast<uint32_t>(j)));
+  }
+}
+
+void influence_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
+  const glm::vec3 count_colors[5] = {
+      {0.2f, 0.4f, 1.0f}, {0.2f, 0.85f, 0.3f}, {1.0f, 0.9f, 0.2f}, {1.0f, 0.55f, 0.1f}, {1.0f, 0.1f, 0.9f}};
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
+    uint32_t k = 0;
+    for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) k += (i->weight > 0.0f) ? 1 : 0;
+    out[v] = rgba8(k == 0 ? kGrey : count_colors[std::min<uint32_t>(k, 5) - 1]);
+  }
+}
+
+void weight_sum_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
+    float sum = 0.0f;
+    uint32_t k = 0;
+    for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+      if (std::isfinite(i->weight)) sum += i->weight;
+      ++k;
+    }
+    const float e = std::min(std::fabs(sum - 1.0f) / 0.1f, 1.0f);
+    out[v] = rgba8(k == 0 ? kGrey : glm::mix(glm::vec3(1.0f), glm::vec3(1.0f, 0.1f, 0.1f), e));
+  }
+}
+
+}  // namespace render

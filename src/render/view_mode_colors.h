@@ -1,0 +1,21 @@
+#pragma once
+// The colouring functions of the built-in view modes (rows of render/view_modes.cpp); each is a
+// ViewColorFunction. No GL.
+
+#include "render/view_modes.h"
+
+namespace render {
+
+// The mesh's material colour, lit by the shader.
+void shaded_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// The selected joint's weight on Blender's ramp (heat_color); dark where it has none and
+// options.dark_zero_weight asks for it.
+void heatmap_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// joint_color of the joint with the largest weight; grey without influences.
+void dominant_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// Influences of weight > 0: 1 blue, 2 green, 3 yellow, 4 orange, more magenta, none grey.
+void influence_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// |sum - 1| of the finite weights: white at 0, red at 0.1 or more, grey without influences.
+void weight_sum_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+
+}  // namespace render

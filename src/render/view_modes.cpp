@@ -1,0 +1,43 @@
+#include "render/view_modes.h"
+
+#include "render/view_mode_colors.h"
+
+namespace render {
+
+namespace {
+
+const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
+    {ViewMode::kShaded, "shaded", "shaded", "", false, shaded_colors},
+    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", "", true, heatmap_colors},
+    {ViewMode::kDominant, "dominant", "dominant joint", "", false, dominant_colors},
+    {ViewMode::kInfluences, "influences", "influence count",
+     "1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey", false, influence_colors},
+    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", "", false, weight_sum_colors},
+}};
+
+}  // namespace
+
+const std::array<ViewModeInfo, kViewModeCount>& view_modes() {
+  return kViewModes;
+}
+
+const ViewModeInfo& view_mode_info(ViewMode mode) {
+  const size_t i = static_cast<size_t>(mode);
+  return kViewModes[i < kViewModeCount ? i : 0];
+}
+
+const char* to_string(ViewMode mode) {
+  return view_mode_info(mode).name;
+}
+
+bool parse_view_mode(const std::string& name, ViewMode* out) {
+  for (const ViewModeInfo& row : kViewModes) {
+    if (name == row.name) {
+      *out = row.id;
+      return true;
+    }
+  }
+  return false;
+}
+
+}  // namespace render

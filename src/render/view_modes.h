@@ -1,0 +1,57 @@
+#pragma once
+// The table of view modes: what the mesh colour shows, one row each. The CLI's --view names and
+// --help, the Weights panel, the render baselines and the tests read this table, so a new view
+// is its own colouring function plus one row in view_modes.cpp and one enumerator here. No GL.
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+
+#include "rig/weights.h"
+
+namespace render {
+
+// A view's id: its row in view_modes(), in table order.
+enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum };
+inline constexpr size_t kViewModeCount = 5;
+
+// Options of the colour pass.
+struct ColorOptions {
+  ViewMode mode = ViewMode::kShaded;
+  int selected_joint = -1;       // for views that use the selected joint; -1 paints every vertex as weight 0
+  bool dark_zero_weight = true;  // heatmap: vertices with no weight on the joint drawn dark
+  glm::vec3 material{0.8f};      // shaded: the mesh's colour, linear RGB in [0, 1]
+};
+
+// Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,
+// sized by the caller). Full influence lists are used, so a view shows weights the GPU's top-4
+// packing would drop. Allocates nothing.
+using ViewColorFunction = void (*)(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+
+// One row of the table.
+struct ViewModeInfo {
+  ViewMode id;
+  const char* name;    // the CLI's --view value: lower case, no spaces
+  const char* label;   // for people: the Weights panel's list
+  const char* legend;  // what the colours mean, one line for the panel ("" when the label says it)
+  bool uses_joint;     // colours depend on the selected joint (the panel asks for one when none is)
+  ViewColorFunction color;
+};
+
+// The table: kViewModeCount rows, row i has id ViewMode(i).
+const std::array<ViewModeInfo, kViewModeCount>& view_modes();
+
+// The row of `mode` (any value of the enum).
+const ViewModeInfo& view_mode_info(ViewMode mode);
+
+// Returns the row's name ("shaded", "heatmap", ...).
+const char* to_string(ViewMode mode);
+
+// Parses a row's name (exact, lower case); returns false and leaves `out` alone otherwise.
+bool parse_view_mode(const std::string& name, ViewMode* out);
+
+}  // namespace render

@@ -1,0 +1,86 @@
+#include "rig/scheme_two_bone.h"
+
+#include <cmath>
+
+#include "rig/parallel_for.h"
+
+namespace rig {
+
+// Finds each vertex's two nearest candidates and turns them into inverse-distance shares: search,
+// shares and counts in one pass per thread, a prefix sum, then the fill on every core.
+void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeights* w) {
+  const size_t n = in.count;
+  const CandidateSet& c = *in.candidates;
+  if (c.joints.empty()) {
+    w->offsets.assign(n + 1, 0);
+    w->influences.clear();
+    return;
+  }
+  std::vector<NearestPair>& pairs = scratch->pairs;
+  pairs.resize(n);
+  w->offsets.resize(n + 1);
+  w->offsets[0] = 0;
+  const bool single = c.joints.size() == 1;
+  // d1, d2 become the weights w1, w2 (w2 = 0 when the vertex keeps one influence).
+  parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
+    nearest_two_serial(in.positions + begin, end - begin, c.positions, pairs.data() + begin);
+    for (size_t v = begin; v < end; ++v) {
+      NearestPair& q = pairs[v];
+      if (single || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
+        q.d1 = 1.0f;
+        q.d2 = 0.0f;
+      } else {
+        const float a = std::sqrt(q.d1), b = std::sqrt(q.d2);
+        const float sum = a + b;
+        q.d1 = sum > 0.0f ? b / sum : 0.5f;
+        q.d2 = 1.0f - q.d1;
+      }
+      w->offsets[v + 1] = q.d2 > 0.0f ? 2u : 1u;
+    }
+  });
+  for (size_t v = 0; v < n; ++v) w->offsets[v + 1] += w->offsets[v];
+  w->influences.resize(w->offsets[n]);
+  parallel_for(n, 8192, [&](size_t begin, size_t end) {
+    for (size_t v = begin; v < end; ++v) {
+      const NearestPair& q = pairs[v];
+      Influence* out = w->influences.data() + w->offsets[v];
+      out[0] = {c.joints[q.first], q.d1};
+      if (q.d2 > 0.0f) out[1] = {c.joints[q.second], q.d2};
+    }
+  });
+}
+
+VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  SchemeInput in;
+  in.positions = positions.data();
+  in.count = positions.size();
+  in.candidates = &c;
+  SchemeScratch scratch;
+  VertexWeights w;
+  two_bone_scheme(in, &scratch, &w);
+  return w;
+}
+
+// The reference builds the weights in the plainest way, independently of the fast path's passes.
+VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
+  VertexWeights w;
+  w.offsets.assign(positions.size() + 1, 0);
+  if (c.joints.empty()) return w;
+  std::vector<NearestPair> pairs(positions.size());
+  nearest_two_reference(positions.data(), positions.size(), c.positions, pairs.data());
+  for (size_t v = 0; v < pairs.size(); ++v) {
+    const NearestPair& q = pairs[v];
+    if (c.joints.size() == 1 || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
+      w.influences.push_back({c.joints[q.first], 1.0f});
+    } else {
+      const float a = std::sqrt(q.d1), b = std::sqrt(q.d2);
+      const float w1 = a + b > 0.0f ? b / (a + b) : 0.5f;
+      w.influences.push_back({c.joints[q.first], w1});
+      if (1.0f - w1 > 0.0f) w.influences.push_back({c.joints[q.second], 1.0f - w1});
+    }
+    w.offsets[v + 1] = static_cast<uint32_t>(w.influences.size());
+  }
+  return w;
+}
+
+}  // namespace rig

@@ -1,0 +1,61 @@
+// The view-mode table, row by row: a new row is checked here without new test code.
+
+#include "render/view_modes.h"
+
+#include <set>
+#include <string>
+#include <vector>
+
+#include <gtest/gtest.h>
+
+#include "render/vertex_colors.h"
+#include "rig/demo_rig.h"
+
+namespace {
+
+TEST(ViewModeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
+  ASSERT_EQ(render::view_modes().size(), render::kViewModeCount);
+  std::set<std::string> names;
+  for (size_t i = 0; i < render::kViewModeCount; ++i) {
+    const render::ViewModeInfo& row = render::view_modes()[i];
+    EXPECT_EQ(static_cast<size_t>(row.id), i);
+    EXPECT_EQ(&render::view_mode_info(row.id), &row);
+    render::ViewMode parsed{};
+    ASSERT_TRUE(render::parse_view_mode(row.name, &parsed)) << row.name;
+    EXPECT_EQ(parsed, row.id);
+    EXPECT_STREQ(render::to_string(row.id), row.name);
+    EXPECT_EQ(std::string(row.name).find(' '), std::string::npos) << row.name;
+    EXPECT_GT(std::string(row.label).size(), 0u);
+    EXPECT_NE(row.legend, nullptr);
+    EXPECT_NE(row.color, nullptr);
+    EXPECT_TRUE(names.insert(row.name).second) << row.name;
+  }
+  render::ViewMode untouched = render::ViewMode::kDominant;
+  EXPECT_FALSE(render::parse_view_mode("no-such-view", &untouched));
+  EXPECT_EQ(untouched, render::ViewMode::kDominant);
+}
+
+// Every row colours every vertex of the mannequin opaquely, the same way twice; a row that uses
+// the selected joint changes with it, one that does not stays the same.
+TEST(ViewModeTable, EveryRowColoursEveryVertexAndFollowsTheJointOnlyIfItSaysSo) {
+  rig::Rig r;
+  ASSERT_TRUE(rig::make_demo_rig("mannequin", &r));
+  const rig::Mesh& m = r.meshes[0];
+  for (const render::ViewModeInfo& row : render::view_modes()) {
+    render::ColorOptions o;
+    o.mode = row.id;
+    o.material = glm::vec3(m.color);
+    o.selected_joint = 1;
+    std::vector<glm::u8vec4> first, again, other;
+    render::vertex_colors(m.authored, o, &first);
+    render::vertex_colors(m.authored, o, &again);
+    ASSERT_EQ(first.size(), m.vertex_count()) << row.name;
+    EXPECT_TRUE(first == again) << row.name;
+    for (const glm::u8vec4& c : first) ASSERT_EQ(c.a, 255) << row.name;
+    o.selected_joint = r.skeleton.joint_count() - 1;
+    render::vertex_colors(m.authored, o, &other);
+    EXPECT_EQ(first != other, row.uses_joint) << row.name;
+  }
+}
+
+}  // namespace
