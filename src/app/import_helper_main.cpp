@@ -1,4 +1,4 @@
-// rigscope-import: the process in which rigscope reads a model file (see app/isolated_load.h).
+// rigscope-import: the process in which rigscope reads a model file (see session/isolated_load.h).
 // Started by load_isolated only: `rigscope-import MEMORY_MIB PRESERVE_FBX_PIVOTS(0|1) FILE`, the
 // answer written to file descriptor 3.
 

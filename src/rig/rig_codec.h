@@ -1,5 +1,5 @@
 #pragma once
-// A rig as one flat byte string and back: how the import child process (app/isolated_load.h)
+// A rig as one flat byte string and back: how the import child process (session/isolated_load.h)
 // hands its converted rig to the editor or CLI. Native byte order and float layout: the bytes
 // never leave the machine that wrote them.
 
