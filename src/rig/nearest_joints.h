@@ -1,7 +1,8 @@
 #pragma once
 // The search under both distance schemes: for every vertex, the nearest and second-nearest
-// candidate joints by squared Euclidean distance in model space. A SIMD (AVX2, chosen at run
-// time) and multi-threaded fast path, and the plain loop it must agree with exactly.
+// candidate joints by squared Euclidean distance in model space. A SIMD (AVX-512 where the CPU has
+// AVX-512F, else AVX2, chosen at run time) and multi-threaded fast path, and the plain loop it must
+// agree with exactly.
 
 #include <cstddef>
 #include <cstdint>
@@ -43,7 +44,8 @@ size_t search_min_chunk(size_t candidates);
 void nearest_two_reference(const glm::vec3* positions, size_t count, const std::vector<glm::vec3>& candidates,
                            NearestPair* out);
 
-// True when nearest_two uses the AVX2 kernel on this machine.
+// True when nearest_two uses a SIMD kernel on this machine: the CPU has AVX2 (the AVX-512 kernel
+// is taken over it where AVX-512F is there too); false means the scalar loop.
 bool nearest_two_uses_simd();
 
 }  // namespace rig
