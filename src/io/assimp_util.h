@@ -1,6 +1,7 @@
 #pragma once
-// Internal to src/io's implementation files: small conversions from Assimp's types. This is the
-// only header that includes Assimp; nothing outside src/io includes it.
+// Internal to src/io's implementation files: small conversions from Assimp's types. One of the
+// three headers that include Assimp (with caching_io.h and memory_output_io.h); nothing outside
+// src/io includes any of them.
 
 #include <string>
 
