@@ -37,7 +37,7 @@ void read_pixels_top_down(int width, int height, std::vector<uint8_t>* out);
 
 // Encodes width x height RGBA8 pixels (rows top to bottom) as the bytes of a PNG file into `png`.
 // Returns false (and leaves `png` empty) when the sizes do not match or stb cannot encode. The
-// app writes the bytes with app::write_file_atomically.
+// app writes the bytes with app::write_output (app/output_file.h).
 bool encode_png(int width, int height, const std::vector<uint8_t>& rgba, std::string* png);
 
 }  // namespace render
