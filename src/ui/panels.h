@@ -1,6 +1,8 @@
 #pragma once
-// The editor's ImGui panels, one per file. Each reads and changes the EditorState it is given
-// and owns no data; none calls GL.
+// The editor's ImGui panels, one per file. Each reads and changes the EditorState it is given;
+// state that other panels or the loop read lives there, and a panel keeps only its own scratch
+// in its file (the Open panel's path field and folder listing, the Skeleton panel's filter).
+// None calls GL.
 
 namespace session {
 struct EditorState;
