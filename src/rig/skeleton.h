@@ -29,7 +29,9 @@ struct Skeleton {
   // rest_local split into T, R, S; supplies the components a clip does not animate.
   std::vector<Transform> rest_trs;
   // Maps model space to the joint's space at bind time (Assimp's offset matrix, corrected by the
-  // mesh node's transform). Joints without one get the inverse of their rest model matrix.
+  // mesh node's transform). A joint without one is bound where its parent is bound, moved by its
+  // own rest_local: the inverse of (parent's bind model matrix x rest_local), which is the
+  // inverse of its rest model matrix only where its ancestors are bound at their rest pose.
   std::vector<glm::mat4> inverse_bind;
   std::vector<uint8_t> flags;
 
