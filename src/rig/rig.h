@@ -13,7 +13,7 @@ namespace rig {
 
 // Everything rigscope knows about a model after load. Nothing here refers back to the file.
 struct Rig {
-  std::string source;  // the path it was loaded from, or "demo:NAME"
+  std::string source;  // the path it was loaded from, "demo:NAME" or "synthetic:VxJ"
   // Every file read to build it, as absolute paths: the model and what the importer opened beside
   // it (a glTF's buffers and images, an .md5anim). Empty for demo and synthetic rigs. Outputs
   // refuse to land on any of them (app/output_file.h).

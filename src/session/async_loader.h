@@ -1,5 +1,7 @@
 #pragma once
-// Loads a rig on a worker thread so that the editor keeps drawing while Assimp parses.
+// Loads a rig on a worker thread (session::load_source) so that the editor keeps drawing while
+// it loads; for a file that thread waits for the import child (session/isolated_load.h), where
+// Assimp parses.
 
 #include <atomic>
 #include <chrono>
@@ -14,9 +16,9 @@ namespace session {
 class AsyncLoader {
  public:
   ~AsyncLoader();
-  // Starts loading `source` (a path or demo:NAME). Returns false, and starts nothing, while an
-  // earlier load is still running: the caller says so to the user. A load that runs out of
-  // memory finishes as a failure, "needs more memory than is available".
+  // Starts loading `source` (a path, demo:NAME or synthetic:VxJ). Returns false, and starts
+  // nothing, while an earlier load is still running: the caller says so to the user. A load that
+  // runs out of memory finishes as a failure, "needs more memory than is available".
   bool start(const std::string& source);
   bool busy() const { return busy_; }
   const std::string& source() const { return source_; }
