@@ -50,7 +50,8 @@ struct RenderArgs {
 };
 
 // `rigscope render`: draws one frame offscreen through the editor's renderer and writes a PNG,
-// then prints its path. Needs a display (xvfb-run works); without one it exits 2 with a reason.
+// then prints its path (nothing when the output is "-", standard output). Needs a display (xvfb-run works); without one
+// it exits 2 with a reason.
 int run_render(const RenderArgs& args);
 
 struct ExportArgs {

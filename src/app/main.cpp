@@ -98,7 +98,8 @@ void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
 // The editor's options, on the top-level command (no subcommand opens the editor).
 void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* window_size) {
   editor->source = session::kDefaultSource;
-  cli->add_option("FILE", editor->source, "Model file to open in the editor, or demo:arm / demo:mannequin")
+  cli->add_option("FILE", editor->source,
+                  "Model file to open in the editor, demo:arm / demo:mannequin / demo:tentacle, or synthetic:VxJ")
       ->capture_default_str();
   cli->add_option("--frames", editor->frames, "Editor: exit after N frames (0: run until closed)")
       ->capture_default_str();

@@ -37,7 +37,8 @@ void SceneRenderer::load(const rig::Rig& rig) {
   }
   joints_.create(rig.skeleton.joint_count());
   joint_size_ = 0.012f * bounds_.radius();
-  // The grid lies under the model, one line per power-of-ten step.
+  // The grid lies on y = 0 around the model's x/z centre, a line every half of the largest power of
+  // ten at or below the model's radius.
   const float r = bounds_.radius();
   const float step = std::pow(10.0f, std::floor(std::log10(r)));
   std::vector<FlatVertex> grid;

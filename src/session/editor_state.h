@@ -1,6 +1,7 @@
 #pragma once
 // Everything the editor's panels read and change: the rig session, playback, display toggles,
-// selection, load status and messages. Panels never own data; the editor loop owns this.
+// selection, load status and messages. The editor loop owns it; a panel keeps only its own
+// scratch (a text field, a folder listing) in its file.
 
 #include <array>
 #include <string>

@@ -21,8 +21,8 @@ namespace session {
 class RigSession {
  public:
   // Takes the rig, computes the current scheme's weights and colours and sizes every buffer.
-  // The only call that allocates for a given rig (and set_scheme / set_candidates, which
-  // recompute weights).
+  // Allocates; so do set_scheme / set_candidates, which recompute weights, and set_clip, which
+  // resizes the pose's sampling cache. Nothing else does.
   void reset(rig::Rig rig);
   bool loaded() const { return loaded_; }
   const rig::Rig& rig() const { return rig_; }
