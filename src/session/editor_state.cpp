@@ -58,6 +58,14 @@ void switch_candidates(EditorState* s, rig::Candidates candidates) {
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
 }
 
+void switch_clip(EditorState* s, int clip) {
+  s->session.set_clip(clip);
+  const rig::Clip* c = s->session.current_clip();
+  s->playback.set_time(0.0f, c ? c->duration_s : 0.0f);
+  refresh_key_times(s);
+  refresh_curves(s);
+}
+
 void pick_vertex(EditorState* s, int mesh, int vertex) {
   const rig::Rig& r = s->session.rig();
   s->picked = PickedVertex{};

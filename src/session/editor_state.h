@@ -98,6 +98,11 @@ void switch_scheme(EditorState* state, rig::Scheme scheme);
 // vertex's per-scheme weights.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
 
+// Plays clip `clip` (-1 or out of range: none, the rest pose) from its start, and refreshes what
+// derives from the clip at once: the session's pose cache, the playback time, the selected
+// joint's key times and curves.
+void switch_clip(EditorState* state, int clip);
+
 // Picks vertex `vertex` of mesh `mesh` and gathers its weights under every scheme of the table:
 // the file's, a per-vertex scheme's computed for the vertex alone, a global solve's from the
 // session's weights when it is the current scheme (else not known). Allocates; called per click.

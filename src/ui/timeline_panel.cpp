@@ -39,10 +39,7 @@ void draw_timeline_panel(session::EditorState& s) {
     for (int i = 0; i < static_cast<int>(r.clips.size()); ++i) {
       ImGui::PushID(i);
       const std::string& name = r.clips[static_cast<size_t>(i)].name;
-      if (ImGui::Selectable(name.empty() ? "(unnamed)" : name.c_str(), i == clip)) {
-        s.session.set_clip(i);
-        s.playback.set_time(0.0f, r.clips[static_cast<size_t>(i)].duration_s);
-      }
+      if (ImGui::Selectable(name.empty() ? "(unnamed)" : name.c_str(), i == clip)) session::switch_clip(&s, i);
       ImGui::PopID();
     }
     ImGui::EndCombo();

@@ -217,3 +217,31 @@ TEST(EditorState, KeyTimesAndCurvesFollowTheSelection) {
 }
 
 }  // namespace
+
+namespace clips {
+
+// Choosing a clip (the Timeline's list) rewinds playback and refreshes the selected joint's key
+// times and curves at once, not on the panels' next lazy refresh; no clip clears them.
+TEST(EditorState, SwitchingTheClipRefreshesPlaybackKeysAndCurves) {
+  session::EditorState s;
+  load(&s, "demo:arm");
+  session::select_joint(&s, 2);
+  s.playback.set_time(0.5f, s.session.current_clip()->duration_s);
+  session::switch_clip(&s, -1);
+  EXPECT_EQ(s.session.clip(), -1);
+  EXPECT_EQ(s.playback.time_s(), 0.0f);
+  EXPECT_TRUE(s.key_times.empty());
+  EXPECT_EQ(s.key_times_clip, -1);
+  EXPECT_EQ(s.curves_clip, -1);
+  session::switch_clip(&s, 0);
+  EXPECT_EQ(s.session.clip(), 0);
+  EXPECT_EQ(s.key_times_clip, 0);
+  EXPECT_EQ(s.curves_clip, 0);
+  std::vector<float> expected;
+  session::selected_key_times(s, &expected);
+  EXPECT_FALSE(expected.empty());
+  EXPECT_EQ(s.key_times, expected);
+  EXPECT_TRUE(s.session.evaluate(0.1f, true, false));
+}
+
+}  // namespace clips
