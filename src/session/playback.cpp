@@ -15,7 +15,9 @@ void Playback::update(float dt_s, float duration_s) {
   if (loop_) {
     t = std::fmod(t, duration_s);
     if (t < 0.0f) t += duration_s;
-  } else if (t >= duration_s || t <= 0.0f) {
+  } else if ((dt_s * speed_ > 0.0f && t >= duration_s) || (dt_s * speed_ < 0.0f && t <= 0.0f)) {
+    // Stops only at the end it is moving towards: a frame that does not move (dt or speed 0)
+    // leaves it playing, even at the start.
     t = std::clamp(t, 0.0f, duration_s);
     playing_ = false;
   }

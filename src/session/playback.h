@@ -7,7 +7,8 @@ namespace session {
 class Playback {
  public:
   // Advances the time by dt_s * speed while playing. With loop on, the time wraps into
-  // [0, duration); otherwise it stops (and pauses) at 0 or duration. A duration of 0 or less
+  // [0, duration); otherwise it stops (and pauses) on reaching the end it moves towards (0 or
+  // duration; a step that does not move it keeps playing). A duration of 0 or less
   // keeps the time at 0. Non-finite dt is ignored.
   void update(float dt_s, float duration_s);
   void set_time(float time_s, float duration_s);  // clamped to [0, duration]

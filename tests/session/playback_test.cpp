@@ -57,3 +57,29 @@ TEST(Playback, RejectsBadInput) {
 }
 
 }  // namespace
+
+namespace standing {
+
+// Without loop, playback stops only at the end it moves towards: a frame that does not move it
+// (a zero time step, or speed 0) leaves it playing at the start.
+TEST(Playback, AFrameThatDoesNotMoveLeavesItPlayingAtTheStart) {
+  session::Playback p;
+  p.set_loop(false);
+  p.set_playing(true);
+  p.update(0.0f, 2.0f);
+  EXPECT_TRUE(p.playing());
+  p.set_speed(0.0f);
+  p.update(0.1f, 2.0f);
+  EXPECT_TRUE(p.playing());
+  EXPECT_EQ(p.time_s(), 0.0f);
+  p.set_speed(1.0f);
+  p.update(0.5f, 2.0f);
+  EXPECT_TRUE(p.playing());
+  EXPECT_FLOAT_EQ(p.time_s(), 0.5f);
+  p.set_speed(-1.0f);
+  p.update(1.0f, 2.0f);
+  EXPECT_FALSE(p.playing());
+  EXPECT_EQ(p.time_s(), 0.0f);
+}
+
+}  // namespace standing
