@@ -113,6 +113,7 @@ target_link_libraries(rigscope-import PRIVATE rigscope_session rigscope_warnings
 # src/ui: ImGui panels, one per file (knows the session, never GL).
 add_library(rigscope_ui STATIC
   ui/file_panel.cpp
+  ui/help_panel.cpp
   ui/layout.cpp
   ui/joint_inspector_panel.cpp
   ui/scene_panel.cpp
@@ -127,12 +128,16 @@ target_link_libraries(rigscope_ui PUBLIC rigscope_session imgui_backends PRIVATE
 add_library(rigscope_app STATIC
   app/atomic_file.cpp
   app/editor.cpp
+  app/editor_report.cpp
   app/export_command.cpp
   app/gl_context.cpp
+  app/input_queue.cpp
+  app/input_script.cpp
   app/inspect_command.cpp
   app/output_file.cpp
   app/render_command.cpp
   app/rig_json.cpp
+  app/shortcuts.cpp
   app/temp_files.cpp
   app/weights_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_ui nlohmann_json::nlohmann_json glfw Threads::Threads

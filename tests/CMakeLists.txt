@@ -83,9 +83,12 @@ rigscope_test(app_tests
   SOURCES
     app/atomic_file_test.cpp
     app/cli_test.cpp
+    app/input_queue_test.cpp
+    app/input_script_test.cpp
     app/output_cli_test.cpp
     app/output_file_test.cpp
     app/rig_json_test.cpp
+    app/shortcuts_test.cpp
     app/temp_files_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
@@ -129,6 +132,7 @@ rigscope_render_test(Views/RenderBaseline.*)
 rigscope_render_test(RenderErrors.*)
 rigscope_render_test(EditorErrors.*)
 rigscope_render_test(EditorTables.*)
+rigscope_render_test(EditorInput.*)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 

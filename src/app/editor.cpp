@@ -1,6 +1,7 @@
 #include "app/editor.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,7 +17,11 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/gl_context.h"
+#include "app/input_queue.h"
+#include "app/editor_report.h"
+#include "app/input_script.h"
 #include "app/output_file.h"
+#include "app/shortcuts.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
 #include "render/scene_renderer.h"
@@ -53,19 +58,53 @@ struct Editor {
   EditorState state;
   render::SceneRenderer renderer;
   Mouse mouse;
+  InputQueue input;  // filled by the GLFW callbacks, drained once per frame
   uint64_t uploaded_weights = 0, uploaded_colors = 0;
   std::string dropped;  // a path dropped on the window, loaded next frame
   std::vector<glm::vec3> pick_scratch;
+  std::array<ui::HelpLine, kShortcutCount> help{};  // the Help panel's lines, from the shortcut table
 };
 
+Editor* editor_of(GLFWwindow* window) { return static_cast<Editor*>(glfwGetWindowUserPointer(window)); }
+
 void on_drop(GLFWwindow* window, int count, const char** paths) {
-  auto* e = static_cast<Editor*>(glfwGetWindowUserPointer(window));
-  if (count > 0 && paths[0]) e->dropped = paths[0];
+  if (count > 0 && paths[0]) editor_of(window)->dropped = paths[0];
 }
 
+// The input callbacks only queue; the frame handles each event once (handle_input). ImGui's
+// backend, installed after them, sees every event first and chains to these.
 void on_scroll(GLFWwindow* window, double, double dy) {
-  auto* e = static_cast<Editor*>(glfwGetWindowUserPointer(window));
-  if (!ImGui::GetIO().WantCaptureMouse) e->state.camera.zoom(static_cast<float>(dy));
+  InputEvent e;
+  e.kind = InputEvent::Kind::kScroll;
+  e.y = dy;
+  editor_of(window)->input.push(e);
+}
+
+void on_key(GLFWwindow* window, int key, int, int action, int mods) {
+  InputEvent e;
+  e.kind = InputEvent::Kind::kKey;
+  e.code = key;
+  e.action = action;
+  e.mods = mods;
+  editor_of(window)->input.push(e);
+}
+
+void on_button(GLFWwindow* window, int button, int action, int mods) {
+  InputEvent e;
+  e.kind = InputEvent::Kind::kButton;
+  e.code = button;
+  e.action = action;
+  e.mods = mods;
+  glfwGetCursorPos(window, &e.x, &e.y);
+  editor_of(window)->input.push(e);
+}
+
+void on_cursor(GLFWwindow* window, double x, double y) {
+  InputEvent e;
+  e.kind = InputEvent::Kind::kCursor;
+  e.x = x;
+  e.y = y;
+  editor_of(window)->input.push(e);
 }
 
 void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
@@ -85,59 +124,66 @@ void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
   if (hit.mesh >= 0) pick_vertex(&s, hit.mesh, hit.vertex);
 }
 
-// `area` is the 3D view's rectangle in window pixels; mouse positions are taken relative to it.
-void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
+// One queued event: a gesture in the 3D view (`area`, in window pixels; positions are taken
+// relative to it) or a shortcut. A press starts a gesture only inside the view and off the panels.
+void handle_event(Editor& e, const InputEvent& ev, const ui::Rect& area, bool shift) {
   EditorState& s = e.state;
   const ImGuiIO& io = ImGui::GetIO();
   const glm::vec2 viewport(area.width, area.height);
+  Mouse& m = e.mouse;
+  const double x = ev.x - area.x, y = ev.y - area.y;
+  switch (ev.kind) {
+    case InputEvent::Kind::kButton:
+      if (ev.code != GLFW_MOUSE_BUTTON_LEFT && ev.code != GLFW_MOUSE_BUTTON_MIDDLE) break;
+      if (ev.action == GLFW_PRESS && !m.dragging && !io.WantCaptureMouse &&
+          area.contains(static_cast<float>(ev.x), static_cast<float>(ev.y))) {
+        m = Mouse{true, false, ev.code, x, y, x, y};
+      } else if (ev.action == GLFW_RELEASE && m.dragging && m.button == ev.code) {
+        if (!m.moved && ev.code == GLFW_MOUSE_BUTTON_LEFT) pick(e, glm::vec2(x, y), viewport);
+        m.dragging = false;
+      }
+      break;
+    case InputEvent::Kind::kCursor:
+      if (!m.dragging) break;
+      if (std::fabs(x - m.down_x) + std::fabs(y - m.down_y) > 3.0) m.moved = true;
+      if (m.moved) {
+        const float dx = static_cast<float>(x - m.x), dy = static_cast<float>(y - m.y);
+        if (m.button == GLFW_MOUSE_BUTTON_MIDDLE || shift) {
+          s.camera.pan(dx, dy, viewport.y);
+        } else {
+          s.camera.orbit(dx, dy);
+        }
+      }
+      m.x = x;
+      m.y = y;
+      break;
+    case InputEvent::Kind::kScroll:
+      if (!io.WantCaptureMouse) s.camera.zoom(static_cast<float>(ev.y));
+      break;
+    case InputEvent::Kind::kKey:
+      if (ev.action != GLFW_RELEASE && !io.WantCaptureKeyboard)
+        run_shortcut(ev.code, ev.mods, ev.action == GLFW_REPEAT, &s);
+      break;
+  }
+}
+
+// Every event queued since the last frame, in order, then the joint name under the cursor.
+void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
+  EditorState& s = e.state;
+  const bool shift =
+      glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS || glfwGetKey(window, GLFW_KEY_RIGHT_SHIFT) == GLFW_PRESS;
+  InputEvent ev;
+  while (e.input.pop(&ev)) handle_event(e, ev, area, shift);
   double wx, wy;
   glfwGetCursorPos(window, &wx, &wy);
   const bool inside = area.contains(static_cast<float>(wx), static_cast<float>(wy));
-  const double x = wx - area.x, y = wy - area.y;
-  Mouse& m = e.mouse;
-  const bool shift = glfwGetKey(window, GLFW_KEY_LEFT_SHIFT) == GLFW_PRESS;
-  for (int button : {GLFW_MOUSE_BUTTON_LEFT, GLFW_MOUSE_BUTTON_MIDDLE}) {
-    const bool down = glfwGetMouseButton(window, button) == GLFW_PRESS;
-    if (down && !m.dragging && !io.WantCaptureMouse && inside) {
-      m = Mouse{true, false, button, x, y, x, y};
-    } else if (!down && m.dragging && m.button == button) {
-      if (!m.moved && button == GLFW_MOUSE_BUTTON_LEFT) pick(e, glm::vec2(x, y), viewport);
-      m.dragging = false;
-    }
-  }
-  if (m.dragging) {
-    const float dx = static_cast<float>(x - m.x), dy = static_cast<float>(y - m.y);
-    if (std::fabs(x - m.down_x) + std::fabs(y - m.down_y) > 3.0) m.moved = true;
-    if (m.moved) {
-      if (m.button == GLFW_MOUSE_BUTTON_MIDDLE || shift) {
-        s.camera.pan(dx, dy, viewport.y);
-      } else {
-        s.camera.orbit(dx, dy);
-      }
-    }
-    m.x = x;
-    m.y = y;
-  }
-  // Joint names on hover.
-  if (!io.WantCaptureMouse && inside && !m.dragging && s.show_bones && s.session.loaded()) {
+  if (!ImGui::GetIO().WantCaptureMouse && inside && !e.mouse.dragging && s.show_bones && s.session.loaded()) {
+    const glm::vec2 viewport(area.width, area.height);
     const glm::mat4 vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
     const int j = render::pick_joint(s.session.rig().skeleton, s.session.pose().model().data(), vp, viewport,
-                                     glm::vec2(x, y), 8.0f);
+                                     glm::vec2(wx - area.x, wy - area.y), 8.0f);
     if (j >= 0) ImGui::SetTooltip("%s", s.session.rig().skeleton.names[static_cast<size_t>(j)].c_str());
   }
-  if (io.WantCaptureKeyboard) return;
-  // ImGui 1.86 indexes keys by the backend's codes, here GLFW's.
-  auto pressed = [](int a, int b) {
-    return ImGui::IsKeyPressed(a, false) || (b >= 0 && ImGui::IsKeyPressed(b, false));
-  };
-  if (pressed(GLFW_KEY_SPACE, -1)) s.playback.toggle();
-  if (pressed(GLFW_KEY_F, -1)) s.frame_requested = true;
-  if (pressed(GLFW_KEY_1, GLFW_KEY_KP_1)) s.camera.view_front();
-  if (pressed(GLFW_KEY_3, GLFW_KEY_KP_3)) s.camera.view_side();
-  if (pressed(GLFW_KEY_7, GLFW_KEY_KP_7)) s.camera.view_top();
-  const rig::Clip* c = s.session.current_clip();
-  if (c && pressed(GLFW_KEY_HOME, -1)) s.playback.set_time(0.0f, c->duration_s);
-  if (c && pressed(GLFW_KEY_END, -1)) s.playback.set_time(c->duration_s, c->duration_s);
 }
 
 // Where ImGui keeps its layout: $XDG_CONFIG_HOME/rigscope (or ~/.config/rigscope).
@@ -217,6 +263,9 @@ struct Run {
   bool initial_applied = false;
   double last = 0.0;
   int frame = 0;
+  std::vector<ScriptStep> script;  // --script, replayed from the first frame with a model
+  size_t script_next = 0;
+  int script_frame = 0;
   // Per frame: rigscope's own CPU work (input, playback, pose, uploads, ImGui panels), the GL
   // submission (draw calls, which llvmpipe partly executes on this thread), and the whole frame
   // to glFinish. Sized once: no allocation in the loop.
@@ -255,7 +304,12 @@ int initialise(Run& r) {
   ImGui::GetIO().IniFilename = nullptr;
   if (!r.ini.empty() && std::filesystem::exists(r.ini)) ImGui::LoadIniSettingsFromDisk(r.ini.c_str());
   ImGui::StyleColorsDark();
-  glfwSetScrollCallback(r.window, on_scroll);  // before the backend, which chains to it
+  // The input callbacks before the backend's, which chain to them.
+  glfwSetScrollCallback(r.window, on_scroll);
+  glfwSetKeyCallback(r.window, on_key);
+  glfwSetMouseButtonCallback(r.window, on_button);
+  glfwSetCursorPosCallback(r.window, on_cursor);
+  for (size_t i = 0; i < kShortcutCount; ++i) e.help[i] = {shortcuts()[i].keys, shortcuts()[i].what};
   ImGui_ImplGlfw_InitForOpenGL(r.window, true);
   ImGui_ImplOpenGL3_Init("#version 330");
   e.state.loader.start(r.args.source);
@@ -316,11 +370,42 @@ void update_pose(Editor& e, float dt, const glm::vec2& viewport) {
   }
 }
 
+// This frame's steps of the input script, fed to the window as GLFW would: through ImGui's
+// backend callbacks (which chain to the editor's queue) and by moving the real cursor.
+void play_script(Run& r) {
+  if (!r.initial_applied || r.script_next >= r.script.size()) return;
+  ++r.script_frame;
+  for (; r.script_next < r.script.size() && r.script[r.script_next].frame <= r.script_frame; ++r.script_next) {
+    const ScriptStep& step = r.script[r.script_next];
+    const InputEvent& ev = step.event;
+    if (step.op == ScriptStep::Op::kResize) {
+      glfwSetWindowSize(r.window, step.width, step.height);
+      continue;
+    }
+    switch (ev.kind) {
+      case InputEvent::Kind::kCursor:
+        glfwSetCursorPos(r.window, ev.x, ev.y);
+        r.editor->input.push(ev);
+        break;
+      case InputEvent::Kind::kButton:
+        ImGui_ImplGlfw_MouseButtonCallback(r.window, ev.code, ev.action, ev.mods);
+        break;
+      case InputEvent::Kind::kKey:
+        ImGui_ImplGlfw_KeyCallback(r.window, ev.code, 0, ev.action, ev.mods);
+        break;
+      case InputEvent::Kind::kScroll:
+        ImGui_ImplGlfw_ScrollCallback(r.window, 0.0, ev.y);
+        break;
+    }
+  }
+}
+
 // Events, loads, the window's size and the 3D view's rectangle, input, and the pose.
 void update(Run& r) {
   r.frame_start = glfwGetTime();
   glfwPollEvents();
   take_loads(r);
+  play_script(r);
   const double now = glfwGetTime();
   const float dt = r.args.fixed_step_s > 0.0f ? r.args.fixed_step_s : static_cast<float>(now - r.last);
   r.last = now;
@@ -349,6 +434,7 @@ void gui(Run& r) {
   ui::draw_timeline_panel(s);
   ui::draw_joint_inspector_panel(s);
   ui::draw_vertex_inspector_panel(s);
+  ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
   ImGui::Render();
   r.ui_done = glfwGetTime();
 }
@@ -424,10 +510,40 @@ int finish_frame(Run& r, bool* last) {
   return 0;
 }
 
+// Reads and parses --script into `r.script`. Returns 0, or 2 after one line on stderr.
+int read_script(Run& r) {
+  if (r.args.script.empty()) return 0;
+  std::string text, error;
+  if (!render::read_text_file(r.args.script, &text, &error)) {
+    std::fprintf(stderr, "rigscope: cannot read the input script: %s\n", error.c_str());
+    return 2;
+  }
+  if (const std::string bad = parse_input_script(text, &r.script); !bad.empty()) {
+    std::fprintf(stderr, "rigscope: input script '%s' %s\n", r.args.script.c_str(), bad.c_str());
+    return 2;
+  }
+  return 0;
+}
+
+// --report: the editor's state after the last frame. Returns 0, or 2 after one line on stderr.
+int write_report(const Run& r) {
+  if (r.args.report.empty()) return 0;
+  int w = 0, h = 0;
+  glfwGetWindowSize(r.window, &w, &h);
+  const EditorState& s = r.editor->state;
+  const std::string text = editor_report_json(s, r.frame, r.area, w, h);
+  if (const std::string error = write_output(r.args.report, text, s.session.rig().source_files); !error.empty()) {
+    std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+    return 2;
+  }
+  return 0;
+}
+
 }  // namespace
 
 int run_editor(const EditorArgs& args) {
   Run r(args);
+  if (const int failed = read_script(r)) return failed;
   if (const int failed = initialise(r)) return failed;
   bool last = false;
   while (!last && !glfwWindowShouldClose(r.window)) {
@@ -438,10 +554,12 @@ int run_editor(const EditorArgs& args) {
     if (const int failed = finish_frame(r, &last)) return failed;
   }
   if (args.timing) print_timing(r.own_ms, r.submit_ms, r.total_ms);
+  const int report_failed = write_report(r);
   save_settings(r.ini, r.editor->state.session.rig().source_files);
   ImGui_ImplOpenGL3_Shutdown();
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
+  if (report_failed) return report_failed;
   return (args.frames > 0 && r.first_load_failed) ? 2 : 0;
 }
 

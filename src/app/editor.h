@@ -15,6 +15,8 @@ struct EditorArgs {
   int frames = 0;      // exit after this many frames (0: until the window closes); for smoke tests
   int width = 1400, height = 900;
   std::string screenshot;  // with frames: write the last frame's window as a PNG here
+  std::string script;      // an input script to replay (app/input_script.h); "" none
+  std::string report;      // with frames: write the editor's state at exit as JSON here (app/editor_report.h)
   // Initial state, as the panels would set it.
   std::string joint;  // selected joint by name ("" none)
   rig::Scheme scheme = rig::Scheme::kAuthored;
@@ -31,7 +33,8 @@ struct EditorArgs {
 };
 
 // Runs the editor until the window closes (or `frames` frames have been drawn). Returns 0, or 2
-// with one line on stderr when no window or GL 3.3 context can be had or the shaders are broken.
+// with one line on stderr when the script cannot be read or parsed, no window or GL 3.3 context
+// can be had, the shaders are broken, or the screenshot or report cannot be written.
 // A model that fails to load is reported in the Scene panel; with --frames the exit code is 2
 // when the first model failed, so smoke tests see it.
 int run_editor(const EditorArgs& args);

@@ -104,6 +104,8 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   cli->add_option("--frames", editor->frames, "Editor: exit after N frames (0: run until closed)")
       ->capture_default_str();
   cli->add_option("--screenshot", editor->screenshot, "Editor, with --frames: save the last frame as a PNG");
+  cli->add_option("--script", editor->script, "Editor: replay this input script (docs/EDITOR.md), frame by frame");
+  cli->add_option("--report", editor->report, "Editor, with --frames: write the editor's state at exit as JSON");
   cli->add_option("--joint", editor->joint, "Editor: select this joint at start");
   add_scheme(cli, &editor->scheme, "Editor, at start: ");
   add_view(cli, &editor->view, "Editor, at start: ");

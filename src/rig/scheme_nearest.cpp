@@ -27,17 +27,6 @@ void nearest_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeights
   });
 }
 
-VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
-  SchemeInput in;
-  in.positions = positions.data();
-  in.count = positions.size();
-  in.candidates = &c;
-  SchemeScratch scratch;
-  VertexWeights w;
-  nearest_scheme(in, &scratch, &w);
-  return w;
-}
-
 // The reference builds the weights in the plainest way, independently of the fast path's passes.
 VertexWeights reference_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
   VertexWeights w;

@@ -16,9 +16,6 @@ namespace rig {
 // this CPU has (see nearest_joints.h).
 void nearest_scheme(const SchemeInput& input, SchemeScratch* scratch, VertexWeights* out);
 
-// nearest_scheme over `positions`, allocating its result.
-VertexWeights compute_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-
 // The same weights through the plain one-thread scalar search: the reference the fast path is
 // tested against (same joints, same weights).
 VertexWeights reference_nearest(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);

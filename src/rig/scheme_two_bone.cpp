@@ -50,17 +50,6 @@ void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeight
   });
 }
 
-VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
-  SchemeInput in;
-  in.positions = positions.data();
-  in.count = positions.size();
-  in.candidates = &c;
-  SchemeScratch scratch;
-  VertexWeights w;
-  two_bone_scheme(in, &scratch, &w);
-  return w;
-}
-
 // The reference builds the weights in the plainest way, independently of the fast path's passes.
 VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
   VertexWeights w;

@@ -17,9 +17,6 @@ namespace rig {
 // summing to 1; with no candidate it has none. Runs on every core with the widest SIMD search.
 void two_bone_scheme(const SchemeInput& input, SchemeScratch* scratch, VertexWeights* out);
 
-// two_bone_scheme over `positions`, allocating its result.
-VertexWeights compute_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);
-
 // The same weights through the plain one-thread scalar search: the reference the fast path is
 // tested against (same joints, same weights).
 VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& candidates);

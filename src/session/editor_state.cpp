@@ -1,6 +1,7 @@
 #include "session/editor_state.h"
 
 #include <algorithm>
+#include <cmath>
 #include <cstdio>
 
 #include "rig/sampler.h"
@@ -64,6 +65,33 @@ void switch_clip(EditorState* s, int clip) {
   s->playback.set_time(0.0f, c ? c->duration_s : 0.0f);
   refresh_key_times(s);
   refresh_curves(s);
+}
+
+double clip_fps(const rig::Clip& clip) { return clip.ticks_per_second <= 120.0 ? clip.ticks_per_second : 30.0; }
+
+void step_frames(EditorState* s, int frames) {
+  const rig::Clip* c = s->session.current_clip();
+  if (!c) return;
+  const double fps = clip_fps(*c);
+  // From the nearest frame, so that repeated steps land on whole frames.
+  const double frame = std::round(static_cast<double>(s->playback.time_s()) * fps) + frames;
+  s->playback.set_playing(false);
+  s->playback.set_time(static_cast<float>(frame / fps), c->duration_s);
+}
+
+void jump_to_key(EditorState* s, int direction) {
+  const rig::Clip* c = s->session.current_clip();
+  if (!c || direction == 0) return;
+  refresh_key_times(s);
+  const float now = s->playback.time_s();
+  const std::vector<float>& k = s->key_times;
+  if (direction > 0) {
+    auto it = std::upper_bound(k.begin(), k.end(), now + 1e-5f);
+    if (it != k.end()) s->playback.set_time(*it, c->duration_s);
+  } else {
+    auto it = std::lower_bound(k.begin(), k.end(), now - 1e-5f);
+    if (it != k.begin()) s->playback.set_time(*(it - 1), c->duration_s);
+  }
 }
 
 void pick_vertex(EditorState* s, int mesh, int vertex) {

@@ -46,6 +46,7 @@ struct EditorState {
   bool wireframe = false;
   bool show_grid = true;
   bool bind_pose = false;
+  bool show_help = false;  // the Help panel (F1)
 
   // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
   // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.
@@ -102,6 +103,18 @@ void switch_candidates(EditorState* state, rig::Candidates candidates);
 // derives from the clip at once: the session's pose cache, the playback time, the selected
 // joint's key times and curves.
 void switch_clip(EditorState* state, int clip);
+
+// The frame rate frames are counted at for `clip`: its ticks per second when the file keys in
+// frames (at most 120 ticks/s: 24, 25, 30...), else 30 (glTF's 1000 and .X's 4800 ticks/s).
+double clip_fps(const rig::Clip& clip);
+
+// Moves the playback time by `frames` frames of the current clip (negative: back), clamped to
+// the clip, and pauses so the frame stays. Nothing without a clip.
+void step_frames(EditorState* state, int frames);
+
+// Moves the playback time to the selected joint's next key (direction > 0) or previous key
+// (direction < 0) in the current clip, if there is one that way; keeps playing or not.
+void jump_to_key(EditorState* state, int direction);
 
 // Picks vertex `vertex` of mesh `mesh` and gathers its weights under every scheme of the table:
 // the file's, a per-vertex scheme's computed for the vertex alone, a global solve's from the

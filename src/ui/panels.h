@@ -4,6 +4,8 @@
 // in its file (the Open panel's path field and folder listing, the Skeleton panel's filter).
 // None calls GL.
 
+#include <cstddef>
+
 namespace session {
 struct EditorState;
 }
@@ -25,7 +27,16 @@ void draw_timeline_panel(session::EditorState& state);
 void draw_joint_inspector_panel(session::EditorState& state);
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.
 void draw_vertex_inspector_panel(session::EditorState& state);
-// The display toggles (bones, x-ray, wireframe, grid, bind pose) and camera views.
+// The display toggles (bones, x-ray, wireframe, grid, bind pose), camera views and the help button.
 void draw_view_panel(session::EditorState& state);
+
+// One line of the Help panel: the keys and what they do.
+struct HelpLine {
+  const char* keys;
+  const char* what;
+};
+// The shortcuts and mouse gestures, while state.show_help (F1, or the View panel's button); its
+// close button clears it. `lines` holds `count` lines (the app's shortcut table).
+void draw_help_panel(session::EditorState& state, const HelpLine* lines, size_t count);
 
 }  // namespace ui

@@ -54,18 +54,11 @@ void draw_timeline_panel(session::EditorState& s) {
   if (ImGui::Button("|<")) p.set_time(0.0f, duration);
   ImGui::SameLine();
   session::refresh_key_times(&s);
-  const float now = p.time_s();
-  if (ImGui::Button("< key")) {
-    auto it = std::lower_bound(s.key_times.begin(), s.key_times.end(), now - 1e-5f);
-    if (it != s.key_times.begin()) p.set_time(*(it - 1), duration);
-  }
+  if (ImGui::Button("< key")) session::jump_to_key(&s, -1);
   ImGui::SameLine();
   if (ImGui::Button(p.playing() ? "pause" : "play")) p.toggle();
   ImGui::SameLine();
-  if (ImGui::Button("key >")) {
-    auto it = std::upper_bound(s.key_times.begin(), s.key_times.end(), now + 1e-5f);
-    if (it != s.key_times.end()) p.set_time(*it, duration);
-  }
+  if (ImGui::Button("key >")) session::jump_to_key(&s, 1);
   ImGui::SameLine();
   if (ImGui::Button(">|")) p.set_time(duration, duration);
   ImGui::SameLine();
@@ -89,9 +82,7 @@ void draw_timeline_panel(session::EditorState& s) {
     }
   }
   const double ticks = static_cast<double>(p.time_s()) * c->ticks_per_second;
-  // Files keyed in frames (24, 25, 30 ticks/s) count frames in ticks; glTF (1000) and .X (4800)
-  // do not, so their frames are counted at 30 fps.
-  const double fps = c->ticks_per_second <= 120.0 ? c->ticks_per_second : 30.0;
+  const double fps = session::clip_fps(*c);
   ImGui::Text("%.3f / %.3f s   frame %.1f / %.1f at %.4g fps   tick %.1f / %.6g   %zu keys on the selected joint",
               p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks,
               s.key_times.size());

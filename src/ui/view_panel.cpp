@@ -24,6 +24,8 @@ void draw_view_panel(session::EditorState& s) {
   if (ImGui::Button("top (7)")) s.camera.view_top();
   ImGui::SameLine();
   if (ImGui::Button("frame (F)")) s.frame_requested = true;
+  ImGui::SameLine();
+  if (ImGui::Button("help (F1)")) s.show_help = !s.show_help;
   ImGui::TextDisabled("orbit: left drag, pan: middle drag or shift+left, zoom: wheel, pick: click");
   ImGui::End();
 }

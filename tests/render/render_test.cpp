@@ -16,6 +16,7 @@
 #include <vector>
 
 #include <gtest/gtest.h>
+#include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <glm/glm.hpp>
@@ -264,6 +265,63 @@ TEST(EditorTables, EveryRowOfEachTableOpensInTheEditor) {
     EXPECT_EQ(code, 0) << args << ": " << err;
     EXPECT_TRUE(err.empty()) << args << ": " << err;
   }
+}
+
+// Runs the editor on `source` with the input script `script` for `frames` frames and returns its
+// report (app/editor_report.h); fails the test when it does not exit 0.
+nlohmann::json run_script(const std::string& source, const std::string& script, int frames,
+                          const std::string& extra = "") {
+  const std::string stem = testing::TempDir() + "/rigscope_script_" + std::to_string(getpid());
+  std::ofstream(stem + ".txt", std::ios::trunc) << script;
+  std::filesystem::remove(stem + ".json");
+  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' " + source + " --window-size 1400,900 " +
+                                           "--frames=" + std::to_string(frames) + " --script '" + stem +
+                                           ".txt' --report '" + stem + ".json' " + extra);
+  EXPECT_EQ(code, 0) << err;
+  std::ifstream in(stem + ".json");
+  if (!in) return nlohmann::json();
+  return nlohmann::json::parse(in);
+}
+
+// Input that arrives between two frames (a slow frame, a quick tap) is each handled once: three
+// taps of Right within one frame step three frames, and a click whose press and release fall in
+// the same frame still picks. Before, input was polled once per frame and these were lost.
+TEST(EditorInput, EventsWithinOneFrameAreEachHandledOnce) {
+  const nlohmann::json r = run_script("demo:mannequin",
+                                      "1 key right\n1 key right\n1 key right\n"
+                                      "2 move 630 300\n2 click left\n"
+                                      "3 key f1\n",
+                                      6);
+  ASSERT_TRUE(r.is_object());
+  EXPECT_NEAR(r["time_s"].get<double>(), 3.0 / 30.0, 1e-6);
+  EXPECT_FALSE(r["playing"].get<bool>());
+  EXPECT_TRUE(r["picked"].is_object()) << r.dump();
+  EXPECT_TRUE(r["show_help"].get<bool>());
+  EXPECT_TRUE(r["panels"].contains("Help"));
+}
+
+// A drag in the 3D view orbits the camera; a click on the panels does not pick through them.
+TEST(EditorInput, ADragOrbitsAndAClickOnAPanelPicksNothing) {
+  const nlohmann::json still = run_script("demo:mannequin", "1 move 100 600\n1 click left\n", 4);
+  const nlohmann::json dragged = run_script(
+      "demo:mannequin", "1 move 600 400\n2 press left\n3 move 640 400\n4 move 700 420\n5 release left\n", 8);
+  ASSERT_TRUE(still.is_object() && dragged.is_object());
+  EXPECT_TRUE(still["picked"].is_null());
+  EXPECT_TRUE(dragged["picked"].is_null());  // a drag is not a click
+  EXPECT_GT(std::abs(dragged["camera"]["yaw"].get<double>() - still["camera"]["yaw"].get<double>()), 0.05);
+}
+
+TEST(EditorInput, ABadScriptIsNamedWithItsLineAndExitsTwo) {
+  const std::string path = testing::TempDir() + "/rigscope_bad_script.txt";
+  std::ofstream(path, std::ios::trunc) << "1 key right\n2 jump\n";
+  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script '" +
+                                           path + "'");
+  EXPECT_EQ(code, 2);
+  EXPECT_EQ(err, "rigscope: input script '" + path + "' line 2: unknown step 'jump'\n");
+  const auto [missing_code, missing_err] =
+      run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script /nonexistent/s.txt");
+  EXPECT_EQ(missing_code, 2);
+  EXPECT_NE(missing_err.find("cannot read the input script"), std::string::npos) << missing_err;
 }
 
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {

@@ -19,6 +19,25 @@ rig::CandidateSet set_of(const std::vector<glm::vec3>& positions) {
   return c;
 }
 
+// A row function over bare positions (no mesh), as a lone picked vertex is computed.
+rig::VertexWeights run_scheme(rig::SchemeFunction f, const std::vector<glm::vec3>& positions,
+                              const rig::CandidateSet& c) {
+  rig::SchemeInput in;
+  in.positions = positions.data();
+  in.count = positions.size();
+  in.candidates = &c;
+  rig::SchemeScratch scratch;
+  rig::VertexWeights w;
+  f(in, &scratch, &w);
+  return w;
+}
+rig::VertexWeights nearest_of(const std::vector<glm::vec3>& p, const rig::CandidateSet& c) {
+  return run_scheme(rig::nearest_scheme, p, c);
+}
+rig::VertexWeights two_bone_of(const std::vector<glm::vec3>& p, const rig::CandidateSet& c) {
+  return run_scheme(rig::two_bone_scheme, p, c);
+}
+
 // Every vertex: influences finite, in [0,1], summing to 1, joints among the candidates.
 void expect_well_formed(const rig::VertexWeights& w, const rig::CandidateSet& c, size_t vertices) {
   ASSERT_EQ(w.vertex_count(), vertices);
@@ -52,7 +71,7 @@ TEST(Nearest, PicksTheClosestJointAndBreaksTiesByIndex) {
   const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(2, 0, 0), glm::vec3(4, 0, 0)});
   const std::vector<glm::vec3> v = {glm::vec3(0.9f, 0, 0), glm::vec3(1.1f, 0, 0), glm::vec3(1, 0, 0),
                                     glm::vec3(9, 0, 0)};
-  const rig::VertexWeights w = rig::compute_nearest(v, c);
+  const rig::VertexWeights w = nearest_of(v, c);
   expect_well_formed(w, c, v.size());
   EXPECT_EQ(w.begin(0)->joint, 0u);
   EXPECT_EQ(w.begin(1)->joint, 1u);
@@ -63,7 +82,7 @@ TEST(Nearest, PicksTheClosestJointAndBreaksTiesByIndex) {
 TEST(TwoBone, WeightsAreInverseDistanceShares) {
   const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(4, 0, 0), glm::vec3(0, 50, 0)});
   const std::vector<glm::vec3> v = {glm::vec3(1, 0, 0)};  // d1 = 1 (joint 0), d2 = 3 (joint 1)
-  const rig::VertexWeights w = rig::compute_two_bone(v, c);
+  const rig::VertexWeights w = two_bone_of(v, c);
   expect_well_formed(w, c, 1);
   ASSERT_EQ(w.count(0), 2u);
   EXPECT_EQ(w.begin(0)[0].joint, 0u);
@@ -74,7 +93,7 @@ TEST(TwoBone, WeightsAreInverseDistanceShares) {
 
 TEST(TwoBone, VertexOnAJointGetsWeightOne) {
   const rig::CandidateSet c = set_of({glm::vec3(0), glm::vec3(1, 0, 0)});
-  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(1, 0, 0)}, c);
+  const rig::VertexWeights w = two_bone_of({glm::vec3(1, 0, 0)}, c);
   expect_well_formed(w, c, 1);
   ASSERT_EQ(w.count(0), 1u);
   EXPECT_EQ(w.begin(0)->joint, 1u);
@@ -83,7 +102,7 @@ TEST(TwoBone, VertexOnAJointGetsWeightOne) {
 
 TEST(TwoBone, EquidistantJointsShareEqually) {
   const rig::CandidateSet c = set_of({glm::vec3(-1, 0, 0), glm::vec3(1, 0, 0)});
-  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(0, 3, 0)}, c);
+  const rig::VertexWeights w = two_bone_of({glm::vec3(0, 3, 0)}, c);
   expect_well_formed(w, c, 1);
   ASSERT_EQ(w.count(0), 2u);
   EXPECT_NEAR(w.begin(0)[0].weight, 0.5f, 1e-6f);
@@ -92,7 +111,7 @@ TEST(TwoBone, EquidistantJointsShareEqually) {
 TEST(TwoBone, CoincidentJointsGiveFiniteWeights) {
   const rig::CandidateSet c = set_of({glm::vec3(1, 1, 1), glm::vec3(1, 1, 1), glm::vec3(5, 5, 5)});
   // On the coincident pair (d1 = d2 = 0) and away from it (d1 = d2 > 0).
-  const rig::VertexWeights w = rig::compute_two_bone({glm::vec3(1, 1, 1), glm::vec3(1, 2, 1)}, c);
+  const rig::VertexWeights w = two_bone_of({glm::vec3(1, 1, 1), glm::vec3(1, 2, 1)}, c);
   expect_well_formed(w, c, 2);
   for (size_t v = 0; v < 2; ++v) {
     ASSERT_EQ(w.count(v), 2u);
@@ -103,19 +122,19 @@ TEST(TwoBone, CoincidentJointsGiveFiniteWeights) {
 TEST(Schemes, DegenerateCandidateSets) {
   const std::vector<glm::vec3> v = {glm::vec3(0), glm::vec3(1)};
   // No candidate: no influences, but well-formed offsets.
-  const rig::VertexWeights none = rig::compute_two_bone(v, rig::CandidateSet{});
+  const rig::VertexWeights none = two_bone_of(v, rig::CandidateSet{});
   EXPECT_EQ(rig::validate(none, 2, 0), "");
   EXPECT_EQ(none.influences.size(), 0u);
-  EXPECT_EQ(rig::compute_nearest(v, rig::CandidateSet{}).influences.size(), 0u);
+  EXPECT_EQ(nearest_of(v, rig::CandidateSet{}).influences.size(), 0u);
   // One candidate: weight 1 everywhere.
   const rig::CandidateSet one = set_of({glm::vec3(3)});
-  expect_well_formed(rig::compute_two_bone(v, one), one, 2);
+  expect_well_formed(two_bone_of(v, one), one, 2);
   // No vertices.
-  EXPECT_EQ(rig::compute_nearest({}, one).vertex_count(), 0u);
+  EXPECT_EQ(nearest_of({}, one).vertex_count(), 0u);
   // A NaN vertex still gets one finite influence.
   const rig::CandidateSet two = set_of({glm::vec3(0), glm::vec3(1)});
-  expect_well_formed(rig::compute_two_bone({glm::vec3(std::nanf(""))}, two), two, 1);
-  expect_well_formed(rig::compute_nearest({glm::vec3(std::nanf(""))}, two), two, 1);
+  expect_well_formed(two_bone_of({glm::vec3(std::nanf(""))}, two), two, 1);
+  expect_well_formed(nearest_of({glm::vec3(std::nanf(""))}, two), two, 1);
 }
 
 TEST(Candidates, BonesByDefaultAllJointsOnRequest) {

@@ -1,0 +1,40 @@
+#include "app/editor_report.h"
+
+#include <imgui.h>
+#include <imgui_internal.h>
+#include <nlohmann/json.hpp>
+
+namespace app {
+
+std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport,
+                               int window_width, int window_height) {
+  using nlohmann::json;
+  json panels = json::object();
+  for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help"}) {
+    const ImGuiWindow* w = ImGui::FindWindowByName(name);
+    if (w && w->Active) panels[name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+  }
+  const bool loaded = s.session.loaded();
+  const rig::Skeleton* skeleton = loaded ? &s.session.rig().skeleton : nullptr;
+  json report = {
+      {"source", loaded ? s.session.rig().source : std::string()},
+      {"frames", frames},
+      {"window", {window_width, window_height}},
+      {"viewport", {viewport.x, viewport.y, viewport.width, viewport.height}},
+      {"panels", panels},
+      {"selected_joint",
+       skeleton && s.selected_joint() >= 0 ? json(skeleton->names[static_cast<size_t>(s.selected_joint())]) : json()},
+      {"picked", s.picked.mesh >= 0 ? json{{"mesh", s.picked.mesh}, {"vertex", s.picked.vertex}} : json()},
+      {"time_s", s.playback.time_s()},
+      {"playing", s.playback.playing()},
+      {"clip", s.session.clip()},
+      {"scheme", rig::to_string(s.session.scheme())},
+      {"view", render::to_string(s.session.view_mode())},
+      {"skinning", rig::to_string(s.session.skinning_method())},
+      {"show_help", s.show_help},
+      {"camera", {{"yaw", s.camera.yaw()}, {"pitch", s.camera.pitch()}, {"distance", s.camera.distance()}}},
+  };
+  return report.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+}  // namespace app
