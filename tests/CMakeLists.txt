@@ -79,6 +79,11 @@ rigscope_test(session_tests
   LIBS rigscope_session assimp::assimp)
 add_dependencies(session_tests rigscope-import)
 
+rigscope_test(ui_tests
+  SOURCES
+    ui/layout_test.cpp
+  LIBS rigscope_ui)
+
 rigscope_test(app_tests
   SOURCES
     app/atomic_file_test.cpp
@@ -133,6 +138,10 @@ rigscope_render_test(RenderErrors.*)
 rigscope_render_test(EditorErrors.*)
 rigscope_render_test(EditorTables.*)
 rigscope_render_test(EditorInput.*)
+# The layout test opens 1600 x 1000 windows: a screen larger than that.
+add_test(NAME render.EditorLayout.*
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)
+set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 

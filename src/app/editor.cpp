@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <array>
+#include <cfloat>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -16,9 +17,9 @@
 #include <imgui_impl_glfw.h>
 #include <imgui_impl_opengl3.h>
 
+#include "app/editor_report.h"
 #include "app/gl_context.h"
 #include "app/input_queue.h"
-#include "app/editor_report.h"
 #include "app/input_script.h"
 #include "app/output_file.h"
 #include "app/shortcuts.h"
@@ -65,7 +66,9 @@ struct Editor {
   std::array<ui::HelpLine, kShortcutCount> help{};  // the Help panel's lines, from the shortcut table
 };
 
-Editor* editor_of(GLFWwindow* window) { return static_cast<Editor*>(glfwGetWindowUserPointer(window)); }
+Editor* editor_of(GLFWwindow* window) {
+  return static_cast<Editor*>(glfwGetWindowUserPointer(window));
+}
 
 void on_drop(GLFWwindow* window, int count, const char** paths) {
   if (count > 0 && paths[0]) editor_of(window)->dropped = paths[0];
@@ -266,6 +269,11 @@ struct Run {
   std::vector<ScriptStep> script;  // --script, replayed from the first frame with a model
   size_t script_next = 0;
   int script_frame = 0;
+  // The scripted mouse as ImGui must see it: the backend reads the physical pointer and buttons,
+  // which a script does not hold down.
+  bool script_mouse = false;
+  ImVec2 script_cursor{-FLT_MAX, -FLT_MAX};
+  std::array<bool, 3> script_buttons{};
   // Per frame: rigscope's own CPU work (input, playback, pose, uploads, ImGui panels), the GL
   // submission (draw calls, which llvmpipe partly executes on this thread), and the whole frame
   // to glFinish. Sized once: no allocation in the loop.
@@ -302,6 +310,7 @@ int initialise(Run& r) {
   // app::write_output, never by ImGui itself (which truncates the file in place).
   r.ini = r.args.frames > 0 ? std::string() : settings_path();
   ImGui::GetIO().IniFilename = nullptr;
+  ui::register_layout_settings();
   if (!r.ini.empty() && std::filesystem::exists(r.ini)) ImGui::LoadIniSettingsFromDisk(r.ini.c_str());
   ImGui::StyleColorsDark();
   // The input callbacks before the backend's, which chain to them.
@@ -386,9 +395,13 @@ void play_script(Run& r) {
       case InputEvent::Kind::kCursor:
         glfwSetCursorPos(r.window, ev.x, ev.y);
         r.editor->input.push(ev);
+        r.script_mouse = true;
+        r.script_cursor = ImVec2(static_cast<float>(ev.x), static_cast<float>(ev.y));
         break;
       case InputEvent::Kind::kButton:
         ImGui_ImplGlfw_MouseButtonCallback(r.window, ev.code, ev.action, ev.mods);
+        if (ev.code >= 0 && ev.code < 3) r.script_buttons[static_cast<size_t>(ev.code)] = ev.action == GLFW_PRESS;
+        r.script_mouse = true;
         break;
       case InputEvent::Kind::kKey:
         ImGui_ImplGlfw_KeyCallback(r.window, ev.code, 0, ev.action, ev.mods);
@@ -412,12 +425,19 @@ void update(Run& r) {
   int win_w = 0, win_h = 0;
   glfwGetFramebufferSize(r.window, &r.fb_w, &r.fb_h);
   glfwGetWindowSize(r.window, &win_w, &win_h);
-  r.area = ui::viewport_rect(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
+  ui::begin_layout(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
+  r.area = ui::viewport_rect();
   // Window to framebuffer pixels (they differ on high-density displays).
   r.sx = static_cast<float>(r.fb_w) / static_cast<float>(std::max(win_w, 1));
   r.sy = static_cast<float>(r.fb_h) / static_cast<float>(std::max(win_h, 1));
   ImGui_ImplOpenGL3_NewFrame();
   ImGui_ImplGlfw_NewFrame();
+  if (r.script_mouse) {
+    ImGuiIO& io = ImGui::GetIO();
+    io.MousePos = r.script_cursor;
+    // Held, or pressed in this frame (a click pressed and released between two frames).
+    for (size_t b = 0; b < r.script_buttons.size(); ++b) io.MouseDown[b] = io.MouseDown[b] || r.script_buttons[b];
+  }
   ImGui::NewFrame();
   handle_input(*r.editor, r.window, r.area);
   update_pose(*r.editor, dt, glm::vec2(r.area.width, r.area.height));
@@ -434,6 +454,7 @@ void gui(Run& r) {
   ui::draw_timeline_panel(s);
   ui::draw_joint_inspector_panel(s);
   ui::draw_vertex_inspector_panel(s);
+  ui::draw_splitters();
   ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
   ImGui::Render();
   r.ui_done = glfwGetTime();

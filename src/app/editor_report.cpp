@@ -6,8 +6,8 @@
 
 namespace app {
 
-std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport,
-                               int window_width, int window_height) {
+std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport, int window_width,
+                               int window_height) {
   using nlohmann::json;
   json panels = json::object();
   for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help"}) {

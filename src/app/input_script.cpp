@@ -11,10 +11,14 @@ namespace app {
 namespace {
 
 bool parse_button(const std::string& name, int* out) {
-  if (name == "left") *out = GLFW_MOUSE_BUTTON_LEFT;
-  else if (name == "middle") *out = GLFW_MOUSE_BUTTON_MIDDLE;
-  else if (name == "right") *out = GLFW_MOUSE_BUTTON_RIGHT;
-  else return false;
+  if (name == "left")
+    *out = GLFW_MOUSE_BUTTON_LEFT;
+  else if (name == "middle")
+    *out = GLFW_MOUSE_BUTTON_MIDDLE;
+  else if (name == "right")
+    *out = GLFW_MOUSE_BUTTON_RIGHT;
+  else
+    return false;
   return true;
 }
 
@@ -23,10 +27,14 @@ bool parse_key(std::string name, int* key, int* mods) {
   *mods = 0;
   for (size_t plus; (plus = name.find('+')) != std::string::npos; name.erase(0, plus + 1)) {
     const std::string mod = name.substr(0, plus);
-    if (mod == "shift") *mods |= GLFW_MOD_SHIFT;
-    else if (mod == "ctrl") *mods |= GLFW_MOD_CONTROL;
-    else if (mod == "alt") *mods |= GLFW_MOD_ALT;
-    else return false;
+    if (mod == "shift")
+      *mods |= GLFW_MOD_SHIFT;
+    else if (mod == "ctrl")
+      *mods |= GLFW_MOD_CONTROL;
+    else if (mod == "alt")
+      *mods |= GLFW_MOD_ALT;
+    else
+      return false;
   }
   static const struct {
     const char* name;

@@ -26,7 +26,7 @@ struct ScriptStep {
   enum class Op : uint8_t { kEvent, kResize };
   int frame = 1;
   Op op = Op::kEvent;
-  InputEvent event;       // kEvent: what is fed to the window, as if from GLFW
+  InputEvent event;           // kEvent: what is fed to the window, as if from GLFW
   int width = 0, height = 0;  // kResize
 };
 

@@ -8,23 +8,45 @@ namespace {
 
 using session::EditorState;
 
-void play_pause(EditorState* s) { s->playback.toggle(); }
-void next_frame(EditorState* s) { session::step_frames(s, 1); }
-void previous_frame(EditorState* s) { session::step_frames(s, -1); }
-void next_key(EditorState* s) { session::jump_to_key(s, 1); }
-void previous_key(EditorState* s) { session::jump_to_key(s, -1); }
+void play_pause(EditorState* s) {
+  s->playback.toggle();
+}
+void next_frame(EditorState* s) {
+  session::step_frames(s, 1);
+}
+void previous_frame(EditorState* s) {
+  session::step_frames(s, -1);
+}
+void next_key(EditorState* s) {
+  session::jump_to_key(s, 1);
+}
+void previous_key(EditorState* s) {
+  session::jump_to_key(s, -1);
+}
 void first_frame(EditorState* s) {
   if (const rig::Clip* c = s->session.current_clip()) s->playback.set_time(0.0f, c->duration_s);
 }
 void last_frame(EditorState* s) {
   if (const rig::Clip* c = s->session.current_clip()) s->playback.set_time(c->duration_s, c->duration_s);
 }
-void frame_model(EditorState* s) { s->frame_requested = true; }
-void front_view(EditorState* s) { s->camera.view_front(); }
-void side_view(EditorState* s) { s->camera.view_side(); }
-void top_view(EditorState* s) { s->camera.view_top(); }
-void toggle_help(EditorState* s) { s->show_help = !s->show_help; }
-void clear_selection(EditorState* s) { session::select_joint(s, -1); }
+void frame_model(EditorState* s) {
+  s->frame_requested = true;
+}
+void front_view(EditorState* s) {
+  s->camera.view_front();
+}
+void side_view(EditorState* s) {
+  s->camera.view_side();
+}
+void top_view(EditorState* s) {
+  s->camera.view_top();
+}
+void toggle_help(EditorState* s) {
+  s->show_help = !s->show_help;
+}
+void clear_selection(EditorState* s) {
+  session::select_joint(s, -1);
+}
 
 const std::array<Shortcut, kShortcutCount> kShortcuts = {{
     {GLFW_KEY_SPACE, -1, 0, false, "Space", "play / pause", play_pause},
@@ -46,7 +68,9 @@ const std::array<Shortcut, kShortcutCount> kShortcuts = {{
 
 }  // namespace
 
-const std::array<Shortcut, kShortcutCount>& shortcuts() { return kShortcuts; }
+const std::array<Shortcut, kShortcutCount>& shortcuts() {
+  return kShortcuts;
+}
 
 bool run_shortcut(int key, int mods, bool repeat, session::EditorState* state) {
   for (const Shortcut& s : kShortcuts) {

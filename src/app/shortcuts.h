@@ -10,12 +10,12 @@
 namespace app {
 
 struct Shortcut {
-  int key = 0;                 // GLFW key
-  int alt_key = -1;            // another key doing the same (a keypad digit), or -1
-  int mods = 0;                // GLFW modifier bits that must be held (others are ignored)
-  bool repeats = false;        // held down, it runs again at the keyboard's repeat rate
-  const char* keys = "";       // as the Help panel shows it
-  const char* what = "";       // what it does, for the Help panel
+  int key = 0;            // GLFW key
+  int alt_key = -1;       // another key doing the same (a keypad digit), or -1
+  int mods = 0;           // GLFW modifier bits that must be held (others are ignored)
+  bool repeats = false;   // held down, it runs again at the keyboard's repeat rate
+  const char* keys = "";  // as the Help panel shows it
+  const char* what = "";  // what it does, for the Help panel
   void (*run)(session::EditorState* state) = nullptr;
 };
 

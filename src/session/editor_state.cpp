@@ -67,7 +67,9 @@ void switch_clip(EditorState* s, int clip) {
   refresh_curves(s);
 }
 
-double clip_fps(const rig::Clip& clip) { return clip.ticks_per_second <= 120.0 ? clip.ticks_per_second : 30.0; }
+double clip_fps(const rig::Clip& clip) {
+  return clip.ticks_per_second <= 120.0 ? clip.ticks_per_second : 30.0;
+}
 
 void step_frames(EditorState* s, int frames) {
   const rig::Clip* c = s->session.current_clip();

@@ -43,8 +43,8 @@ FilePanel& file_panel() {
 
 void draw_file_panel(session::EditorState& s) {
   FilePanel& p = file_panel();
-  place_next(Slot::kFiles);
-  ImGui::Begin("Open");
+  if (!place_next(Slot::kFiles)) return;
+  ImGui::Begin("Open", nullptr, kPanelFlags);
   ImGui::SetNextItemWidth(-60.0f);
   const bool enter = ImGui::InputText("##path", &p.path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();

@@ -54,8 +54,8 @@ void matrix(const char* label, const glm::mat4& m) {
 }  // namespace
 
 void draw_joint_inspector_panel(session::EditorState& s) {
-  place_next(Slot::kJoint);
-  ImGui::Begin("Joint");
+  if (!place_next(Slot::kJoint)) return;
+  ImGui::Begin("Joint", nullptr, kPanelFlags);
   const int j = s.selected_joint();
   if (!s.session.loaded() || j < 0) {
     ImGui::TextDisabled("Select a joint in the viewport or the Skeleton panel.");

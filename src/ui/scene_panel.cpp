@@ -24,8 +24,8 @@ void show_wrapped(const std::string& text) {
 }  // namespace
 
 void draw_scene_panel(session::EditorState& s) {
-  place_next(Slot::kScene);
-  ImGui::Begin("Scene");
+  if (!place_next(Slot::kScene)) return;
+  ImGui::Begin("Scene", nullptr, kPanelFlags);
   if (s.loader.busy()) {
     static const char kSpinner[] = "|/-\\";
     const int frame = static_cast<int>(s.loader.elapsed_s() * 8.0f) % 4;

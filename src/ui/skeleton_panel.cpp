@@ -21,8 +21,8 @@ std::string& skeleton_filter() {
 
 void draw_skeleton_panel(session::EditorState& s) {
   std::string& filter = skeleton_filter();
-  place_next(Slot::kSkeleton);
-  ImGui::Begin("Skeleton");
+  if (!place_next(Slot::kSkeleton)) return;
+  ImGui::Begin("Skeleton", nullptr, kPanelFlags);
   if (!s.session.loaded()) {
     ImGui::End();
     return;

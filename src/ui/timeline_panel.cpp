@@ -23,8 +23,8 @@ void draw_held_joints(const session::EditorState& s) {
 }  // namespace
 
 void draw_timeline_panel(session::EditorState& s) {
-  place_next(Slot::kTimeline);
-  ImGui::Begin("Timeline");
+  if (!place_next(Slot::kTimeline)) return;
+  ImGui::Begin("Timeline", nullptr, kPanelFlags);
   if (!s.session.loaded() || s.session.rig().clips.empty()) {
     ImGui::TextDisabled("No animation in this file: the rest pose is shown.");
     if (s.session.loaded()) draw_held_joints(s);

@@ -7,8 +7,8 @@
 namespace ui {
 
 void draw_vertex_inspector_panel(session::EditorState& s) {
-  place_next(Slot::kVertex);
-  ImGui::Begin("Vertex");
+  if (!place_next(Slot::kVertex)) return;
+  ImGui::Begin("Vertex", nullptr, kPanelFlags);
   const session::PickedVertex& v = s.picked;
   if (!s.session.loaded() || v.mesh < 0) {
     ImGui::TextDisabled("Click the mesh to pick the nearest vertex of the current pose.");

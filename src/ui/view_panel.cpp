@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <imgui.h>
 
 #include "session/editor_state.h"
@@ -7,8 +9,11 @@
 namespace ui {
 
 void draw_view_panel(session::EditorState& s) {
-  place_next(Slot::kView);
-  ImGui::Begin("View");
+  if (!place_next(Slot::kView)) return;
+  ImGui::Begin("View", nullptr, kPanelFlags);
+  if (ImGui::ArrowButton("##left_side", side_open(true) ? ImGuiDir_Left : ImGuiDir_Right)) toggle_side(true);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip(side_open(true) ? "hide the left panels" : "show the left panels");
+  ImGui::SameLine();
   ImGui::Checkbox("bones", &s.show_bones);
   ImGui::SameLine();
   ImGui::Checkbox("x-ray", &s.xray);
@@ -16,7 +21,13 @@ void draw_view_panel(session::EditorState& s) {
   ImGui::Checkbox("wireframe", &s.wireframe);
   ImGui::SameLine();
   ImGui::Checkbox("grid", &s.show_grid);
+  ImGui::SameLine();
   ImGui::Checkbox("bind pose", &s.bind_pose);
+  // The right side's toggle at the bar's right end.
+  const float after = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x;
+  ImGui::SameLine(std::max(ImGui::GetWindowContentRegionMax().x - ImGui::GetFrameHeight(), after));
+  if (ImGui::ArrowButton("##right_side", side_open(false) ? ImGuiDir_Right : ImGuiDir_Left)) toggle_side(false);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip(side_open(false) ? "hide the right panels" : "show the right panels");
   if (ImGui::Button("front (1)")) s.camera.view_front();
   ImGui::SameLine();
   if (ImGui::Button("side (3)")) s.camera.view_side();
@@ -26,7 +37,8 @@ void draw_view_panel(session::EditorState& s) {
   if (ImGui::Button("frame (F)")) s.frame_requested = true;
   ImGui::SameLine();
   if (ImGui::Button("help (F1)")) s.show_help = !s.show_help;
-  ImGui::TextDisabled("orbit: left drag, pan: middle drag or shift+left, zoom: wheel, pick: click");
+  ImGui::SameLine();
+  if (ImGui::Button("reset layout")) reset_layout();
   ImGui::End();
 }
 

@@ -7,8 +7,8 @@
 namespace ui {
 
 void draw_weights_panel(session::EditorState& s) {
-  place_next(Slot::kWeights);
-  ImGui::Begin("Weights");
+  if (!place_next(Slot::kWeights)) return;
+  ImGui::Begin("Weights", nullptr, kPanelFlags);
   if (!s.session.loaded()) {
     ImGui::End();
     return;

@@ -16,10 +16,10 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <nlohmann/json.hpp>
 #include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
 
 #include "render/bounds.h"
 #include "render/view_modes.h"
@@ -30,6 +30,7 @@
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
 #include "session/camera_view.h"
+#include "ui/layout.h"
 
 namespace {
 
@@ -274,24 +275,36 @@ nlohmann::json run_script(const std::string& source, const std::string& script, 
   const std::string stem = testing::TempDir() + "/rigscope_script_" + std::to_string(getpid());
   std::ofstream(stem + ".txt", std::ios::trunc) << script;
   std::filesystem::remove(stem + ".json");
-  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' " + source + " --window-size 1400,900 " +
-                                           "--frames=" + std::to_string(frames) + " --script '" + stem +
-                                           ".txt' --report '" + stem + ".json' " + extra);
+  const std::string size = extra.find("--window-size") == std::string::npos ? " --window-size 1400,900 " : " ";
+  const auto [code, err] =
+      run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' " + source + size + "--frames=" + std::to_string(frames) +
+                      " --script '" + stem + ".txt' --report '" + stem + ".json' " + extra);
   EXPECT_EQ(code, 0) << err;
   std::ifstream in(stem + ".json");
   if (!in) return nlohmann::json();
   return nlohmann::json::parse(in);
 }
 
+ui::Rect rect_of(const nlohmann::json& a) {
+  return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>(), a[3].get<float>()};
+}
+
 // Input that arrives between two frames (a slow frame, a quick tap) is each handled once: three
 // taps of Right within one frame step three frames, and a click whose press and release fall in
 // the same frame still picks. Before, input was polled once per frame and these were lost.
 TEST(EditorInput, EventsWithinOneFrameAreEachHandledOnce) {
+  // The mannequin is framed in the middle of the 3D view: its torso is at the view's centre.
+  const nlohmann::json layout = run_script("demo:mannequin", "", 2);
+  ASSERT_TRUE(layout.is_object());
+  const ui::Rect view = rect_of(layout["viewport"]);
+  const std::string centre = std::to_string(view.x + view.width / 2) + " " + std::to_string(view.y + view.height / 2);
   const nlohmann::json r = run_script("demo:mannequin",
                                       "1 key right\n1 key right\n1 key right\n"
-                                      "2 move 630 300\n2 click left\n"
-                                      "3 key f1\n",
-                                      6);
+                                      "2 move " +
+                                          centre +
+                                          "\n2 click left\n"
+                                          "3 key f1\n",
+                                      6, "--no-bones");  // no bone in front of the torso to take the click
   ASSERT_TRUE(r.is_object());
   EXPECT_NEAR(r["time_s"].get<double>(), 3.0 / 30.0, 1e-6);
   EXPECT_FALSE(r["playing"].get<bool>());
@@ -303,8 +316,8 @@ TEST(EditorInput, EventsWithinOneFrameAreEachHandledOnce) {
 // A drag in the 3D view orbits the camera; a click on the panels does not pick through them.
 TEST(EditorInput, ADragOrbitsAndAClickOnAPanelPicksNothing) {
   const nlohmann::json still = run_script("demo:mannequin", "1 move 100 600\n1 click left\n", 4);
-  const nlohmann::json dragged = run_script(
-      "demo:mannequin", "1 move 600 400\n2 press left\n3 move 640 400\n4 move 700 420\n5 release left\n", 8);
+  const nlohmann::json dragged =
+      run_script("demo:mannequin", "1 move 600 400\n2 press left\n3 move 640 400\n4 move 700 420\n5 release left\n", 8);
   ASSERT_TRUE(still.is_object() && dragged.is_object());
   EXPECT_TRUE(still["picked"].is_null());
   EXPECT_TRUE(dragged["picked"].is_null());  // a drag is not a click
@@ -314,14 +327,105 @@ TEST(EditorInput, ADragOrbitsAndAClickOnAPanelPicksNothing) {
 TEST(EditorInput, ABadScriptIsNamedWithItsLineAndExitsTwo) {
   const std::string path = testing::TempDir() + "/rigscope_bad_script.txt";
   std::ofstream(path, std::ios::trunc) << "1 key right\n2 jump\n";
-  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script '" +
-                                           path + "'");
+  const auto [code, err] =
+      run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script '" + path + "'");
   EXPECT_EQ(code, 2);
   EXPECT_EQ(err, "rigscope: input script '" + path + "' line 2: unknown step 'jump'\n");
   const auto [missing_code, missing_err] =
       run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script /nonexistent/s.txt");
   EXPECT_EQ(missing_code, 2);
   EXPECT_NE(missing_err.find("cannot read the input script"), std::string::npos) << missing_err;
+}
+
+// Loads a PNG written by the editor.
+Image load_png(const std::string& path) {
+  Image img;
+  int channels = 0;
+  uint8_t* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 4);
+  if (!data) return img;
+  img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
+  stbi_image_free(data);
+  return img;
+}
+
+// The share of the pixels of `r` (inset by 4) that show the 3D view's background colour.
+double background_share(const Image& img, const ui::Rect& r) {
+  const glm::ivec3 bg(41, 43, 48);  // render::DrawOptions::background in 8 bits
+  int hits = 0, total = 0;
+  for (int y = static_cast<int>(r.y) + 4; y < static_cast<int>(r.y + r.height) - 4 && y < img.height; y += 3)
+    for (int x = static_cast<int>(r.x) + 4; x < static_cast<int>(r.x + r.width) - 4 && x < img.width; x += 3) {
+      ++total;
+      hits += glm::length(glm::vec3(img.at(x, y) - bg)) < 6.0f ? 1 : 0;
+    }
+  return total ? static_cast<double>(hits) / total : 0.0;
+}
+
+// The window's panels and 3D view from a report and its screenshot: all eight panels inside the
+// window, none overlapping another or the view, each at least 200 x 80, the view at least 60% of
+// the width; the view's pixels are the 3D background and the panels' are not.
+void expect_laid_out(const nlohmann::json& r, const Image& shot, int w, int h) {
+  ASSERT_TRUE(r.is_object());
+  EXPECT_EQ(r["window"][0].get<int>(), w);
+  EXPECT_EQ(r["window"][1].get<int>(), h);
+  const ui::Rect view = rect_of(r["viewport"]);
+  EXPECT_GE(view.width, 0.6f * static_cast<float>(w));
+  std::vector<std::pair<std::string, ui::Rect>> rects = {{"viewport", view}};
+  for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex"}) {
+    ASSERT_TRUE(r["panels"].contains(name)) << name << " " << r["panels"].dump();
+    rects.push_back({name, rect_of(r["panels"][name])});
+  }
+  for (size_t i = 0; i < rects.size(); ++i) {
+    const ui::Rect& a = rects[i].second;
+    EXPECT_GE(a.x, 0.0f) << rects[i].first;
+    EXPECT_GE(a.y, 0.0f) << rects[i].first;
+    EXPECT_LE(a.x + a.width, static_cast<float>(w) + 0.5f) << rects[i].first;
+    EXPECT_LE(a.y + a.height, static_cast<float>(h) + 0.5f) << rects[i].first;
+    EXPECT_GE(a.width, 200.0f) << rects[i].first;
+    EXPECT_GE(a.height, 80.0f) << rects[i].first;
+    for (size_t k = 0; k < i; ++k) {
+      const ui::Rect& b = rects[k].second;
+      const bool apart = a.x + a.width <= b.x + 0.5f || b.x + b.width <= a.x + 0.5f || a.y + a.height <= b.y + 0.5f ||
+                         b.y + b.height <= a.y + 0.5f;
+      EXPECT_TRUE(apart) << rects[i].first << " overlaps " << rects[k].first;
+    }
+  }
+  ASSERT_EQ(shot.width, w);
+  ASSERT_EQ(shot.height, h);
+  EXPECT_GT(background_share(shot, view), 0.3) << "the 3D view is not where the report says";
+  for (size_t i = 1; i < rects.size(); ++i) EXPECT_LT(background_share(shot, rects[i].second), 0.05) << rects[i].first;
+}
+
+// The layout follows the window: at 1600 x 1000, at 1280 x 720, and after a resize within one run.
+TEST(EditorLayout, PanelsTileTheWindowAtEverySizeAndAfterAResize) {
+  const std::string shot = testing::TempDir() + "/rigscope_layout_" + std::to_string(getpid()) + ".png";
+  struct Case {
+    int w, h;
+    std::string script;
+  };
+  for (const Case& c : {Case{1600, 1000, ""}, Case{1280, 720, ""}, Case{1280, 720, "2 resize 1280 720\n"}}) {
+    const std::string size = c.script.empty() ? std::to_string(c.w) + "," + std::to_string(c.h) : "1600,1000";
+    const nlohmann::json r =
+        run_script("demo:mannequin", c.script, 8, "--window-size " + size + " --screenshot '" + shot + "'");
+    SCOPED_TRACE(size + (c.script.empty() ? "" : " resized"));
+    expect_laid_out(r, load_png(shot), c.w, c.h);
+  }
+}
+
+// Dragging the splitter between the left panels and the 3D view moves the view's left edge with
+// the cursor; collapsing the left side gives the view its width.
+TEST(EditorLayout, ASplitterDragMovesTheViewsEdge) {
+  const nlohmann::json before = run_script("demo:mannequin", "", 4, "--window-size 1280,720");
+  ASSERT_TRUE(before.is_object());
+  const ui::Rect view = rect_of(before["viewport"]);
+  const std::string x = std::to_string(view.x - 3.0f);
+  const nlohmann::json after =
+      run_script("demo:mannequin",
+                 "1 move " + x + " 400\n2 press left\n3 move " + std::to_string(view.x + 57.0f) + " 400\n4 move " +
+                     std::to_string(view.x + 77.0f) + " 400\n5 release left\n",
+                 8, "--window-size 1280,720");
+  ASSERT_TRUE(after.is_object());
+  EXPECT_NEAR(rect_of(after["viewport"]).x, view.x + 80.0f, 2.0f);
+  EXPECT_TRUE(after["picked"].is_null());  // a splitter drag is not a pick
 }
 
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
@@ -334,24 +438,26 @@ TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   }
 }
 
-// A failed load's reason wraps inside the Scene panel (the left column, 330 pixels wide) and is
-// drawn whole: in a narrow window, the red text of a long missing path takes as many lines as its
-// characters (ImGui's font is 7 pixels a character) need at that width, and nothing red lies
-// right of the panel. Before, it was one line cut at the panel's edge.
+// A failed load's reason wraps inside the Scene panel (the left column; its width from the
+// editor's report) and is drawn whole: in a narrow window, the red text of a long missing path
+// takes as many lines as its characters (ImGui's font is 7 pixels a character) need at that
+// width, and nothing red lies right of the panel. Before, it was one line cut at the panel's edge.
 TEST(EditorErrors, AFailedLoadsLongReasonWrapsInsideTheScenePanel) {
   std::string path = "/nonexistent";
   while (path.size() < 400) path += "/a_folder_with_a_long_name_" + std::to_string(path.size());
   path += "/rig.fbx";
   const std::string shot = testing::TempDir() + "/rigscope_editor_error_" + std::to_string(getpid()) + ".png";
-  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + path +
-                                           "' --frames=5 --window-size=900,700 --screenshot='" + shot + "'");
+  const std::string report = testing::TempDir() + "/rigscope_editor_error_" + std::to_string(getpid()) + ".json";
+  const auto [code, err] =
+      run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' '" + path +
+                      "' --frames=5 --window-size=900,700 --screenshot='" + shot + "' --report='" + report + "'");
   EXPECT_EQ(code, 2) << err;  // the first model failed
-  Image img;
-  int channels = 0;
-  uint8_t* data = stbi_load(shot.c_str(), &img.width, &img.height, &channels, 4);
-  ASSERT_NE(data, nullptr) << err;
-  img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
-  stbi_image_free(data);
+  std::ifstream report_in(report);
+  ASSERT_TRUE(report_in.good()) << err;
+  const nlohmann::json r = nlohmann::json::parse(report_in);
+  const ui::Rect scene = rect_of(r["panels"]["Scene"]);
+  const int panel_right = static_cast<int>(scene.x + scene.width);
+  Image img = load_png(shot);
   std::filesystem::remove(shot);
   ASSERT_EQ(img.width, 900);
   // The error's colour is (255, 102, 89); anti-aliased edges are darker, so look for its hue.
@@ -362,7 +468,7 @@ TEST(EditorErrors, AFailedLoadsLongReasonWrapsInsideTheScenePanel) {
     bool row = false;
     for (int x = 0; x < img.width; ++x) {
       if (!error_red(img.at(x, y))) continue;
-      if (x < 330)
+      if (x < panel_right)
         row = true;
       else
         ++red_outside;
@@ -370,10 +476,13 @@ TEST(EditorErrors, AFailedLoadsLongReasonWrapsInsideTheScenePanel) {
     if (row && !in_line) ++lines;
     in_line = row;
   }
+  // The text runs inside the panel's padding and scrollbar, at most 40 pixels narrower.
   const std::string reason = "cannot load '" + path + "': no such file";
-  const int needed = static_cast<int>((reason.size() * 7 + 329) / 330);
-  EXPECT_GE(lines, needed) << "the reason of " << reason.size() << " characters is cut";
-  EXPECT_LE(lines, needed + 3);  // wrapped at the panel's width, not much narrower
+  const size_t chars_px = reason.size() * 7;
+  const int at_least = static_cast<int>((chars_px + scene.width - 1) / scene.width);
+  const int at_most = static_cast<int>((chars_px + scene.width - 41) / (scene.width - 40)) + 2;
+  EXPECT_GE(lines, at_least) << "the reason of " << reason.size() << " characters is cut";
+  EXPECT_LE(lines, at_most);  // wrapped at the panel's width, not much narrower
   EXPECT_EQ(red_outside, 0);
 }
 
