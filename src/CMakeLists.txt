@@ -2,6 +2,7 @@
 add_library(rigscope_rig STATIC
   rig/candidates.cpp
   rig/clip.cpp
+  rig/deforming.cpp
   rig/demo_rig.cpp
   rig/diagnostics.cpp
   rig/linear_bake.cpp

@@ -68,11 +68,13 @@ rigscope_test(io_tests
 
 rigscope_test(session_tests
   SOURCES
+    session/camera_view_test.cpp
     session/editor_state_test.cpp
     session/inspect_report_test.cpp
     session/isolated_load_test.cpp
     session/missing_parts_test.cpp
     session/playback_test.cpp
+    session/rig_session_test.cpp
     session/size_limits_test.cpp
     session/vertex_pick_test.cpp
     io/test_models.cpp
@@ -130,9 +132,10 @@ endfunction()
 
 rigscope_render_test(RenderArm.HeatmapIsRedAtItsJointAndAbsentAtTheFarEnd)
 rigscope_render_test(RenderArm.NearestAndTwoBoneDifferNearJointsAndAgreeFarAway)
-rigscope_render_test(RenderArm.BonesShowThroughTheMeshWithXray)
+rigscope_render_test(RenderArm.TheSelectionIsInFrontAndOtherBonesShowThroughWithXray)
 rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
+rigscope_render_test(RenderHeatmap.*)
 rigscope_render_test(Views/RenderBaseline.*)
 rigscope_render_test(RenderErrors.*)
 rigscope_render_test(EditorErrors.*)

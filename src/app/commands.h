@@ -45,7 +45,8 @@ struct RenderArgs {
   int animation_index = 0;  // clip to pose; ignored for a rig without clips unless set
   bool animation_index_set = false;
   float animation_time_s = 0.0f;
-  bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = true;
+  bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = false;
+  bool deforming_only = false;  // bones: only the joints that weight a vertex
   session::CameraView camera = session::CameraView::kThreeQuarter;
 };
 

@@ -38,12 +38,10 @@ namespace app {
 using session::apply_load_result;
 using session::EditorState;
 using session::framing_bounds;
-using session::pick_posed_vertex;
 using session::pick_vertex;
 using session::request_load;
 using session::select_joint;
 using session::switch_scheme;
-using session::VertexHit;
 
 namespace {
 
@@ -113,18 +111,15 @@ void on_cursor(GLFWwindow* window, double x, double y) {
 void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
   EditorState& s = e.state;
   if (!s.session.loaded()) return;
-  const rig::Rig& r = s.session.rig();
   const glm::mat4 vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
-  if (s.show_bones) {
-    const int j = render::pick_joint(r.skeleton, s.session.pose().model().data(), vp, viewport, pixel, 8.0f);
-    if (j >= 0) {
-      select_joint(&s, j);
-      return;
-    }
+  // What is visible under the cursor: a bone in front of the mesh, else the posed vertex (skinned
+  // on the CPU as drawn, on click only).
+  const session::ViewHit hit = session::pick_in_view(s, vp, viewport, pixel, &e.pick_scratch);
+  if (hit.joint >= 0) {
+    select_joint(&s, hit.joint);
+  } else if (hit.mesh >= 0) {
+    pick_vertex(&s, hit.mesh, hit.vertex);
   }
-  // The nearest vertex of the current pose as drawn: skinned on the CPU, on click only.
-  const VertexHit hit = pick_posed_vertex(s.session, vp, viewport, pixel, 10.0f, &e.pick_scratch);
-  if (hit.mesh >= 0) pick_vertex(&s, hit.mesh, hit.vertex);
 }
 
 // One queued event: a gesture in the 3D view (`area`, in window pixels; positions are taken
@@ -366,8 +361,18 @@ void update_pose(Editor& e, float dt, const glm::vec2& viewport) {
     s.error = "internal error: the pose refused the current clip; showing the rest pose";
   if (s.frame_requested) {
     // Keep the current direction: F reframes from wherever the user looks.
-    s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), &e.pick_scratch), viewport.x / viewport.y);
+    s.camera.frame(framing_bounds(s.session.rig(), s.session.pose(), s.session.deforming().data(), &e.pick_scratch),
+                   viewport.x / viewport.y);
     s.frame_requested = false;
+  }
+  if (s.frame_selected_requested) {
+    // The selected joint, its children and the vertices it weights; everything without one.
+    const render::Bounds b = session::selection_bounds(s.session, s.selected_joint(), &e.pick_scratch);
+    s.camera.frame(
+        b.empty() ? framing_bounds(s.session.rig(), s.session.pose(), s.session.deforming().data(), &e.pick_scratch)
+                  : b,
+        viewport.x / viewport.y);
+    s.frame_selected_requested = false;
   }
   if (e.uploaded_weights != s.session.weights_version()) {
     for (size_t m = 0; m < s.session.packed().size(); ++m) e.renderer.set_weights(m, s.session.packed()[m]);
@@ -481,6 +486,8 @@ void display(Run& r) {
   options.wireframe = s.wireframe;
   options.selected_joint = s.selected_joint();
   options.skinning_method = s.session.skinning_method();
+  options.deforming = s.session.deforming().data();
+  options.deforming_only = s.deforming_only;
   if (s.session.loaded()) {
     e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
   } else {

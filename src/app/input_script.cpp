@@ -42,7 +42,7 @@ bool parse_key(std::string name, int* key, int* mods) {
   } kNamed[] = {{"space", GLFW_KEY_SPACE}, {"left", GLFW_KEY_LEFT},     {"right", GLFW_KEY_RIGHT},
                 {"up", GLFW_KEY_UP},       {"down", GLFW_KEY_DOWN},     {"home", GLFW_KEY_HOME},
                 {"end", GLFW_KEY_END},     {"escape", GLFW_KEY_ESCAPE}, {"enter", GLFW_KEY_ENTER},
-                {"tab", GLFW_KEY_TAB}};
+                {"tab", GLFW_KEY_TAB},     {"period", GLFW_KEY_PERIOD}};
   for (const auto& k : kNamed) {
     if (name == k.name) {
       *key = k.key;

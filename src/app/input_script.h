@@ -7,7 +7,7 @@
 //   FRAME release BUTTON
 //   FRAME click BUTTON    press and release in the same frame
 //   FRAME key KEY         a press and release: a letter, a digit, space, left, right, up, down,
-//                         home, end, escape, enter, tab, f1..f12; "shift+left", "ctrl+a" add
+//                         home, end, escape, enter, tab, period, f1..f12; "shift+left", "ctrl+a" add
 //                         modifiers (shift, ctrl, alt)
 //   FRAME scroll DY       the wheel, DY notches up (negative: down)
 //   FRAME resize W H      the window to W x H pixels

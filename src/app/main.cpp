@@ -155,7 +155,9 @@ CLI::App* add_render_command(CLI::App* cli, app::RenderArgs* render, std::string
   cmd->add_flag("--wireframe", render->wireframe, "Draw triangle edges over the mesh");
   cmd->add_flag("--bind-pose", render->bind_pose, "Draw the bind pose instead of the clip");
   cmd->add_flag("!--no-grid", render->grid, "Hide the ground grid");
-  cmd->add_flag("!--show-zero-weight", render->dark_zero, "Heatmap: paint zero-weight vertices blue, not dark");
+  cmd->add_flag("--dark-zero-weight", render->dark_zero, "Heatmap: paint zero-weight vertices dark, not blue");
+  cmd->add_flag("--show-zero-weight", "Heatmap: paint zero-weight vertices blue (the default; kept for old scripts)");
+  cmd->add_flag("--deforming-bones-only", render->deforming_only, "Bones: only the joints that weight a vertex");
   cmd->add_option("--camera", render->camera, "Camera direction")
       ->transform(one_of(kCameraNames))
       ->default_str("three-quarter");

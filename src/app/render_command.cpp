@@ -71,7 +71,7 @@ std::string draw_png(const RenderArgs& args, const RigSession& session, int join
   const float aspect = static_cast<float>(args.width) / static_cast<float>(args.height);
   render::OrbitCamera camera;
   std::vector<glm::vec3> scratch;
-  frame_camera(framing_bounds(rig, session.pose(), &scratch), args.camera, aspect, &camera);
+  frame_camera(framing_bounds(rig, session.pose(), session.deforming().data(), &scratch), args.camera, aspect, &camera);
   render::DrawOptions options;
   options.look_through(camera, aspect);
   options.show_grid = args.grid;
@@ -80,6 +80,8 @@ std::string draw_png(const RenderArgs& args, const RigSession& session, int join
   options.wireframe = args.wireframe;
   options.selected_joint = joint;  // --joint: the heatmap's joint is also the highlighted bone
   options.skinning_method = session.skinning_method();
+  options.deforming = session.deforming().data();
+  options.deforming_only = args.deforming_only;
   target.bind();
   renderer.draw(rig.skeleton, session.pose().skinning(), session.pose().model(), options);
   std::vector<uint8_t> pixels;

@@ -29,6 +29,9 @@ void first_frame(EditorState* s) {
 void last_frame(EditorState* s) {
   if (const rig::Clip* c = s->session.current_clip()) s->playback.set_time(c->duration_s, c->duration_s);
 }
+void frame_selected(EditorState* s) {
+  s->frame_selected_requested = true;
+}
 void frame_model(EditorState* s) {
   s->frame_requested = true;
 }
@@ -59,6 +62,8 @@ const std::array<Shortcut, kShortcutCount> kShortcuts = {{
     {GLFW_KEY_HOME, -1, 0, false, "Home", "first frame", first_frame},
     {GLFW_KEY_END, -1, 0, false, "End", "last frame", last_frame},
     {GLFW_KEY_F, -1, 0, false, "F", "frame the model", frame_model},
+    {GLFW_KEY_PERIOD, GLFW_KEY_KP_DECIMAL, 0, false, ".", "frame the selected joint and what it weights",
+     frame_selected},
     {GLFW_KEY_1, GLFW_KEY_KP_1, 0, false, "1", "front view", front_view},
     {GLFW_KEY_3, GLFW_KEY_KP_3, 0, false, "3", "side view", side_view},
     {GLFW_KEY_7, GLFW_KEY_KP_7, 0, false, "7", "top view", top_view},

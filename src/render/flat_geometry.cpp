@@ -26,25 +26,35 @@ void build_grid(const glm::vec3& center, float half_extent, float step, std::vec
 }
 
 JointRole joint_role(const rig::Skeleton& s, int joint, int selected) {
-  if (selected < 0 || selected >= s.joint_count()) return JointRole::kOther;
+  const int n = s.joint_count();
+  if (selected < 0 || selected >= n || joint < 0 || joint >= n) return JointRole::kOther;
   if (joint == selected) return JointRole::kSelected;
-  if (joint == s.parents[selected]) return JointRole::kParent;
   if (s.parents[joint] == selected) return JointRole::kChild;
+  // Parents precede children, so an ancestor has a smaller index: walk up from the selection.
+  for (int a = s.parents[selected]; a >= 0 && a >= joint; a = s.parents[a])
+    if (a == joint) return JointRole::kAncestor;
   return JointRole::kOther;
 }
 
 glm::u8vec4 role_color(JointRole role) {
   switch (role) {
     case JointRole::kSelected:
-      return {255, 140, 20, 255};
-    case JointRole::kParent:
-      return {90, 170, 255, 255};
+      return {250, 250, 250, 255};
+    case JointRole::kAncestor:
     case JointRole::kChild:
-      return {120, 230, 120, 255};
+      return {196, 184, 160, 255};
     case JointRole::kOther:
       break;
   }
-  return {215, 215, 225, 255};
+  return {150, 156, 170, 255};
+}
+
+glm::u8vec4 non_deforming_color() {
+  return {78, 80, 88, 255};
+}
+
+glm::u8vec4 outline_color() {
+  return {16, 16, 20, 255};
 }
 
 namespace {
@@ -81,26 +91,55 @@ void octahedron(const glm::vec3& head, const glm::vec3& tail, float waist, float
 
 }  // namespace
 
-void build_bones(const rig::Skeleton& s, const glm::mat4* model, int selected, float joint_size,
-                 std::vector<FlatVertex>* out) {
+namespace {
+
+// One joint's bone to child `j` (if `j` >= 0) or its marker, in the style of its role.
+void emit(const glm::mat4* model, const BoneStyle& style, int head_joint, int j, JointRole role,
+          std::vector<FlatVertex>* out) {
+  const bool deforms = !style.deforming || style.deforming[head_joint] != 0 || role == JointRole::kSelected;
+  const glm::u8vec4 color = deforms || role != JointRole::kOther ? role_color(role) : non_deforming_color();
+  if (j >= 0) {
+    const glm::vec3 head(model[head_joint][3]), tail(model[j][3]);
+    const float length = glm::length(tail - head);
+    if (!(length > 1e-6f * style.joint_size) || !std::isfinite(length)) return;
+    const float w = std::min((deforms ? 0.1f : 0.035f) * length, 4.0f * style.joint_size);
+    if (role == JointRole::kSelected) {
+      const glm::vec3 d = (tail - head) / length * (0.04f * length);
+      octahedron(head - d, tail + d, 0.1f, w * 1.45f + 0.3f * style.joint_size, outline_color(), out);
+    }
+    octahedron(head, tail, 0.1f, w, color, out);
+    return;
+  }
+  const glm::vec3 c(model[head_joint][3]);
+  if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) return;
+  const float size = deforms ? style.joint_size : 0.5f * style.joint_size;
+  const glm::vec3 up(0.0f, size, 0.0f);
+  if (role == JointRole::kSelected) octahedron(c - 1.5f * up, c + 1.5f * up, 0.5f, 1.5f * size, outline_color(), out);
+  octahedron(c - up, c + up, 0.5f, size, color, out);
+}
+
+}  // namespace
+
+void build_bones(const rig::Skeleton& s, const glm::mat4* model, const BoneStyle& style, std::vector<FlatVertex>* out,
+                 size_t* in_front_first) {
   out->clear();
   const int n = s.joint_count();
-  for (int j = 0; j < n; ++j) {
-    const int p = s.parents[j];
-    if (p < 0) continue;
-    const glm::vec3 head(model[p][3]), tail(model[j][3]);
-    const float length = glm::length(tail - head);
-    if (!(length > 1e-6f * joint_size) || !std::isfinite(length)) continue;
-    // The bone belongs to its head joint; the one leading into the selection is the parent's.
-    JointRole role = joint_role(s, p, selected);
-    if (j == selected) role = JointRole::kParent;
-    octahedron(head, tail, 0.1f, std::min(0.1f * length, 4.0f * joint_size), role_color(role), out);
-  }
-  const glm::vec3 up(0.0f, joint_size, 0.0f);
-  for (int j = 0; j < n; ++j) {
-    const glm::vec3 c(model[j][3]);
-    if (!std::isfinite(c.x) || !std::isfinite(c.y) || !std::isfinite(c.z)) continue;
-    octahedron(c - up, c + up, 0.5f, joint_size, role_color(joint_role(s, j, selected)), out);
+  auto shown = [&](int j) { return !style.deforming_only || !style.deforming || style.deforming[j] != 0; };
+  // Two passes: the rest (depth-tested), then the selection's chain (drawn in front).
+  for (int pass = 0; pass < 2; ++pass) {
+    if (pass == 1) *in_front_first = out->size();
+    for (int j = 0; j < n; ++j) {
+      const int p = s.parents[j];
+      if (p < 0) continue;
+      const JointRole role = joint_role(s, p, style.selected);
+      if ((role != JointRole::kOther) != (pass == 1) || (!shown(p) && role == JointRole::kOther)) continue;
+      emit(model, style, p, j, role, out);
+    }
+    for (int j = 0; j < n; ++j) {
+      const JointRole role = joint_role(s, j, style.selected);
+      if ((role != JointRole::kOther) != (pass == 1) || (!shown(j) && role == JointRole::kOther)) continue;
+      emit(model, style, j, -1, role, out);
+    }
   }
 }
 

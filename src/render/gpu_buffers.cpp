@@ -75,9 +75,15 @@ void FlatBuffer::upload(const std::vector<FlatVertex>& vertices) {
 }
 
 void FlatBuffer::draw(unsigned mode) const {
-  if (!vao_ || count_ == 0) return;
+  draw(mode, 0, count_);
+}
+
+void FlatBuffer::draw(unsigned mode, size_t first, size_t count) const {
+  if (!vao_ || first >= count_) return;
+  count = std::min(count, count_ - first);
+  if (count == 0) return;
   glBindVertexArray(vao_);
-  glDrawArrays(mode, 0, static_cast<GLsizei>(count_));
+  glDrawArrays(mode, static_cast<GLint>(first), static_cast<GLsizei>(count));
   glBindVertexArray(0);
 }
 

@@ -43,6 +43,8 @@ class FlatBuffer {
   void upload(const std::vector<FlatVertex>& vertices);
   // Draws the uploaded vertices as GL_LINES or GL_TRIANGLES with the bound program.
   void draw(unsigned mode) const;
+  // Draws vertices [first, first + count) of the uploaded ones (clamped to them).
+  void draw(unsigned mode, size_t first, size_t count) const;
 
  private:
   unsigned vao_ = 0, vbo_ = 0;

@@ -18,42 +18,48 @@ bool project_to_pixels(const glm::mat4& vp, const glm::vec2& viewport, const glm
 
 namespace {
 
-float segment_distance(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b) {
+// The distance from `p` to the segment a-b and, in `t`, where along it the nearest point lies.
+float segment_distance(const glm::vec2& p, const glm::vec2& a, const glm::vec2& b, float* t) {
   const glm::vec2 ab = b - a;
   const float len2 = glm::dot(ab, ab);
-  const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
-  return glm::length(p - (a + ab * t));
+  *t = len2 > 0.0f ? std::clamp(glm::dot(p - a, ab) / len2, 0.0f, 1.0f) : 0.0f;
+  return glm::length(p - (a + ab * *t));
 }
 
 }  // namespace
 
 int pick_joint(const rig::Skeleton& s, const glm::mat4* model, const glm::mat4& vp, const glm::vec2& viewport,
-               const glm::vec2& pixel, float max_px) {
+               const glm::vec2& pixel, float max_px, const uint8_t* shown, float* depth_out) {
   int best = -1;
-  float best_d = max_px;
+  float best_d = max_px, best_depth = 2.0f;
   const int n = s.joint_count();
   for (int pass = 0; pass < 2; ++pass) {  // markers first, then bones
     for (int j = 0; j < n; ++j) {
       glm::vec2 a, b;
       float da, db;
       if (!project_to_pixels(vp, viewport, glm::vec3(model[j][3]), &a, &da)) continue;
-      float d;
+      float d, depth = da;
       int joint = j;
       if (pass == 0) {
         d = glm::length(pixel - a);
       } else {
         const int p = s.parents[j];
         if (p < 0 || !project_to_pixels(vp, viewport, glm::vec3(model[p][3]), &b, &db)) continue;
-        d = segment_distance(pixel, b, a);
+        float t = 0.0f;
+        d = segment_distance(pixel, b, a, &t);
+        depth = db + (da - db) * t;
         joint = p;
       }
+      if (shown && !shown[joint]) continue;
       if (d < best_d) {
         best_d = d;
         best = joint;
+        best_depth = depth;
       }
     }
-    if (best >= 0) return best;
+    if (best >= 0) break;
   }
+  if (depth_out) *depth_out = best_depth;
   return best;
 }
 

@@ -3,6 +3,7 @@
 // Pixels count from the top-left corner of a viewport of `viewport` pixels.
 
 #include <cstddef>
+#include <cstdint>
 
 #include <glm/glm.hpp>
 
@@ -15,9 +16,12 @@ bool project_to_pixels(const glm::mat4& view_projection, const glm::vec2& viewpo
                        glm::vec2* pixel, float* depth);
 
 // The joint whose marker or bone (drawn from a joint to each child, belonging to the joint it
-// starts at) passes nearest to `pixel`, within `max_px`; markers win ties. Returns -1 for none.
+// starts at) passes nearest to `pixel`, within `max_px`; markers win ties. `shown` (one flag per
+// joint, null: all) leaves out the joints whose gizmos are hidden. Writes the depth of the point
+// hit (normalised device depth, -1 near to 1 far) to `depth_out` when given. Returns -1 for none.
 int pick_joint(const rig::Skeleton& skeleton, const glm::mat4* model, const glm::mat4& view_projection,
-               const glm::vec2& viewport, const glm::vec2& pixel, float max_px);
+               const glm::vec2& viewport, const glm::vec2& pixel, float max_px, const uint8_t* shown = nullptr,
+               float* depth_out = nullptr);
 
 // Of the `count` posed positions projecting within `max_px` of `pixel`, the one nearest the
 // camera (smallest depth); -1 when none does. Occlusion by other triangles is not tested.

@@ -97,12 +97,22 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
   }
 
   if (o.show_bones && skeleton.joint_count() > 0 && model.size() >= static_cast<size_t>(skeleton.joint_count())) {
-    build_bones(skeleton, model.data(), o.selected_joint, joint_size_, &bone_vertices_);
+    BoneStyle style;
+    style.selected = o.selected_joint;
+    style.joint_size = joint_size_;
+    style.deforming = o.deforming;
+    style.deforming_only = o.deforming_only;
+    size_t in_front = 0;
+    build_bones(skeleton, model.data(), style, &bone_vertices_, &in_front);
     bones_.upload(bone_vertices_);
     glUseProgram(flat_program_.id());
     glUniformMatrix4fv(u_flat_vp_, 1, GL_FALSE, &vp[0][0]);
     if (o.xray) glDisable(GL_DEPTH_TEST);
-    bones_.draw(GL_TRIANGLES);
+    bones_.draw(GL_TRIANGLES, 0, in_front);
+    // The selection's chain over everything (Blender's "In Front"), in the order built: the
+    // selected bone's dark outline first, then the bone itself over it.
+    glDisable(GL_DEPTH_TEST);
+    bones_.draw(GL_TRIANGLES, in_front, bone_vertices_.size() - in_front);
     glEnable(GL_DEPTH_TEST);
   }
   glUseProgram(0);

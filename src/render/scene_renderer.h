@@ -28,9 +28,11 @@ struct DrawOptions {
   glm::vec3 background{0.16f, 0.17f, 0.19f};
   bool show_grid = true;
   bool show_bones = false;
-  bool xray = false;       // bones drawn over the mesh instead of depth-tested
+  bool xray = false;       // every bone drawn over the mesh (the selection's chain always is)
   bool wireframe = false;  // triangle edges over the shaded mesh
   int selected_joint = -1;
+  const uint8_t* deforming = nullptr;  // per joint of the drawn skeleton: non-zero when it weights a vertex
+  bool deforming_only = false;         // bones: leave out the joints that weight no vertex
   rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
 
   // Sets view, projection and a headlight from `camera` for a viewport of `aspect` (width / height).

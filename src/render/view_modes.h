@@ -22,9 +22,9 @@ inline constexpr size_t kViewModeCount = 5;
 // Options of the colour pass.
 struct ColorOptions {
   ViewMode mode = ViewMode::kShaded;
-  int selected_joint = -1;       // for views that use the selected joint; -1 paints every vertex as weight 0
-  bool dark_zero_weight = true;  // heatmap: vertices with no weight on the joint drawn dark
-  glm::vec3 material{0.8f};      // shaded: the mesh's colour, linear RGB in [0, 1]
+  int selected_joint = -1;        // for views that use the selected joint; -1 paints every vertex as weight 0
+  bool dark_zero_weight = false;  // heatmap: vertices with no weight on the joint drawn dark, not blue
+  glm::vec3 material{0.8f};       // shaded: the mesh's colour, linear RGB in [0, 1]
 };
 
 // Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,

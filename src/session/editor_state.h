@@ -46,7 +46,8 @@ struct EditorState {
   bool wireframe = false;
   bool show_grid = true;
   bool bind_pose = false;
-  bool show_help = false;  // the Help panel (F1)
+  bool show_help = false;       // the Help panel (F1)
+  bool deforming_only = false;  // bones: only the joints that weight a vertex
 
   // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
   // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.
@@ -61,8 +62,9 @@ struct EditorState {
   std::string error;             // the last failure (load, shader, ...), shown until the next success
   std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change
   int key_times_joint = -2, key_times_clip = -2;
-  std::vector<int> joint_depth;  // depth of each joint in the tree, set on load
-  bool frame_requested = true;
+  std::vector<int> joint_depth;           // depth of each joint in the tree, set on load
+  bool frame_requested = true;            // frame the whole model next frame (F)
+  bool frame_selected_requested = false;  // frame the selected joint's region next frame (.)
 
   // Per-joint channel curves of the selected joint over the clip, for the inspector plots:
   // 3 channels x 3 components x kCurveSamples values, refreshed when selection or clip changes.

@@ -2,13 +2,17 @@
 
 #include <chrono>
 
+#include "rig/deforming.h"
+
 namespace session {
 
 void RigSession::reset(rig::Rig r) {
   rig_ = std::move(r);
   loaded_ = true;
   candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
-  if (color_options_.selected_joint >= rig_.skeleton.joint_count()) color_options_.selected_joint = -1;
+  deforming_ = rig::deforming_joints(rig_);
+  if (heatmap_joint_ >= rig_.skeleton.joint_count()) heatmap_joint_ = -1;
+  weighted_counts_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), 0);
   clip_ = rig_.clips.empty() ? -1 : 0;
   pose_.reset(rig_.skeleton, current_clip());
   weights_.assign(rig_.meshes.size(), rig::VertexWeights{});
@@ -38,11 +42,40 @@ void RigSession::recompute_weights() {
     rig::compute_weights(scheme_, rig_.meshes[m], candidate_set_, &scratch_, &weights_[m]);
   last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   for (size_t m = 0; m < rig_.meshes.size(); ++m) rig::pack_weights(weights_[m], &packed_[m]);
+  count_weighted_vertices();
   ++weights_version_;
   recolor();
 }
 
+void RigSession::count_weighted_vertices() {
+  std::fill(weighted_counts_.begin(), weighted_counts_.end(), 0u);
+  const size_t n = weighted_counts_.size();
+  for (const rig::VertexWeights& w : weights_) {
+    for (size_t v = 0; v < w.vertex_count(); ++v) {
+      // A joint listed twice for one vertex counts once.
+      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
+        if (i->joint >= n || !(i->weight > 0.0f)) continue;
+        bool seen = false;
+        for (const rig::Influence* k = w.begin(v); k != i && !seen; ++k)
+          seen = k->joint == i->joint && k->weight > 0.0f;
+        if (!seen) ++weighted_counts_[i->joint];
+      }
+    }
+  }
+}
+
 void RigSession::recolor() {
+  int painted = heatmap_joint_;
+  if (painted < 0) {
+    uint32_t most = 0;
+    for (size_t j = 0; j < weighted_counts_.size(); ++j) {
+      if (weighted_counts_[j] > most) {
+        most = weighted_counts_[j];
+        painted = static_cast<int>(j);
+      }
+    }
+  }
+  color_options_.selected_joint = painted;
   for (size_t m = 0; m < rig_.meshes.size(); ++m) {
     color_options_.material = glm::vec3(rig_.meshes[m].color);
     render::vertex_colors(weights_[m], color_options_, &colors_[m]);
@@ -56,7 +89,7 @@ void RigSession::set_view_mode(render::ViewMode mode) {
 }
 
 void RigSession::set_heatmap_joint(int joint) {
-  color_options_.selected_joint = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
+  heatmap_joint_ = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
   if (loaded_) recolor();
 }
 

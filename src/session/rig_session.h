@@ -38,15 +38,22 @@ class RigSession {
   double last_compute_ms() const { return last_compute_ms_; }
 
   // View mode, the joint whose weights the heatmap paints and the heatmap's zero-weight toggle;
-  // each recolours the meshes. The heatmap joint is a joint index: -1 paints every vertex as
-  // weight 0, and an index outside the rig (or any index before a rig is loaded) is taken as -1.
-  // reset() keeps it when the new rig has that joint and clears it otherwise; the editor sets it
-  // from its selection (session::select_joint), `rigscope render` from --joint.
+  // each recolours the meshes. The heatmap joint is a joint index, or -1 for none chosen: the
+  // heatmap then paints the joint with the most weighted vertices under the current scheme
+  // (painted_joint()); an index outside the rig (or any index before a rig is loaded) is taken as
+  // -1. reset() keeps it when the new rig has that joint and clears it otherwise; the editor sets
+  // it from its selection (session::select_joint), `rigscope render` from --joint.
   void set_view_mode(render::ViewMode mode);
   void set_heatmap_joint(int joint);
   void set_dark_zero_weight(bool dark);
   render::ViewMode view_mode() const { return color_options_.mode; }
-  int heatmap_joint() const { return color_options_.selected_joint; }
+  int heatmap_joint() const { return heatmap_joint_; }
+  // The joint the heatmap paints: heatmap_joint(), or without one the most weighted joint (-1
+  // only for a rig no scheme binds a vertex of).
+  int painted_joint() const { return color_options_.selected_joint; }
+  // Per joint, how many vertices (over every mesh) it weights with a positive weight under the
+  // current scheme; refreshed with the weights.
+  const std::vector<uint32_t>& weighted_vertex_counts() const { return weighted_counts_; }
   bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
 
   // The skinning method the renderer draws with and skin_mesh uses (a row of
@@ -71,6 +78,9 @@ class RigSession {
   bool evaluate(float time_s, bool loop, bool bind_pose);
   const rig::Pose& pose() const { return pose_; }
 
+  // Per joint, 1 when the file's weights bind a vertex to it (rig::deforming_joints); set by reset().
+  const std::vector<uint8_t>& deforming() const { return deforming_; }
+
   // Per mesh, under the current scheme.
   const std::vector<rig::VertexWeights>& weights() const { return weights_; }
   const std::vector<rig::PackedWeights>& packed() const { return packed_; }
@@ -82,6 +92,7 @@ class RigSession {
  private:
   void recompute_weights();
   void recolor();
+  void count_weighted_vertices();
 
   rig::Rig rig_;
   bool loaded_ = false;
@@ -93,6 +104,9 @@ class RigSession {
   int clip_ = -1;
   rig::Pose pose_;
   rig::SchemeScratch scratch_;
+  std::vector<uint8_t> deforming_;
+  std::vector<uint32_t> weighted_counts_;
+  int heatmap_joint_ = -1;
   std::vector<rig::VertexWeights> weights_;
   std::vector<rig::PackedWeights> packed_;
   std::vector<std::vector<glm::u8vec4>> colors_;

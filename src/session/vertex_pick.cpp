@@ -1,5 +1,6 @@
 #include "session/vertex_pick.h"
 
+#include "render/flat_geometry.h"
 #include "render/picking.h"
 
 namespace session {
@@ -23,9 +24,32 @@ VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_pro
       best_depth = depth;
       hit.mesh = static_cast<int>(m);
       hit.vertex = v;
+      hit.depth = depth;
     }
   }
   return hit;
+}
+
+ViewHit pick_in_view(const EditorState& s, const glm::mat4& vp, const glm::vec2& viewport, const glm::vec2& pixel,
+                     std::vector<glm::vec3>* scratch) {
+  ViewHit out;
+  if (!s.session.loaded()) return out;
+  const VertexHit surface = pick_posed_vertex(s.session, vp, viewport, pixel, 10.0f, scratch);
+  if (s.show_bones) {
+    const rig::Skeleton& sk = s.session.rig().skeleton;
+    const uint8_t* shown = s.deforming_only ? s.session.deforming().data() : nullptr;
+    float depth = 2.0f;
+    const int j = render::pick_joint(sk, s.session.pose().model().data(), vp, viewport, pixel, 8.0f, shown, &depth);
+    const bool in_front = render::joint_role(sk, j, s.selected_joint()) != render::JointRole::kOther;
+    // A small allowance: a bone on the surface (a finger's tip) should still win.
+    if (j >= 0 && (s.xray || in_front || surface.mesh < 0 || depth <= surface.depth + 1e-4f)) {
+      out.joint = j;
+      return out;
+    }
+  }
+  out.mesh = surface.mesh;
+  out.vertex = surface.vertex;
+  return out;
 }
 
 }  // namespace session

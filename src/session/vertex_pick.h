@@ -6,6 +6,7 @@
 
 #include <glm/glm.hpp>
 
+#include "session/editor_state.h"
 #include "session/rig_session.h"
 
 namespace session {
@@ -14,6 +15,7 @@ namespace session {
 struct VertexHit {
   int mesh = -1;
   int vertex = -1;
+  float depth = 2.0f;  // the vertex's normalised device depth, -1 near to 1 far; 2 without a hit
 };
 
 // Skins every mesh of `session` at its current pose as the GPU draws it (RigSession::skin_mesh:
@@ -25,5 +27,20 @@ struct VertexHit {
 // click after the first allocates nothing.
 VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_projection, const glm::vec2& viewport,
                             const glm::vec2& pixel, float max_px, std::vector<glm::vec3>* scratch);
+
+// What a click in the 3D view takes: a joint or a vertex (the other -1).
+struct ViewHit {
+  int joint = -1;
+  int mesh = -1, vertex = -1;
+};
+
+// What the user sees under `pixel` of the 3D view (same conventions as pick_posed_vertex): a
+// joint's gizmo when bones are shown (state.show_bones; without the non-deforming ones when
+// state.deforming_only) and that gizmo is visible there, else the posed vertex. A gizmo is visible
+// when x-ray is on, when it belongs to the selection's chain (drawn in front), or when it lies in
+// front of the mesh under the cursor; a bone hidden inside the mesh never takes the click from the
+// surface. Allocates nothing once `scratch` has grown to the largest mesh.
+ViewHit pick_in_view(const EditorState& state, const glm::mat4& view_projection, const glm::vec2& viewport,
+                     const glm::vec2& pixel, std::vector<glm::vec3>* scratch);
 
 }  // namespace session

@@ -22,6 +22,9 @@ void draw_view_panel(session::EditorState& s) {
   ImGui::SameLine();
   ImGui::Checkbox("grid", &s.show_grid);
   ImGui::SameLine();
+  ImGui::Checkbox("deforming only", &s.deforming_only);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("bones: hide the joints that weight no vertex (scene roots, helpers)");
+  ImGui::SameLine();
   ImGui::Checkbox("bind pose", &s.bind_pose);
   // The right side's toggle at the bar's right end.
   const float after = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x;
@@ -35,6 +38,9 @@ void draw_view_panel(session::EditorState& s) {
   if (ImGui::Button("top (7)")) s.camera.view_top();
   ImGui::SameLine();
   if (ImGui::Button("frame (F)")) s.frame_requested = true;
+  ImGui::SameLine();
+  if (ImGui::Button("selected (.)")) s.frame_selected_requested = true;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("frame the selected joint and the vertices it weights");
   ImGui::SameLine();
   if (ImGui::Button("help (F1)")) s.show_help = !s.show_help;
   ImGui::SameLine();

@@ -44,7 +44,13 @@ void draw_weights_panel(session::EditorState& s) {
   bool dark = s.session.dark_zero_weight();
   if (view.uses_joint) {
     if (ImGui::Checkbox("zero weight drawn dark", &dark)) s.session.set_dark_zero_weight(dark);
-    if (s.selected_joint() < 0) ImGui::TextColored(ImVec4(1, 0.8f, 0.3f, 1), "select a joint to see its weights");
+    const int painted = s.session.painted_joint();
+    if (s.selected_joint() < 0 && painted >= 0) {
+      ImGui::SameLine();
+      ImGui::TextDisabled("showing %s", s.session.rig().skeleton.names[static_cast<size_t>(painted)].c_str());
+      if (ImGui::IsItemHovered())
+        ImGui::SetTooltip("the joint with the most weighted vertices; select a joint for another");
+    }
   }
   if (view.legend[0] != '\0') ImGui::TextUnformatted(view.legend);
 

@@ -23,6 +23,7 @@
 
 #include "render/bounds.h"
 #include "render/view_modes.h"
+#include "rig/deforming.h"
 #include "rig/demo_rig.h"
 #include "rig/packed_weights.h"
 #include "rig/pose.h"
@@ -76,7 +77,8 @@ Image render_arm(const std::string& args, int width = kWidth, int height = kHeig
 glm::ivec2 project(const rig::Rig& rig, const rig::Pose& pose, const glm::vec3& p, int width, int height) {
   render::OrbitCamera camera;
   std::vector<glm::vec3> scratch;
-  session::frame_camera(session::framing_bounds(rig, pose, &scratch), session::CameraView::kFront,
+  const std::vector<uint8_t> deforming = rig::deforming_joints(rig);
+  session::frame_camera(session::framing_bounds(rig, pose, deforming.data(), &scratch), session::CameraView::kFront,
                         static_cast<float>(width) / static_cast<float>(height), &camera);
   const glm::vec4 clip =
       camera.projection(static_cast<float>(width) / static_cast<float>(height)) * camera.view() * glm::vec4(p, 1.0f);
@@ -131,12 +133,28 @@ const char* kFront = "--camera front --no-grid ";
 
 TEST(RenderArm, HeatmapIsRedAtItsJointAndAbsentAtTheFarEnd) {
   const Image img = render_arm(std::string(kFront) + "--bind-pose --view heatmap --joint elbow");
+  const Image dark = render_arm(std::string(kFront) + "--bind-pose --view heatmap --joint elbow --dark-zero-weight");
   ASSERT_EQ(img.width, kWidth);
   // The elbow joint sits at x = 1 and owns the bone to x = 2; the authored weights are 1 in
-  // its middle and fall to 0 past the forearm joint.
+  // its middle and fall to 0 past the forearm joint, which is blue (Blender's zero), or dark
+  // with --dark-zero-weight.
+  auto is_blue = [](const glm::ivec3& c) { return c.b > 120 && c.r < 60 && c.g < 90; };
   EXPECT_GT(count_around(img, project_arm({1.5f, 0, 0}, 0, true), 4, is_red), 60);
   EXPECT_EQ(count_around(img, project_arm({4.2f, 0, 0}, 0, true), 4, is_red), 0);
-  EXPECT_GT(count_around(img, project_arm({4.2f, 0, 0}, 0, true), 4, is_dark), 60);
+  EXPECT_GT(count_around(img, project_arm({4.2f, 0, 0}, 0, true), 4, is_blue), 60);
+  EXPECT_GT(count_around(dark, project_arm({4.2f, 0, 0}, 0, true), 4, is_dark), 60);
+}
+
+// Without --joint the heatmap paints the joint with the most weighted vertices: on huesitos.fbx
+// it painted joint 0, which weights nothing, as an all-dark mesh (issue 12).
+TEST(RenderHeatmap, WithoutAJointItPaintsTheMostWeightedOne) {
+  const std::string model = std::string(RIGSCOPE_ASSIMP_MODELS) + "/FBX/huesitos.fbx";
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " is absent";
+  const Image img = render_source(model, "--view heatmap", 320, 240);
+  int red = 0;
+  for (int y = 0; y < img.height; ++y)
+    for (int x = 0; x < img.width; ++x) red += is_red(img.at(x, y)) ? 1 : 0;
+  EXPECT_GT(red, 100);
 }
 
 TEST(RenderArm, NearestAndTwoBoneDifferNearJointsAndAgreeFarAway) {
@@ -157,15 +175,29 @@ TEST(RenderArm, NearestAndTwoBoneDifferNearJointsAndAgreeFarAway) {
   EXPECT_EQ(far_diff, 0);
 }
 
-TEST(RenderArm, BonesShowThroughTheMeshWithXray) {
-  // The selected joint's bone is orange; inside the tube it is hidden unless x-ray is on.
-  auto orange = [](const glm::ivec3& c) { return c.r > 110 && c.g > 40 && c.g < 170 && c.b < 30; };
-  const std::string args = std::string(kFront) + "--bind-pose --bones --joint elbow ";
-  const Image hidden = render_arm(args);
-  const Image xray = render_arm(args + "--xray");
-  const glm::ivec2 bone = project_arm({1.4f, 0, 0}, 0, true);
-  EXPECT_EQ(count_around(hidden, bone, 6, orange), 0);
-  EXPECT_GT(count_around(xray, bone, 6, orange), 10);
+// The selected joint's bone (white) and its chain are drawn in front of the mesh (Blender's "In
+// Front"); a bone outside the chain stays hidden inside the tube unless x-ray is on.
+TEST(RenderArm, TheSelectionIsInFrontAndOtherBonesShowThroughWithXray) {
+  auto white = [](const glm::ivec3& c) { return c.r > 225 && c.g > 225 && c.b > 225; };
+  const std::string args = std::string(kFront) + "--bind-pose --joint elbow ";
+  const Image none = render_arm(args);
+  const Image hidden = render_arm(args + "--bones");
+  const Image xray = render_arm(args + "--bones --xray");
+  const glm::ivec2 selected = project_arm({1.5f, 0, 0}, 0, true);  // elbow -> forearm, inside the tube
+  EXPECT_GT(count_around(hidden, selected, 6, white), 10);
+  EXPECT_EQ(count_around(none, selected, 6, white), 0);
+  // The wrist's bone (joint 3 to 4) is outside the elbow's chain.
+  auto differ = [](const Image& a, const Image& b, glm::ivec2 c, int r) {
+    int n = 0;
+    for (int y = c.y - r; y <= c.y + r; ++y)
+      for (int x = c.x - r; x <= c.x + r; ++x)
+        if (x >= 0 && y >= 0 && x < a.width && y < a.height && glm::length(glm::vec3(a.at(x, y) - b.at(x, y))) > 30.0f)
+          ++n;
+    return n;
+  };
+  const glm::ivec2 other = project_arm({3.5f, 0, 0}, 0, true);
+  EXPECT_EQ(differ(hidden, none, other, 6), 0);
+  EXPECT_GT(differ(xray, none, other, 6), 10);
 }
 
 TEST(RenderArm, AnimatedFrameDiffersFromTheBindPose) {

@@ -1,6 +1,8 @@
 // The render layer's pure parts, without a GL context: colours, overlay geometry, picking,
 // camera framing, shader log formatting and PNG encoding.
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 #include <stb/stb_image.h>
 
@@ -31,10 +33,10 @@ TEST(VertexColors, HeatmapRampAndZeroWeight) {
   std::vector<glm::u8vec4> c;
   render::vertex_colors(w, o, &c);
   EXPECT_EQ(c[0], glm::u8vec4(255, 0, 0, 255));
-  EXPECT_LT(c[1].r + c[1].g + c[1].b, 100);  // dark: no weight on joint 1
-  o.dark_zero_weight = false;
+  EXPECT_EQ(c[1], glm::u8vec4(0, 0, 255, 255));  // no weight on joint 1: blue, as in Blender
+  o.dark_zero_weight = true;
   render::vertex_colors(w, o, &c);
-  EXPECT_EQ(c[1], glm::u8vec4(0, 0, 255, 255));
+  EXPECT_LT(c[1].r + c[1].g + c[1].b, 100);  // dark, the option
 }
 
 TEST(VertexColors, EveryModeHasANameAndColoursEveryVertex) {
@@ -68,17 +70,59 @@ TEST(FlatGeometry, BonesAndMarkersForEveryJoint) {
   rig::Pose pose;
   pose.reset(arm.skeleton, nullptr);
   std::vector<render::FlatVertex> tris;
-  render::build_bones(arm.skeleton, pose.model().data(), 1, 0.05f, &tris);
+  render::BoneStyle style;
+  style.joint_size = 0.05f;
+  size_t in_front = 0;
+  render::build_bones(arm.skeleton, pose.model().data(), style, &tris, &in_front);
   EXPECT_EQ(tris.size(), static_cast<size_t>((4 + 5) * 8 * 3));  // 4 bones and 5 markers, 8 triangles each
+  EXPECT_EQ(in_front, tris.size());                              // no selection: nothing in front
+  // Joint 1 selected: its bone and marker get a dark outline; its chain (0 above, 2 below) and
+  // itself come last, to be drawn over the mesh; bone 3->4 and markers 3, 4 stay depth-tested.
+  style.selected = 1;
+  render::build_bones(arm.skeleton, pose.model().data(), style, &tris, &in_front);
+  EXPECT_EQ(tris.size(), static_cast<size_t>((4 + 5 + 2) * 8 * 3));
+  EXPECT_EQ(in_front, static_cast<size_t>(3 * 8 * 3));
   EXPECT_EQ(render::joint_role(arm.skeleton, 1, 1), render::JointRole::kSelected);
-  EXPECT_EQ(render::joint_role(arm.skeleton, 0, 1), render::JointRole::kParent);
+  EXPECT_EQ(render::joint_role(arm.skeleton, 0, 1), render::JointRole::kAncestor);
   EXPECT_EQ(render::joint_role(arm.skeleton, 2, 1), render::JointRole::kChild);
   EXPECT_EQ(render::joint_role(arm.skeleton, 3, 1), render::JointRole::kOther);
+  EXPECT_EQ(render::joint_role(arm.skeleton, 0, 3), render::JointRole::kAncestor);  // the whole way up
   std::vector<render::FlatVertex> lines;
   render::build_grid(glm::vec3(0), 10.0f, 1.0f, &lines);
   EXPECT_EQ(lines.size(), 21u * 4u);
   render::build_grid(glm::vec3(0), 10.0f, 0.0f, &lines);
   EXPECT_TRUE(lines.empty());
+}
+
+// The selection's colours are greys and whites, never a hue of the heatmap ramp, so a selected
+// bone stays visible over any heatmap; non-deforming joints are thin and dim, or left out.
+TEST(FlatGeometry, SelectionColoursLeaveTheHeatmapRampAndNonDeformingJointsStepBack) {
+  for (render::JointRole role : {render::JointRole::kOther, render::JointRole::kSelected, render::JointRole::kAncestor,
+                                 render::JointRole::kChild}) {
+    const glm::u8vec4 c = render::role_color(role);
+    const int spread = std::max({c.r, c.g, c.b}) - std::min({c.r, c.g, c.b});
+    EXPECT_LT(spread, 48) << "role " << static_cast<int>(role) << " is too saturated";
+  }
+  EXPECT_GT(render::role_color(render::JointRole::kSelected).r, 240);
+  rig::Rig arm;
+  rig::make_demo_rig("arm", &arm);
+  rig::Pose pose;
+  pose.reset(arm.skeleton, nullptr);
+  const uint8_t deforming[5] = {0, 1, 1, 1, 1};  // joint 0 weights nothing
+  render::BoneStyle style;
+  style.joint_size = 0.05f;
+  style.deforming = deforming;
+  std::vector<render::FlatVertex> tris;
+  size_t in_front = 0;
+  render::build_bones(arm.skeleton, pose.model().data(), style, &tris, &in_front);
+  EXPECT_EQ(tris.size(), static_cast<size_t>((4 + 5) * 8 * 3));
+  EXPECT_EQ(tris.front().color.a, 255);
+  bool dim = false;
+  for (const render::FlatVertex& v : tris) dim = dim || v.color.r < 80;  // the rest shade down to 82
+  EXPECT_TRUE(dim);
+  style.deforming_only = true;
+  render::build_bones(arm.skeleton, pose.model().data(), style, &tris, &in_front);
+  EXPECT_EQ(tris.size(), static_cast<size_t>((3 + 4) * 8 * 3));  // joint 0's bone and marker gone
 }
 
 // A model far larger than its grid step (a PLY in metres-as-micrometres): the line count is

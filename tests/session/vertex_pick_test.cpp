@@ -209,3 +209,50 @@ TEST(VertexPick, AVertexWithMoreThanFourInfluencesIsPickedWhereTheGpuDrawsIt) {
 }
 
 }  // namespace
+
+namespace in_view {
+
+// The demo arm from the front, its tube around the bones: a click on the middle of the elbow's
+// bone lands on the tube's surface in front of it.
+struct ArmView {
+  session::EditorState s;
+  glm::mat4 vp{1.0f};
+  glm::vec2 viewport{800.0f, 400.0f};
+  glm::vec2 pixel{0.0f};
+  std::vector<glm::vec3> scratch;
+
+  explicit ArmView(float bone_x) {
+    session::apply_load_result(&s, session::load_source("demo:arm"), "demo:arm");
+    s.session.evaluate(0.0f, false, true);  // the bind pose
+    s.camera.view_front();
+    s.camera.frame(render::mesh_bounds(s.session.rig()), viewport.x / viewport.y);
+    vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
+    float depth = 0.0f;
+    render::project_to_pixels(vp, viewport, glm::vec3(bone_x, 0.0f, 0.0f), &pixel, &depth);
+  }
+  session::ViewHit pick() { return session::pick_in_view(s, vp, viewport, pixel, &scratch); }
+};
+
+// Issue 12: a bone hidden inside the mesh took the click from the surface in front of it.
+TEST(PickInView, ABoneInsideTheMeshLeavesTheClickToTheSurface) {
+  ArmView a(3.5f);  // the wrist's bone, inside the tube
+  const session::ViewHit hit = a.pick();
+  EXPECT_EQ(hit.joint, -1);
+  EXPECT_GE(hit.vertex, 0);
+}
+
+TEST(PickInView, XRayAndTheSelectionsChainMakeABonePickable) {
+  ArmView a(3.5f);
+  a.s.xray = true;
+  EXPECT_EQ(a.pick().joint, 3);
+  a.s.xray = false;
+  session::select_joint(&a.s, 2);  // joint 3 is its child: in the chain drawn in front
+  EXPECT_EQ(a.pick().joint, 3);
+  session::select_joint(&a.s, 0);  // 3 is not in the chain of joint 0 (only 1 is)
+  EXPECT_EQ(a.pick().joint, -1);
+  a.s.show_bones = false;
+  a.s.xray = true;
+  EXPECT_EQ(a.pick().joint, -1);  // hidden gizmos are never picked
+}
+
+}  // namespace in_view

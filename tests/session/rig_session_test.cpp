@@ -1,0 +1,49 @@
+// The rig session's derived data: the weighted-vertex counts and the heatmap's default joint.
+
+#include "session/rig_session.h"
+
+#include <algorithm>
+#include <set>
+
+#include <gtest/gtest.h>
+
+#include "rig/demo_rig.h"
+
+namespace {
+
+// Per joint, the vertices with a positive weight on it, counted the plain way.
+std::vector<uint32_t> brute_counts(const session::RigSession& s) {
+  std::vector<uint32_t> out(static_cast<size_t>(s.rig().skeleton.joint_count()), 0);
+  for (const rig::VertexWeights& w : s.weights())
+    for (size_t v = 0; v < w.vertex_count(); ++v) {
+      std::set<uint32_t> joints;
+      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i)
+        if (i->weight > 0.0f) joints.insert(i->joint);
+      for (uint32_t j : joints) ++out[j];
+    }
+  return out;
+}
+
+// Issue 12: `render --view=heatmap` without --joint painted joint 0, which on most files weights
+// nothing. Without a chosen joint the heatmap paints the most weighted one, under every scheme.
+TEST(RigSession, WithoutAChosenJointTheHeatmapPaintsTheMostWeightedOne) {
+  session::RigSession s;
+  rig::Rig r;
+  ASSERT_TRUE(rig::make_demo_rig("mannequin", &r));
+  s.set_view_mode(render::ViewMode::kHeatmap);
+  s.reset(std::move(r));
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    s.set_scheme(scheme.id);
+    const std::vector<uint32_t> counts = brute_counts(s);
+    EXPECT_EQ(s.weighted_vertex_counts(), counts) << scheme.name;
+    const int most = static_cast<int>(std::max_element(counts.begin(), counts.end()) - counts.begin());
+    EXPECT_EQ(s.heatmap_joint(), -1);
+    EXPECT_EQ(s.painted_joint(), most) << scheme.name;
+  }
+  s.set_heatmap_joint(3);
+  EXPECT_EQ(s.painted_joint(), 3);
+  s.set_heatmap_joint(-1);
+  EXPECT_NE(s.painted_joint(), -1);
+}
+
+}  // namespace
