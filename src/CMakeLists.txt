@@ -67,6 +67,7 @@ add_library(rigscope_render STATIC
   render/offscreen.cpp
   render/orbit_camera.cpp
   render/picking.cpp
+  render/region_colors.cpp
   render/scene_renderer.cpp
   render/shader_source.cpp
   render/vertex_colors.cpp
@@ -115,7 +116,9 @@ target_link_libraries(rigscope-import PRIVATE rigscope_session rigscope_warnings
 add_library(rigscope_ui STATIC
   ui/file_panel.cpp
   ui/help_panel.cpp
+  ui/hover_tooltip.cpp
   ui/layout.cpp
+  ui/legend_panel.cpp
   ui/joint_inspector_panel.cpp
   ui/scene_panel.cpp
   ui/skeleton_panel.cpp

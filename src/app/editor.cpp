@@ -62,6 +62,14 @@ struct Editor {
   std::string dropped;  // a path dropped on the window, loaded next frame
   std::vector<glm::vec3> pick_scratch;
   std::array<ui::HelpLine, kShortcutCount> help{};  // the Help panel's lines, from the shortcut table
+  // What lies under the cursor, and what it was picked for: it is picked again only when one of
+  // these changes (the CPU skins every mesh for it).
+  session::ViewHit hover;
+  glm::vec2 hover_pixel{-1.0f};
+  glm::mat4 hover_vp{0.0f};
+  float hover_time = -1.0f;
+  uint64_t hover_weights = ~0ull;
+  int64_t hover_key = -1;  // the selection and display toggles the pick depends on
 };
 
 Editor* editor_of(GLFWwindow* window) {
@@ -175,12 +183,26 @@ void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
   double wx, wy;
   glfwGetCursorPos(window, &wx, &wy);
   const bool inside = area.contains(static_cast<float>(wx), static_cast<float>(wy));
-  if (!ImGui::GetIO().WantCaptureMouse && inside && !e.mouse.dragging && s.show_bones && s.session.loaded()) {
+  if (!ImGui::GetIO().WantCaptureMouse && inside && !e.mouse.dragging && s.session.loaded()) {
     const glm::vec2 viewport(area.width, area.height);
     const glm::mat4 vp = s.camera.projection(viewport.x / viewport.y) * s.camera.view();
-    const int j = render::pick_joint(s.session.rig().skeleton, s.session.pose().model().data(), vp, viewport,
-                                     glm::vec2(wx - area.x, wy - area.y), 8.0f);
-    if (j >= 0) ImGui::SetTooltip("%s", s.session.rig().skeleton.names[static_cast<size_t>(j)].c_str());
+    const glm::vec2 pixel(wx - area.x, wy - area.y);
+    const int64_t key = (static_cast<int64_t>(s.selected_joint()) + 1) * 32 + (s.bind_pose ? 1 : 0) + (s.xray ? 2 : 0) +
+                        (s.show_bones ? 4 : 0) + (s.deforming_only ? 8 : 0) +
+                        (static_cast<int64_t>(s.session.skinning_method()) << 4);
+    if (pixel != e.hover_pixel || vp != e.hover_vp || s.playback.time_s() != e.hover_time ||
+        s.session.weights_version() != e.hover_weights || key != e.hover_key) {
+      e.hover = session::pick_in_view(s, vp, viewport, pixel, &e.pick_scratch);
+      e.hover_pixel = pixel;
+      e.hover_vp = vp;
+      e.hover_time = s.playback.time_s();
+      e.hover_weights = s.session.weights_version();
+      e.hover_key = key;
+    }
+    ui::draw_hover_tooltip(s, e.hover);
+  } else {
+    e.hover = session::ViewHit{};
+    e.hover_pixel = glm::vec2(-1.0f);
   }
 }
 
@@ -459,6 +481,7 @@ void gui(Run& r) {
   ui::draw_timeline_panel(s);
   ui::draw_joint_inspector_panel(s);
   ui::draw_vertex_inspector_panel(s);
+  ui::draw_legend_panel(s);
   ui::draw_splitters();
   ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
   ImGui::Render();
@@ -559,7 +582,7 @@ int write_report(const Run& r) {
   int w = 0, h = 0;
   glfwGetWindowSize(r.window, &w, &h);
   const EditorState& s = r.editor->state;
-  const std::string text = editor_report_json(s, r.frame, r.area, w, h);
+  const std::string text = editor_report_json(s, r.editor->hover, r.frame, r.area, w, h);
   if (const std::string error = write_output(r.args.report, text, s.session.rig().source_files); !error.empty()) {
     std::fprintf(stderr, "rigscope: %s\n", error.c_str());
     return 2;

@@ -6,11 +6,12 @@
 
 namespace app {
 
-std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport, int window_width,
-                               int window_height) {
+std::string editor_report_json(const session::EditorState& s, const session::ViewHit& hover, int frames,
+                               const ui::Rect& viewport, int window_width, int window_height) {
   using nlohmann::json;
   json panels = json::object();
-  for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help"}) {
+  for (const char* name :
+       {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help", "Legend"}) {
     const ImGuiWindow* w = ImGui::FindWindowByName(name);
     if (w && w->Active) panels[name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
   }
@@ -33,6 +34,9 @@ std::string editor_report_json(const session::EditorState& s, int frames, const 
       {"skinning", rig::to_string(s.session.skinning_method())},
       {"show_help", s.show_help},
       {"camera", {{"yaw", s.camera.yaw()}, {"pitch", s.camera.pitch()}, {"distance", s.camera.distance()}}},
+      {"hover", skeleton && hover.joint >= 0 ? json{{"joint", skeleton->names[static_cast<size_t>(hover.joint)]}}
+                : hover.mesh >= 0            ? json{{"mesh", hover.mesh}, {"vertex", hover.vertex}}
+                                             : json()},
   };
   return report.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
 }

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "session/editor_state.h"
+#include "session/vertex_pick.h"
 #include "ui/layout.h"
 
 namespace app {
@@ -15,9 +16,10 @@ namespace app {
 //    "panels": {NAME: [x, y, w, h]}   (window pixels, top-left origin; open panels only),
 //    "selected_joint": NAME or null, "picked": {"mesh", "vertex"} or null,
 //    "time_s", "playing", "clip", "scheme", "view", "skinning", "show_help",
-//    "camera": {"yaw", "pitch", "distance"}}
+//    "camera": {"yaw", "pitch", "distance"},
+//    "hover": {"joint": NAME} or {"mesh", "vertex"} or null   (what the cursor is over)}
 // Needs the ImGui context of the run (after at least one frame).
-std::string editor_report_json(const session::EditorState& state, int frames, const ui::Rect& viewport,
-                               int window_width, int window_height);
+std::string editor_report_json(const session::EditorState& state, const session::ViewHit& hover, int frames,
+                               const ui::Rect& viewport, int window_width, int window_height);
 
 }  // namespace app

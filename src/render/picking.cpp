@@ -79,4 +79,34 @@ int pick_vertex(const glm::vec3* positions, size_t count, const glm::mat4& vp, c
   return best;
 }
 
+int pick_triangle(const glm::vec3* positions, const uint32_t* indices, size_t index_count, const glm::mat4& vp,
+                  const glm::vec2& viewport, const glm::vec2& pixel, float* depth_out, uint32_t* corner_out) {
+  int best = -1;
+  float best_depth = std::numeric_limits<float>::infinity();
+  for (size_t t = 0; t + 2 < index_count; t += 3) {
+    glm::vec2 q[3];
+    float d[3];
+    bool ok = true;
+    for (int k = 0; k < 3 && ok; ++k) ok = project_to_pixels(vp, viewport, positions[indices[t + k]], &q[k], &d[k]);
+    if (!ok) continue;
+    // Barycentric coordinates of the pixel; either winding counts (meshes are drawn two-sided).
+    const float area = (q[1].x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (q[1].y - q[0].y);
+    if (!(std::fabs(area) > 1e-6f)) continue;
+    const float b1 = ((pixel.x - q[0].x) * (q[2].y - q[0].y) - (q[2].x - q[0].x) * (pixel.y - q[0].y)) / area;
+    const float b2 = ((q[1].x - q[0].x) * (pixel.y - q[0].y) - (pixel.x - q[0].x) * (q[1].y - q[0].y)) / area;
+    const float b0 = 1.0f - b1 - b2;
+    if (b0 < 0.0f || b1 < 0.0f || b2 < 0.0f) continue;
+    const float depth = b0 * d[0] + b1 * d[1] + b2 * d[2];
+    if (!(depth < best_depth) || depth < -1.0f) continue;
+    best_depth = depth;
+    best = static_cast<int>(t / 3);
+    int nearest = 0;
+    for (int k = 1; k < 3; ++k)
+      if (glm::length(q[k] - pixel) < glm::length(q[nearest] - pixel)) nearest = k;
+    if (corner_out) *corner_out = indices[t + static_cast<size_t>(nearest)];
+  }
+  if (depth_out) *depth_out = best_depth;
+  return best;
+}
+
 }  // namespace render

@@ -28,4 +28,13 @@ int pick_joint(const rig::Skeleton& skeleton, const glm::mat4* model, const glm:
 int pick_vertex(const glm::vec3* positions, size_t count, const glm::mat4& view_projection, const glm::vec2& viewport,
                 const glm::vec2& pixel, float max_px, float* depth_out = nullptr);
 
+// The triangle (three entries of `indices` per triangle into `positions`) that covers `pixel` and
+// lies nearest the camera there, as the rasteriser would draw it; writes the depth at the pixel
+// (interpolated over the triangle) to `depth_out` and the triangle's corner nearest the pixel to
+// `corner_out`. Triangles behind the camera or degenerate on screen are skipped. Returns the
+// triangle's index, or -1 when none covers the pixel.
+int pick_triangle(const glm::vec3* positions, const uint32_t* indices, size_t index_count,
+                  const glm::mat4& view_projection, const glm::vec2& viewport, const glm::vec2& pixel, float* depth_out,
+                  uint32_t* corner_out);
+
 }  // namespace render

@@ -33,20 +33,36 @@ void heatmap_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8v
   }
 }
 
-void dominant_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
+void dominant_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
+  const glm::u8vec4 grey = rgba8(kGrey);
+  const std::vector<glm::u8vec4>* colors = o.joint_colors;
   for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
     const int j = rig::dominant_joint(w, v);
-    out[v] = rgba8(j < 0 ? kGrey : joint_color(static_cast<uint32_t>(j)));
+    glm::u8vec4 c = grey;
+    if (j >= 0)
+      c = colors && static_cast<size_t>(j) < colors->size() ? (*colors)[static_cast<size_t>(j)]
+                                                            : rgba8(joint_color(static_cast<uint32_t>(j)));
+    if (o.highlight_joint >= 0 && j != o.highlight_joint)
+      c = glm::u8vec4(c.r / 4 + 20, c.g / 4 + 20, c.b / 4 + 22, 255);
+    out[v] = c;
   }
 }
 
-void influence_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
-  const glm::vec3 count_colors[5] = {
+glm::vec3 influence_count_color(uint32_t k) {
+  static const glm::vec3 kCounts[5] = {
       {0.2f, 0.4f, 1.0f}, {0.2f, 0.85f, 0.3f}, {1.0f, 0.9f, 0.2f}, {1.0f, 0.55f, 0.1f}, {1.0f, 0.1f, 0.9f}};
+  return k == 0 ? kGrey : kCounts[std::min<uint32_t>(k, 5) - 1];
+}
+
+glm::vec3 weight_sum_color(float error) {
+  return glm::mix(glm::vec3(1.0f), glm::vec3(1.0f, 0.1f, 0.1f), std::clamp(error / 0.1f, 0.0f, 1.0f));
+}
+
+void influence_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8vec4* out) {
   for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
     uint32_t k = 0;
     for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) k += (i->weight > 0.0f) ? 1 : 0;
-    out[v] = rgba8(k == 0 ? kGrey : count_colors[std::min<uint32_t>(k, 5) - 1]);
+    out[v] = rgba8(influence_count_color(k));
   }
 }
 
@@ -58,8 +74,7 @@ void weight_sum_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8
       if (std::isfinite(i->weight)) sum += i->weight;
       ++k;
     }
-    const float e = std::min(std::fabs(sum - 1.0f) / 0.1f, 1.0f);
-    out[v] = rgba8(k == 0 ? kGrey : glm::mix(glm::vec3(1.0f), glm::vec3(1.0f, 0.1f, 0.1f), e));
+    out[v] = rgba8(k == 0 ? kGrey : weight_sum_color(std::fabs(sum - 1.0f)));
   }
 }
 

@@ -11,11 +11,14 @@ void shaded_colors(const rig::VertexWeights& weights, const ColorOptions& option
 // The selected joint's weight on Blender's ramp (heat_color); dark where it has none and
 // options.dark_zero_weight asks for it.
 void heatmap_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
-// joint_color of the joint with the largest weight; grey without influences.
+// The colour of the joint with the largest weight (options.joint_colors, else joint_color); grey
+// without influences; with options.highlight_joint set, other joints' regions dimmed.
 void dominant_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 // Influences of weight > 0: 1 blue, 2 green, 3 yellow, 4 orange, more magenta, none grey.
+glm::vec3 influence_count_color(uint32_t count);
 void influence_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 // |sum - 1| of the finite weights: white at 0, red at 0.1 or more, grey without influences.
+glm::vec3 weight_sum_color(float error);
 void weight_sum_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 
 }  // namespace render

@@ -7,12 +7,11 @@ namespace render {
 namespace {
 
 const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
-    {ViewMode::kShaded, "shaded", "shaded", "", false, shaded_colors},
-    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", "", true, heatmap_colors},
-    {ViewMode::kDominant, "dominant", "dominant joint", "", false, dominant_colors},
-    {ViewMode::kInfluences, "influences", "influence count",
-     "1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey", false, influence_colors},
-    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", "", false, weight_sum_colors},
+    {ViewMode::kShaded, "shaded", "shaded", LegendKind::kNone, false, shaded_colors},
+    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", LegendKind::kWeightRamp, true, heatmap_colors},
+    {ViewMode::kDominant, "dominant", "dominant joint", LegendKind::kJointList, false, dominant_colors},
+    {ViewMode::kInfluences, "influences", "influence count", LegendKind::kCountSwatches, false, influence_colors},
+    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", LegendKind::kErrorRamp, false, weight_sum_colors},
 }};
 
 }  // namespace

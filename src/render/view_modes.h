@@ -19,12 +19,23 @@ namespace render {
 enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum };
 inline constexpr size_t kViewModeCount = 5;
 
+// What the viewport's legend shows for a view (ui/legend_panel.cpp draws it).
+enum class LegendKind : uint8_t {
+  kNone,           // nothing to explain
+  kWeightRamp,     // the heatmap's colour bar, 0 to 1, with ticks
+  kJointList,      // each dominant joint's colour and name
+  kCountSwatches,  // one swatch per influence count
+  kErrorRamp,      // the weight-sum error's bar, 0 to 0.1 and more
+};
+
 // Options of the colour pass.
 struct ColorOptions {
   ViewMode mode = ViewMode::kShaded;
   int selected_joint = -1;        // for views that use the selected joint; -1 paints every vertex as weight 0
   bool dark_zero_weight = false;  // heatmap: vertices with no weight on the joint drawn dark, not blue
   glm::vec3 material{0.8f};       // shaded: the mesh's colour, linear RGB in [0, 1]
+  int highlight_joint = -1;       // dominant: the joint whose region stays bright, the rest dimmed; -1 none
+  const std::vector<glm::u8vec4>* joint_colors = nullptr;  // dominant: one per joint (region_colors); null: joint_color
 };
 
 // Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,
@@ -35,10 +46,10 @@ using ViewColorFunction = void (*)(const rig::VertexWeights& weights, const Colo
 // One row of the table.
 struct ViewModeInfo {
   ViewMode id;
-  const char* name;    // the CLI's --view value: lower case, no spaces
-  const char* label;   // for people: the Weights panel's list
-  const char* legend;  // what the colours mean, one line for the panel ("" when the label says it)
-  bool uses_joint;     // colours depend on the selected joint (the panel asks for one when none is)
+  const char* name;   // the CLI's --view value: lower case, no spaces
+  const char* label;  // for people: the Weights panel's list
+  LegendKind legend;  // what the viewport's legend shows
+  bool uses_joint;    // colours depend on the selected joint (the heatmap's options apply)
   ViewColorFunction color;
 };
 

@@ -2,6 +2,7 @@
 
 #include <chrono>
 
+#include "render/region_colors.h"
 #include "rig/deforming.h"
 
 namespace session {
@@ -43,6 +44,7 @@ void RigSession::recompute_weights() {
   last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
   for (size_t m = 0; m < rig_.meshes.size(); ++m) rig::pack_weights(weights_[m], &packed_[m]);
   count_weighted_vertices();
+  render::region_colors(rig_, weights_, &joint_colors_);
   ++weights_version_;
   recolor();
 }
@@ -76,6 +78,7 @@ void RigSession::recolor() {
     }
   }
   color_options_.selected_joint = painted;
+  color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
   for (size_t m = 0; m < rig_.meshes.size(); ++m) {
     color_options_.material = glm::vec3(rig_.meshes[m].color);
     render::vertex_colors(weights_[m], color_options_, &colors_[m]);
@@ -91,6 +94,14 @@ void RigSession::set_view_mode(render::ViewMode mode) {
 void RigSession::set_heatmap_joint(int joint) {
   heatmap_joint_ = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
   if (loaded_) recolor();
+}
+
+void RigSession::set_highlight_joint(int joint) {
+  if (!loaded_ || joint >= rig_.skeleton.joint_count()) joint = -1;
+  if (joint < -1) joint = -1;
+  if (joint == color_options_.highlight_joint) return;
+  color_options_.highlight_joint = joint;
+  if (loaded_ && color_options_.mode == render::ViewMode::kDominant) recolor();
 }
 
 void RigSession::set_dark_zero_weight(bool dark) {

@@ -51,6 +51,13 @@ class RigSession {
   // The joint the heatmap paints: heatmap_joint(), or without one the most weighted joint (-1
   // only for a rig no scheme binds a vertex of).
   int painted_joint() const { return color_options_.selected_joint; }
+  // The dominant view's joint to keep bright while the rest dims (a legend row under the mouse);
+  // -1 for none. Recolours only when it changes.
+  void set_highlight_joint(int joint);
+  int highlight_joint() const { return color_options_.highlight_joint; }
+  // Per joint, the colour of its region in the dominant view (render::region_colors: neighbouring
+  // regions differ); refreshed with the weights.
+  const std::vector<glm::u8vec4>& joint_colors() const { return joint_colors_; }
   // Per joint, how many vertices (over every mesh) it weights with a positive weight under the
   // current scheme; refreshed with the weights.
   const std::vector<uint32_t>& weighted_vertex_counts() const { return weighted_counts_; }
@@ -106,6 +113,7 @@ class RigSession {
   rig::SchemeScratch scratch_;
   std::vector<uint8_t> deforming_;
   std::vector<uint32_t> weighted_counts_;
+  std::vector<glm::u8vec4> joint_colors_;
   int heatmap_joint_ = -1;
   std::vector<rig::VertexWeights> weights_;
   std::vector<rig::PackedWeights> packed_;

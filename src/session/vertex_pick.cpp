@@ -30,11 +30,34 @@ VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_pro
   return hit;
 }
 
+VertexHit pick_surface_vertex(const RigSession& session, const glm::mat4& vp, const glm::vec2& viewport,
+                              const glm::vec2& pixel, std::vector<glm::vec3>* scratch) {
+  VertexHit hit;
+  if (!session.loaded()) return hit;
+  const rig::Rig& r = session.rig();
+  for (size_t m = 0; m < r.meshes.size(); ++m) {
+    const rig::Mesh& mesh = r.meshes[m];
+    if (mesh.indices.empty()) continue;
+    if (scratch->size() < mesh.vertex_count()) scratch->resize(mesh.vertex_count());
+    session.skin_mesh(m, scratch->data(), nullptr);
+    float depth = 2.0f;
+    uint32_t corner = 0;
+    if (render::pick_triangle(scratch->data(), mesh.indices.data(), mesh.indices.size(), vp, viewport, pixel, &depth,
+                              &corner) >= 0 &&
+        depth < hit.depth) {
+      hit.mesh = static_cast<int>(m);
+      hit.vertex = static_cast<int>(corner);
+      hit.depth = depth;
+    }
+  }
+  return hit.mesh >= 0 ? hit : pick_posed_vertex(session, vp, viewport, pixel, 10.0f, scratch);
+}
+
 ViewHit pick_in_view(const EditorState& s, const glm::mat4& vp, const glm::vec2& viewport, const glm::vec2& pixel,
                      std::vector<glm::vec3>* scratch) {
   ViewHit out;
   if (!s.session.loaded()) return out;
-  const VertexHit surface = pick_posed_vertex(s.session, vp, viewport, pixel, 10.0f, scratch);
+  const VertexHit surface = pick_surface_vertex(s.session, vp, viewport, pixel, scratch);
   if (s.show_bones) {
     const rig::Skeleton& sk = s.session.rig().skeleton;
     const uint8_t* shown = s.deforming_only ? s.session.deforming().data() : nullptr;

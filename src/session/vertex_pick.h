@@ -28,6 +28,13 @@ struct VertexHit {
 VertexHit pick_posed_vertex(const RigSession& session, const glm::mat4& view_projection, const glm::vec2& viewport,
                             const glm::vec2& pixel, float max_px, std::vector<glm::vec3>* scratch);
 
+// The vertex the user sees under `pixel`: the nearest corner of the posed triangle drawn there
+// (nearest the camera), or, where no triangle covers the pixel (a point cloud, a mesh seen
+// edge-on), pick_posed_vertex within 10 pixels. Same conventions and scratch as pick_posed_vertex;
+// the depth is that of the surface at the pixel.
+VertexHit pick_surface_vertex(const RigSession& session, const glm::mat4& view_projection, const glm::vec2& viewport,
+                              const glm::vec2& pixel, std::vector<glm::vec3>* scratch);
+
 // What a click in the 3D view takes: a joint or a vertex (the other -1).
 struct ViewHit {
   int joint = -1;
@@ -36,7 +43,8 @@ struct ViewHit {
 
 // What the user sees under `pixel` of the 3D view (same conventions as pick_posed_vertex): a
 // joint's gizmo when bones are shown (state.show_bones; without the non-deforming ones when
-// state.deforming_only) and that gizmo is visible there, else the posed vertex. A gizmo is visible
+// state.deforming_only) and that gizmo is visible there, else the vertex pick_surface_vertex
+// finds. A gizmo is visible
 // when x-ray is on, when it belongs to the selection's chain (drawn in front), or when it lies in
 // front of the mesh under the cursor; a bone hidden inside the mesh never takes the click from the
 // surface. Allocates nothing once `scratch` has grown to the largest mesh.

@@ -28,7 +28,7 @@ struct Rect {
 // narrowed, so a window made small and large again gets them back.
 struct LayoutSizes {
   float left = 0, right = 0, bottom = 0;
-  std::array<float, 2> left_split{0.36f, 0.76f}, right_split{0.30f, 0.72f};
+  std::array<float, 2> left_split{0.36f, 0.76f}, right_split{0.40f, 0.74f};
   bool left_open = true, right_open = true;
 };
 

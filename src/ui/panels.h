@@ -8,7 +8,8 @@
 
 namespace session {
 struct EditorState;
-}
+struct ViewHit;
+}  // namespace session
 
 namespace ui {
 
@@ -29,6 +30,16 @@ void draw_joint_inspector_panel(session::EditorState& state);
 void draw_vertex_inspector_panel(session::EditorState& state);
 // The display toggles (bones, x-ray, wireframe, grid, bind pose), camera views and the help button.
 void draw_view_panel(session::EditorState& state);
+
+// The view's legend over the 3D view's bottom-left corner (render::ViewModeInfo::legend): the
+// heatmap's colour bar with ticks and its joint, the dominant joints with their colours (hovering
+// one dims the other regions), the influence-count swatches, the weight-sum error's bar.
+void draw_legend_panel(session::EditorState& state);
+
+// The tooltip under the cursor in the 3D view: a joint's name and how many vertices it weights,
+// or the vertex, its weight on the heatmap's joint (the selected or the most weighted one) and all
+// its influences under the current scheme. Draws nothing for an empty hit.
+void draw_hover_tooltip(const session::EditorState& state, const session::ViewHit& hit);
 
 // One line of the Help panel: the keys and what they do.
 struct HelpLine {

@@ -460,6 +460,30 @@ TEST(EditorLayout, ASplitterDragMovesTheViewsEdge) {
   EXPECT_TRUE(after["picked"].is_null());  // a splitter drag is not a pick
 }
 
+// Reading weights without a click: the cursor over the mesh reports the vertex under it (the
+// tooltip shows its weights), and each view that has a legend shows it over the 3D view.
+TEST(EditorReadout, HoverFindsTheVertexAndEveryViewWithALegendShowsIt) {
+  const nlohmann::json layout = run_script("demo:mannequin", "", 2);
+  ASSERT_TRUE(layout.is_object());
+  const ui::Rect view = rect_of(layout["viewport"]);
+  const std::string centre = std::to_string(view.x + view.width / 2) + " " + std::to_string(view.y + view.height / 2);
+  for (const render::ViewModeInfo& row : render::view_modes()) {
+    const nlohmann::json r =
+        run_script("demo:mannequin", "1 move " + centre + "\n", 4, std::string("--view ") + row.name);
+    ASSERT_TRUE(r.is_object()) << row.name;
+    EXPECT_TRUE(r["hover"].is_object() && r["hover"].contains("vertex")) << row.name << ": " << r["hover"].dump();
+    EXPECT_EQ(r["panels"].contains("Legend"), row.legend != render::LegendKind::kNone) << row.name;
+    if (r["panels"].contains("Legend")) {  // over the 3D view, inside it
+      const ui::Rect legend = rect_of(r["panels"]["Legend"]);
+      EXPECT_GE(legend.x, view.x);
+      EXPECT_LE(legend.y + legend.height, view.y + view.height + 0.5f);
+    }
+  }
+  // Off the view, nothing is hovered.
+  const nlohmann::json off = run_script("demo:mannequin", "1 move 5 5\n", 4);
+  EXPECT_TRUE(off["hover"].is_null());
+}
+
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
@@ -601,6 +625,17 @@ TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
 // One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at
 // most 1% of pixels off by more than 48 in sum. RIGSCOPE_UPDATE_BASELINES=1 writes them anew.
 class RenderBaseline : public ::testing::TestWithParam<render::ViewModeInfo> {};
+
+}  // namespace
+
+namespace render {
+// gtest's name for a row in failure messages.
+void PrintTo(const ViewModeInfo& row, std::ostream* os) {
+  *os << row.name;
+}
+}  // namespace render
+
+namespace {
 
 TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
   const std::string view = GetParam().name;

@@ -158,6 +158,22 @@ TEST(Picking, JointsAndVerticesUnderTheCursor) {
   EXPECT_EQ(render::pick_vertex(m.positions.data(), m.vertex_count(), vp, viewport, glm::vec2(1, 1), 3.0f), -1);
 }
 
+// The surface under the cursor: the nearer of two overlapping triangles, its corner nearest the
+// pixel, and nothing outside both; either winding counts.
+TEST(Picking, TheTriangleUnderThePixelNearestTheCameraAndItsNearestCorner) {
+  const glm::vec3 p[6] = {{-1, -1, 0.5f}, {1, -1, 0.5f}, {0, 1, 0.5f}, {-1, -1, -0.5f}, {0, 1, -0.5f}, {1, -1, -0.5f}};
+  const uint32_t idx[6] = {0, 1, 2, 3, 4, 5};  // the second triangle nearer (ndc z -0.5) and wound the other way
+  const glm::vec2 viewport(100, 100);
+  float depth = 0.0f;
+  uint32_t corner = 99;
+  EXPECT_EQ(render::pick_triangle(p, idx, 6, glm::mat4(1.0f), viewport, glm::vec2(50, 50), &depth, &corner), 1);
+  EXPECT_FLOAT_EQ(depth, -0.5f);
+  EXPECT_EQ(render::pick_triangle(p, idx, 6, glm::mat4(1.0f), viewport, glm::vec2(52, 10), &depth, &corner), 1);
+  EXPECT_EQ(corner, 4u);  // the top corner
+  EXPECT_EQ(render::pick_triangle(p, idx, 3, glm::mat4(1.0f), viewport, glm::vec2(50, 50), &depth, &corner), 0);
+  EXPECT_EQ(render::pick_triangle(p, idx, 6, glm::mat4(1.0f), viewport, glm::vec2(2, 2), &depth, &corner), -1);
+}
+
 TEST(OrbitCamera, FramingKeepsTheBoundsInView) {
   render::Bounds b;
   b.add({-1, -2, -3});

@@ -47,3 +47,41 @@ TEST(RigSession, WithoutAChosenJointTheHeatmapPaintsTheMostWeightedOne) {
 }
 
 }  // namespace
+
+namespace regions {
+
+// The dominant view's colours tell touching regions apart (golden-ratio hues by index repeated
+// on rigs of many joints), and hovering a legend row dims every other region.
+TEST(RigSession, NeighbouringRegionsGetDifferentColoursAndAHoveredOneStaysBright) {
+  session::RigSession s;
+  rig::Rig r;
+  ASSERT_TRUE(rig::make_demo_rig("tentacle", &r));  // 300 joints in a row: each touches the next
+  s.set_view_mode(render::ViewMode::kDominant);
+  s.reset(std::move(r));
+  const rig::Mesh& m = s.rig().meshes[0];
+  const rig::VertexWeights& w = s.weights()[0];
+  const std::vector<glm::u8vec4>& colors = s.joint_colors();
+  int touching = 0;
+  for (size_t t = 0; t + 2 < m.indices.size(); t += 3)
+    for (int k = 0; k < 3; ++k) {
+      const int a = rig::dominant_joint(w, m.indices[t + k]), b = rig::dominant_joint(w, m.indices[t + (k + 1) % 3]);
+      if (a < 0 || b < 0 || a == b) continue;
+      ++touching;
+      EXPECT_NE(colors[static_cast<size_t>(a)], colors[static_cast<size_t>(b)]) << a << " and " << b;
+    }
+  EXPECT_GT(touching, 100);
+  const std::vector<glm::u8vec4> before = s.colors()[0];
+  s.set_highlight_joint(10);
+  const std::vector<glm::u8vec4>& after = s.colors()[0];
+  for (size_t v = 0; v < m.vertex_count(); ++v) {
+    if (rig::dominant_joint(w, v) == 10) {
+      EXPECT_EQ(after[v], before[v]);
+    } else {
+      EXPECT_LT(after[v].r + after[v].g + after[v].b, before[v].r + before[v].g + before[v].b) << v;
+    }
+  }
+  s.set_highlight_joint(-1);
+  EXPECT_EQ(s.colors()[0], before);
+}
+
+}  // namespace regions
