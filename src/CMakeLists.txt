@@ -115,6 +115,7 @@ target_link_libraries(rigscope-import PRIVATE rigscope_session rigscope_warnings
 # src/ui: ImGui panels, one per file (knows the session, never GL).
 add_library(rigscope_ui STATIC
   ui/file_panel.cpp
+  ui/frame_readout.cpp
   ui/help_panel.cpp
   ui/hover_tooltip.cpp
   ui/layout.cpp

@@ -142,6 +142,7 @@ rigscope_render_test(EditorErrors.*)
 rigscope_render_test(EditorTables.*)
 rigscope_render_test(EditorInput.*)
 rigscope_render_test(EditorReadout.*)
+rigscope_render_test(EditorIdle.*)
 # The layout test opens 1600 x 1000 windows: a screen larger than that.
 add_test(NAME render.EditorLayout.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)

@@ -61,6 +61,10 @@ struct Editor {
   uint64_t uploaded_weights = 0, uploaded_colors = 0;
   std::string dropped;  // a path dropped on the window, loaded next frame
   std::vector<glm::vec3> pick_scratch;
+  // CPU skinning (EditorArgs::skinning_path): the posed positions and normals of each mesh,
+  // sized at load and uploaded every frame.
+  bool cpu_skinning = false;
+  std::vector<std::vector<glm::vec3>> posed_positions, posed_normals;
   std::array<ui::HelpLine, kShortcutCount> help{};  // the Help panel's lines, from the shortcut table
   // What lies under the cursor, and what it was picked for: it is picked again only when one of
   // these changes (the CPU skins every mesh for it).
@@ -296,6 +300,14 @@ struct Run {
   // to glFinish. Sized once: no allocation in the loop.
   std::vector<double> own_ms, submit_ms, total_ms;
   double frame_start = 0.0, ui_done = 0.0;
+  // The readout's frame times: the last 32 intervals between frames that did not wait for input.
+  std::array<float, 32> interval_ms{};
+  size_t interval_next = 0, interval_count = 0;
+  double previous_start = -1.0;
+  bool waited = false;
+  int quiet_frames = 0;  // frames since the last input, load or window change
+  int window_w = 0, window_h = 0;
+  double start_s = 0.0;  // when the first model was in (--seconds counts from there)
   // This frame's framebuffer and 3D view, in framebuffer and window pixels.
   int fb_w = 0, fb_h = 0;
   ui::Rect area;
@@ -321,11 +333,14 @@ int initialise(Run& r) {
                  shader_dir.empty() ? "cannot find the shaders folder (set RIGSCOPE_SHADER_DIR)" : error.c_str());
     return 2;
   }
+  e.cpu_skinning =
+      r.args.skinning_path == EditorArgs::SkinningPath::kCpu ||
+      (r.args.skinning_path == EditorArgs::SkinningPath::kAuto && render::SceneRenderer::software_renderer());
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   // The layout is read from the settings file once and written back through
   // app::write_output, never by ImGui itself (which truncates the file in place).
-  r.ini = r.args.frames > 0 ? std::string() : settings_path();
+  r.ini = r.args.frames > 0 || r.args.seconds > 0.0f ? std::string() : settings_path();
   ImGui::GetIO().IniFilename = nullptr;
   ui::register_layout_settings();
   if (!r.ini.empty() && std::filesystem::exists(r.ini)) ImGui::LoadIniSettingsFromDisk(r.ini.c_str());
@@ -359,14 +374,23 @@ void take_loads(Run& r) {
   }
   std::optional<io::LoadResult> done = s.loader.poll();
   if (!done) return;
+  r.quiet_frames = 0;
   const bool ok = done->ok();
   if (!ok && !s.session.loaded()) r.first_load_failed = true;
   apply_load_result(&s, std::move(*done), s.loader.source());
   if (!ok) return;
   e.renderer.load(s.session.rig());
   e.uploaded_weights = e.uploaded_colors = 0;
+  const rig::Rig& rig = s.session.rig();
+  e.posed_positions.assign(rig.meshes.size(), {});
+  e.posed_normals.assign(rig.meshes.size(), {});
+  for (size_t m = 0; m < rig.meshes.size() && e.cpu_skinning; ++m) {
+    e.posed_positions[m].resize(rig.meshes[m].vertex_count());
+    e.posed_normals[m].resize(rig.meshes[m].vertex_count());
+  }
   if (!r.initial_applied) {
     r.initial_applied = true;
+    r.start_s = glfwGetTime();
     apply_initial_state(r.args, &s);
   }
 }
@@ -403,6 +427,12 @@ void update_pose(Editor& e, float dt, const glm::vec2& viewport) {
   if (e.uploaded_colors != s.session.colors_version()) {
     for (size_t m = 0; m < s.session.colors().size(); ++m) e.renderer.set_colors(m, s.session.colors()[m]);
     e.uploaded_colors = s.session.colors_version();
+  }
+  if (e.cpu_skinning) {
+    for (size_t m = 0; m < e.posed_positions.size(); ++m) {
+      s.session.skin_mesh(m, e.posed_positions[m].data(), e.posed_normals[m].data());
+      e.renderer.set_posed(m, e.posed_positions[m].data(), e.posed_normals[m].data());
+    }
   }
 }
 
@@ -442,8 +472,26 @@ void play_script(Run& r) {
 
 // Events, loads, the window's size and the 3D view's rectangle, input, and the pose.
 void update(Run& r) {
+  EditorState& s = r.editor->state;
+  // Nothing moves: wait for input (the timeout keeps a spinner or a message fresh) instead of
+  // redrawing the same frame. Smoke and scripted runs (--frames) never wait.
+  const bool idle = r.args.frames == 0 && r.initial_applied && !s.playback.playing() && !s.loader.busy() &&
+                    r.editor->input.size() == 0 && r.quiet_frames >= 3 && !ImGui::GetIO().WantTextInput &&
+                    r.script_next >= r.script.size();
+  r.waited = idle;
+  if (idle) {
+    glfwWaitEventsTimeout(0.5);
+  } else {
+    glfwPollEvents();
+  }
   r.frame_start = glfwGetTime();
-  glfwPollEvents();
+  if (r.previous_start >= 0.0 && !r.waited) {
+    r.interval_ms[r.interval_next] = static_cast<float>((r.frame_start - r.previous_start) * 1000.0);
+    r.interval_next = (r.interval_next + 1) % r.interval_ms.size();
+    r.interval_count = std::min(r.interval_count + 1, r.interval_ms.size());
+  }
+  r.previous_start = r.frame_start;
+  r.quiet_frames = r.editor->input.size() > 0 ? 0 : r.quiet_frames + 1;
   take_loads(r);
   play_script(r);
   const double now = glfwGetTime();
@@ -452,6 +500,9 @@ void update(Run& r) {
   int win_w = 0, win_h = 0;
   glfwGetFramebufferSize(r.window, &r.fb_w, &r.fb_h);
   glfwGetWindowSize(r.window, &win_w, &win_h);
+  if (win_w != r.window_w || win_h != r.window_h) r.quiet_frames = 0;
+  r.window_w = win_w;
+  r.window_h = win_h;
   ui::begin_layout(static_cast<float>(std::max(win_w, 1)), static_cast<float>(std::max(win_h, 1)));
   r.area = ui::viewport_rect();
   // Window to framebuffer pixels (they differ on high-density displays).
@@ -482,6 +533,10 @@ void gui(Run& r) {
   ui::draw_joint_inspector_panel(s);
   ui::draw_vertex_inspector_panel(s);
   ui::draw_legend_panel(s);
+  float mean_ms = 0.0f;
+  for (size_t i = 0; i < r.interval_count; ++i) mean_ms += r.interval_ms[i];
+  if (r.interval_count > 0 && !r.waited) mean_ms /= static_cast<float>(r.interval_count);
+  ui::draw_frame_readout(r.waited ? 0.0f : mean_ms, r.editor->cpu_skinning ? "CPU skinning" : "GPU skinning");
   ui::draw_splitters();
   ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
   ImGui::Render();
@@ -511,6 +566,7 @@ void display(Run& r) {
   options.skinning_method = s.session.skinning_method();
   options.deforming = s.session.deforming().data();
   options.deforming_only = s.deforming_only;
+  options.cpu_skinned = e.cpu_skinning;
   if (s.session.loaded()) {
     e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
   } else {
@@ -538,7 +594,8 @@ void record_timing(Run& r) {
 int finish_frame(Run& r, bool* last) {
   const EditorState& s = r.editor->state;
   ++r.frame;
-  *last = r.args.frames > 0 && r.frame >= r.args.frames && !s.loader.busy();
+  const bool timed_out = r.args.seconds > 0.0f && r.initial_applied && glfwGetTime() - r.start_s >= r.args.seconds;
+  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy();
   if (*last && !r.args.screenshot.empty()) {
     std::vector<uint8_t> pixels;
     glReadBuffer(GL_BACK);
@@ -611,7 +668,7 @@ int run_editor(const EditorArgs& args) {
   ImGui_ImplGlfw_Shutdown();
   ImGui::DestroyContext();
   if (report_failed) return report_failed;
-  return (args.frames > 0 && r.first_load_failed) ? 2 : 0;
+  return ((args.frames > 0 || args.seconds > 0.0f) && r.first_load_failed) ? 2 : 0;
 }
 
 }  // namespace app

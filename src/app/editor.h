@@ -13,6 +13,8 @@ namespace app {
 struct EditorArgs {
   std::string source;  // file or demo:NAME to open first
   int frames = 0;      // exit after this many frames (0: until the window closes); for smoke tests
+  float seconds = 0;   // exit this many seconds after the first model is in (0: never); the editor
+                       // runs as for a user (it waits for input when idle), for tests of that
   int width = 1400, height = 900;
   std::string screenshot;  // with frames: write the last frame's window as a PNG here
   std::string script;      // an input script to replay (app/input_script.h); "" none
@@ -23,6 +25,11 @@ struct EditorArgs {
   render::ViewMode view = render::ViewMode::kShaded;
   rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   bool play = false;
+  // Where the mesh is skinned: on the CPU (the SIMD kernels, positions uploaded every frame), on
+  // the GPU (the vertex shader), or kAuto: the CPU under a software renderer (llvmpipe), where it
+  // measures faster (docs/PERFORMANCE.md), else the GPU.
+  enum class SkinningPath : uint8_t { kAuto, kCpu, kGpu };
+  SkinningPath skinning_path = SkinningPath::kAuto;
   bool bones = true;       // bone gizmos (and their hover names) shown at start
   float fixed_step_s = 0;  // > 0: playback advances this much per frame instead of by wall time
   // With frames: print one line of frame timings at exit (median and worst of the CPU part, up to

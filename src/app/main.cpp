@@ -103,6 +103,8 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
       ->capture_default_str();
   cli->add_option("--frames", editor->frames, "Editor: exit after N frames (0: run until closed)")
       ->capture_default_str();
+  cli->add_option("--seconds", editor->seconds, "Editor: exit S seconds after the model is in (0: run until closed)")
+      ->check(CLI::Range(0.0f, 86400.0f));
   cli->add_option("--screenshot", editor->screenshot, "Editor, with --frames: save the last frame as a PNG");
   cli->add_option("--script", editor->script, "Editor: replay this input script (docs/EDITOR.md), frame by frame");
   cli->add_option("--report", editor->report, "Editor, with --frames: write the editor's state at exit as JSON");
@@ -111,6 +113,14 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   add_view(cli, &editor->view, "Editor, at start: ");
   add_skinning(cli, &editor->skinning, "Editor, at start: ");
   cli->add_flag("--play", editor->play, "Editor: start playing");
+  const std::map<std::string, app::EditorArgs::SkinningPath> paths = {{"auto", app::EditorArgs::SkinningPath::kAuto},
+                                                                      {"cpu", app::EditorArgs::SkinningPath::kCpu},
+                                                                      {"gpu", app::EditorArgs::SkinningPath::kGpu}};
+  cli->add_option("--skinning-path", editor->skinning_path,
+                  "Editor: skin on the cpu (SIMD kernels, positions uploaded each frame), the gpu (vertex shader), "
+                  "or auto (cpu under a software renderer such as llvmpipe)")
+      ->transform(one_of(paths))
+      ->default_str("auto");
   cli->add_flag("!--no-bones", editor->bones, "Editor: start with the bone gizmos hidden");
   cli->add_option("--window-size", *window_size, "Editor: window size W,H in pixels")->capture_default_str();
   cli->add_flag("--timing", editor->timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");

@@ -104,4 +104,17 @@ void GpuMesh::draw() const {
   glBindVertexArray(0);
 }
 
+void GpuMesh::set_posed(const glm::vec3* positions, const glm::vec3* normals) {
+  if (!vao_ || vertex_count_ == 0) return;
+  const GLsizeiptr bytes = static_cast<GLsizeiptr>(vertex_count_ * sizeof(glm::vec3));
+  glBindBuffer(GL_ARRAY_BUFFER, positions_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, positions);
+  glBindBuffer(GL_ARRAY_BUFFER, normals_);
+  glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, normals);
+}
+
+void GpuMesh::restore_bind(const rig::Mesh& mesh) {
+  if (mesh.vertex_count() == vertex_count_) set_posed(mesh.positions.data(), mesh.normals.data());
+}
+
 }  // namespace render

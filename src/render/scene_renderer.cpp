@@ -51,6 +51,22 @@ void SceneRenderer::set_weights(size_t mesh, const rig::PackedWeights& weights) 
   if (mesh < meshes_.size()) meshes_[mesh].set_weights(weights);
 }
 
+void SceneRenderer::set_posed(size_t mesh, const glm::vec3* positions, const glm::vec3* normals) {
+  if (mesh < meshes_.size()) meshes_[mesh].set_posed(positions, normals);
+}
+
+void SceneRenderer::restore_bind(size_t mesh, const rig::Mesh& bind) {
+  if (mesh < meshes_.size()) meshes_[mesh].restore_bind(bind);
+}
+
+bool SceneRenderer::software_renderer() {
+  const GLubyte* name = glGetString(GL_RENDERER);
+  if (!name) return false;
+  const std::string r(reinterpret_cast<const char*>(name));
+  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
+         r.find("SwiftShader") != std::string::npos;
+}
+
 void SceneRenderer::set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors) {
   if (mesh < meshes_.size()) meshes_[mesh].set_colors(colors);
 }
@@ -81,7 +97,7 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
   glUniformMatrix4fv(p.u_vp, 1, GL_FALSE, &vp[0][0]);
   joints_.bind(0);
   glUniform1i(p.u_skinning, 0);
-  glUniform1i(p.u_skin, skinning.empty() ? 0 : 1);
+  glUniform1i(p.u_skin, skinning.empty() || o.cpu_skinned ? 0 : 1);
   glUniform3fv(p.u_light, 1, &o.light_dir[0]);
   glUniform1i(p.u_flat, 0);
   for (const GpuMesh& m : meshes_) m.draw();

@@ -34,6 +34,8 @@ struct DrawOptions {
   const uint8_t* deforming = nullptr;  // per joint of the drawn skeleton: non-zero when it weights a vertex
   bool deforming_only = false;         // bones: leave out the joints that weight no vertex
   rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
+  // The meshes hold posed positions skinned on the CPU (set_posed): the shader skins nothing.
+  bool cpu_skinned = false;
 
   // Sets view, projection and a headlight from `camera` for a viewport of `aspect` (width / height).
   void look_through(const OrbitCamera& camera, float aspect) {
@@ -51,6 +53,13 @@ class SceneRenderer {
   // Creates the GPU meshes and buffers for `rig` (its meshes' authored weights are uploaded
   // until set_weights replaces them). Allocates; call per load.
   void load(const rig::Rig& rig);
+  // Replaces one mesh's positions and normals by posed ones (CPU skinning; draw with
+  // DrawOptions::cpu_skinned), or puts its bind pose back. No GPU allocation.
+  void set_posed(size_t mesh, const glm::vec3* positions, const glm::vec3* normals);
+  void restore_bind(size_t mesh, const rig::Mesh& bind);
+  // Whether the context's renderer rasterises in software (Mesa's llvmpipe or softpipe, SwiftShader),
+  // where the vertex shader runs on the CPU and CPU skinning with SIMD kernels can be faster.
+  static bool software_renderer();
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);

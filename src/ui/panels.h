@@ -41,6 +41,10 @@ void draw_legend_panel(session::EditorState& state);
 // its influences under the current scheme. Draws nothing for an empty hit.
 void draw_hover_tooltip(const session::EditorState& state, const session::ViewHit& hit);
 
+// The frame-time readout in the 3D view's top-right corner: `frame_ms` (the mean time between
+// frames while the editor redraws; 0 when it waits for input) and a short `note` (where it skins).
+void draw_frame_readout(float frame_ms, const char* note);
+
 // One line of the Help panel: the keys and what they do.
 struct HelpLine {
   const char* keys;

@@ -484,6 +484,24 @@ TEST(EditorReadout, HoverFindsTheVertexAndEveryViewWithALegendShowsIt) {
   EXPECT_TRUE(off["hover"].is_null());
 }
 
+// Paused and untouched, the editor waits for input instead of redrawing the same frame; playing,
+// it redraws continuously. Both runs last 2 s of wall time (--seconds).
+TEST(EditorIdle, APausedEditorWaitsForInputAndAPlayingOneRedraws) {
+  auto frames_in_two_seconds = [](const std::string& extra) {
+    const std::string report = testing::TempDir() + "/rigscope_idle_" + std::to_string(getpid()) + ".json";
+    const auto [code, err] =
+        run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --seconds 2 --report '" + report + "' " + extra);
+    EXPECT_EQ(code, 0) << err;
+    std::ifstream in(report);
+    return in ? nlohmann::json::parse(in)["frames"].get<int>() : -1;
+  };
+  const int paused = frames_in_two_seconds("");
+  const int playing = frames_in_two_seconds("--play");
+  EXPECT_GE(paused, 1);
+  EXPECT_LE(paused, 12);  // a few frames to settle, then one per 0.5 s timeout
+  EXPECT_GT(playing, 2 * paused);
+}
+
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
