@@ -9,6 +9,7 @@ add_library(rigscope_rig STATIC
   rig/nearest_joints.cpp
   rig/packed_weights.cpp
   rig/parallel_for.cpp
+  rig/plural.cpp
   rig/pose.cpp
   rig/rig.cpp
   rig/rig_checks.cpp
@@ -96,6 +97,7 @@ add_library(rigscope_session STATIC
   session/editor_state.cpp
   session/inspect_report.cpp
   session/isolated_load.cpp
+  session/joint_rows.cpp
   session/missing_parts.cpp
   session/playback.cpp
   session/rig_session.cpp
@@ -121,7 +123,8 @@ add_library(rigscope_ui STATIC
   ui/timeline_panel.cpp
   ui/vertex_inspector_panel.cpp
   ui/view_panel.cpp
-  ui/weights_panel.cpp)
+  ui/weights_panel.cpp
+  ui/wrap_text.cpp)
 target_link_libraries(rigscope_ui PUBLIC rigscope_session imgui_backends PRIVATE rigscope_warnings)
 
 # src/app: the command line, the editor loop, the GL context and the output writer: the top.

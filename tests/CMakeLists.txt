@@ -31,6 +31,7 @@ rigscope_test(rig_tests
     rig/packed_weights_test.cpp
     rig/parallel_for_test.cpp
     rig/pose_alloc_test.cpp
+    rig/plural_test.cpp
     rig/pose_test.cpp
     rig/rig_codec_test.cpp
     rig/sampler_test.cpp
@@ -71,6 +72,7 @@ rigscope_test(session_tests
     session/editor_state_test.cpp
     session/inspect_report_test.cpp
     session/isolated_load_test.cpp
+    session/joint_rows_test.cpp
     session/missing_parts_test.cpp
     session/playback_test.cpp
     session/size_limits_test.cpp
@@ -82,6 +84,7 @@ add_dependencies(session_tests rigscope-import)
 rigscope_test(ui_tests
   SOURCES
     ui/layout_test.cpp
+    ui/wrap_text_test.cpp
   LIBS rigscope_ui)
 
 rigscope_test(app_tests
@@ -117,7 +120,7 @@ target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTe
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
   RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
   RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}")
+  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}" RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -143,6 +146,7 @@ add_test(NAME render.EditorLayout.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)
 set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
+rigscope_render_test(EditorSkeleton.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 
 # The editor opens every real model for a few frames and exits 0 (one line per model).

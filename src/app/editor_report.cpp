@@ -1,10 +1,29 @@
 #include "app/editor_report.h"
 
+#include <cstring>
+
 #include <imgui.h>
 #include <imgui_internal.h>
 #include <nlohmann/json.hpp>
 
 namespace app {
+
+namespace {
+
+nlohmann::json rect_json(const ImGuiWindow* w) {
+  return {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+}
+
+// The Skeleton panel's child window "tree" (ImGui names it "Skeleton/tree_<id>"), or null.
+const ImGuiWindow* skeleton_tree() {
+  const ImGuiWindow* panel = ImGui::FindWindowByName("Skeleton");
+  if (!panel || !panel->Active) return nullptr;
+  for (const ImGuiWindow* child : panel->DC.ChildWindows)
+    if (child->Active && std::strncmp(child->Name, "Skeleton/tree_", 14) == 0) return child;
+  return nullptr;
+}
+
+}  // namespace
 
 std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport, int window_width,
                                int window_height) {
@@ -12,8 +31,10 @@ std::string editor_report_json(const session::EditorState& s, int frames, const 
   json panels = json::object();
   for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help"}) {
     const ImGuiWindow* w = ImGui::FindWindowByName(name);
-    if (w && w->Active) panels[name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+    if (w && w->Active) panels[name] = rect_json(w);
   }
+  const ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
+  const ImGuiWindow* tree = skeleton_tree();
   const bool loaded = s.session.loaded();
   const rig::Skeleton* skeleton = loaded ? &s.session.rig().skeleton : nullptr;
   json report = {
@@ -22,6 +43,11 @@ std::string editor_report_json(const session::EditorState& s, int frames, const 
       {"window", {window_width, window_height}},
       {"viewport", {viewport.x, viewport.y, viewport.width, viewport.height}},
       {"panels", panels},
+      {"tooltip", tooltip && tooltip->Active ? rect_json(tooltip) : json()},
+      {"skeleton_tree", tree ? json{{"rect", rect_json(tree)},
+                                    {"content", {tree->ContentSize.x, tree->ContentSize.y}},
+                                    {"scroll_max", {tree->ScrollMax.x, tree->ScrollMax.y}}}
+                             : json()},
       {"selected_joint",
        skeleton && s.selected_joint() >= 0 ? json(skeleton->names[static_cast<size_t>(s.selected_joint())]) : json()},
       {"picked", s.picked.mesh >= 0 ? json{{"mesh", s.picked.mesh}, {"vertex", s.picked.vertex}} : json()},

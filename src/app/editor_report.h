@@ -13,6 +13,9 @@ namespace app {
 // The report as JSON text:
 //   {"source", "frames", "window": [w, h], "viewport": [x, y, w, h],
 //    "panels": {NAME: [x, y, w, h]}   (window pixels, top-left origin; open panels only),
+//    "tooltip": [x, y, w, h] or null  (the tooltip shown in the last frame, if any),
+//    "skeleton_tree": {"rect": [x, y, w, h], "content": [w, h], "scroll_max": [x, y]} or null
+//                     (the Skeleton panel's scrolling tree: the rows' extent and how far it scrolls),
 //    "selected_joint": NAME or null, "picked": {"mesh", "vertex"} or null,
 //    "time_s", "playing", "clip", "scheme", "view", "skinning", "show_help",
 //    "camera": {"yaw", "pitch", "distance"}}

@@ -55,6 +55,19 @@ void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
   }
 }
 
+void count_weighted_vertices(const VertexWeights& w, std::vector<uint32_t>* counts) {
+  const size_t joints = counts->size();
+  for (size_t v = 0; v < w.vertex_count(); ++v) {
+    for (const Influence* i = w.begin(v); i != w.end(v); ++i) {
+      if (!(i->weight > 0.0f) || i->joint >= joints) continue;
+      // Lists are a few influences long: look back for the same joint rather than keep a set.
+      bool seen = false;
+      for (const Influence* k = w.begin(v); k != i && !seen; ++k) seen = k->joint == i->joint && k->weight > 0.0f;
+      if (!seen) ++(*counts)[i->joint];
+    }
+  }
+}
+
 namespace {
 
 std::string percent(float share) {

@@ -27,6 +27,11 @@ struct WeightStats {
 // Adds the weights of one mesh to `stats`; `joint_count` sizes the per-joint arrays.
 void accumulate(const VertexWeights& weights, int joint_count, WeightStats* stats);
 
+// Adds to (*counts)[j], for every joint j below counts->size(), the number of vertices of
+// `weights` that give j a weight > 0: a vertex that lists j twice counts once, a NaN or negative
+// weight does not count, and joints at or past counts->size() are skipped. Allocates nothing.
+void count_weighted_vertices(const VertexWeights& weights, std::vector<uint32_t>* counts);
+
 // Appends one warning per kind of problem in `stats` (codes "weights.over_four", "weights.sum",
 // "weights.range", "weights.unweighted"), each with a count and the word `what` ("authored").
 void report(const WeightStats& stats, const std::string& what, Diagnostics* out);

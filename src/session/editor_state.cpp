@@ -5,6 +5,7 @@
 #include <cstdio>
 
 #include "rig/sampler.h"
+#include "rig/weight_stats.h"
 
 namespace session {
 
@@ -23,10 +24,8 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   s->curves_joint = s->curves_clip = -2;
   s->key_times_joint = s->key_times_clip = -2;
   s->frame_requested = true;
-  const rig::Skeleton& sk = s->session.rig().skeleton;
-  s->joint_depth.assign(static_cast<size_t>(sk.joint_count()), 0);
-  for (int j = 0; j < sk.joint_count(); ++j)
-    s->joint_depth[j] = sk.parents[j] < 0 ? 0 : s->joint_depth[sk.parents[j]] + 1;
+  all_joint_rows(s->session.rig().skeleton, &s->joint_rows);
+  refresh_weighted_vertices(s);
   s->error.clear();
   s->status = "loaded '" + source + "'";
 }
@@ -50,13 +49,27 @@ void switch_scheme(EditorState* s, rig::Scheme scheme) {
   char buf[96];
   std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme), ms);
   s->status = buf;
+  refresh_weighted_vertices(s);
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
 }
 
 void switch_candidates(EditorState* s, rig::Candidates candidates) {
   s->session.set_candidates(candidates);
   s->report = make_inspect_report(s->session.rig(), s->session.candidates());
+  refresh_weighted_vertices(s);
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
+}
+
+void refresh_weighted_vertices(EditorState* s) {
+  s->weighted_vertices.clear();
+  if (!s->session.loaded()) {
+    s->deforming_rows = JointRows{};
+    return;
+  }
+  const rig::Skeleton& sk = s->session.rig().skeleton;
+  s->weighted_vertices.resize(static_cast<size_t>(sk.joint_count()), 0);
+  for (const rig::VertexWeights& w : s->session.weights()) rig::count_weighted_vertices(w, &s->weighted_vertices);
+  deforming_joint_rows(sk, s->weighted_vertices, &s->deforming_rows);
 }
 
 void switch_clip(EditorState* s, int clip) {

@@ -10,6 +10,7 @@
 #include "render/orbit_camera.h"
 #include "session/async_loader.h"
 #include "session/inspect_report.h"
+#include "session/joint_rows.h"
 #include "session/playback.h"
 #include "session/rig_session.h"
 
@@ -61,7 +62,13 @@ struct EditorState {
   std::string error;             // the last failure (load, shader, ...), shown until the next success
   std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change
   int key_times_joint = -2, key_times_clip = -2;
-  std::vector<int> joint_depth;  // depth of each joint in the tree, set on load
+  // The Skeleton panel's tree: every joint at its depth (set on load), and the joints the current
+  // weights use with the depths they take when the others are left out (refresh_weighted_vertices).
+  JointRows joint_rows, deforming_rows;
+  // Per joint, how many vertices of all meshes the current weights give a weight > 0 (a vertex
+  // counts once per joint); refreshed with deforming_rows on load and by switch_scheme and
+  // switch_candidates, never per frame.
+  std::vector<uint32_t> weighted_vertices;
   bool frame_requested = true;
 
   // Per-joint channel curves of the selected joint over the clip, for the inspector plots:
@@ -91,13 +98,19 @@ void request_load(EditorState* state, const std::string& source);
 // selection; an index outside the loaded rig, or any index while no rig is loaded, clears it too.
 void select_joint(EditorState* state, int joint);
 
-// Switches the scheme and records how long the recomputation took in `status`.
+// Switches the scheme and refreshes what derives from the weights (the picked vertex's weights,
+// weighted_vertices and deforming_rows), and records how long the recomputation took in `status`.
 void switch_scheme(EditorState* state, rig::Scheme scheme);
 
 // Switches which joints the computed schemes may bind to, and refreshes what derives from it at
-// once: the weights and colours (through the session), the inspect report, and the picked
-// vertex's per-scheme weights.
+// once: the weights and colours (through the session), the inspect report, the picked vertex's
+// per-scheme weights, weighted_vertices and deforming_rows.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
+
+// Recounts weighted_vertices from the session's current weights and rebuilds deforming_rows from
+// them (both empty without a rig). Allocates only to grow; apply_load_result, switch_scheme and
+// switch_candidates call it.
+void refresh_weighted_vertices(EditorState* state);
 
 // Plays clip `clip` (-1 or out of range: none, the rest pose) from its start, and refreshes what
 // derives from the clip at once: the session's pose cache, the playback time, the selected

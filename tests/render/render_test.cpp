@@ -30,6 +30,7 @@
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
 #include "session/camera_view.h"
+#include "session/rig_source.h"
 #include "ui/layout.h"
 
 namespace {
@@ -534,6 +535,102 @@ TEST(EditorFiles, AScreenshotOverTheOpenedModelIsRefused) {
   }
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir + "/model"), {}), 1);
   std::filesystem::remove_all(dir);
+}
+
+// The Skeleton panel's scrolling tree from a report: its rectangle, the extent of its rows and how
+// far it scrolls.
+struct Tree {
+  ui::Rect rect;
+  float content_width = 0, content_height = 0, scroll_max_x = 0;
+};
+
+Tree tree_of(const nlohmann::json& r) {
+  Tree t;
+  const nlohmann::json& j = r["skeleton_tree"];
+  EXPECT_TRUE(j.is_object()) << r.dump();
+  if (!j.is_object()) return t;
+  t.rect = rect_of(j["rect"]);
+  t.content_width = j["content"][0].get<float>();
+  t.content_height = j["content"][1].get<float>();
+  t.scroll_max_x = j["scroll_max"][0].get<float>();
+  return t;
+}
+
+std::string at(float x, float y) {
+  return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y));
+}
+
+// Issue 12.10: in the 200-pixel left column at 1280x720, deep names stay readable. The tentacle's
+// 300-deep chain scrolls sideways (a horizontal scrollbar, rows as wide as 299 indents), and
+// hovering a row of CesiumMan's tree shows a tooltip with the joint's name and path, wider than
+// the column and inside the window; without the hover there is none.
+TEST(EditorSkeleton, DeepNamesScrollSidewaysAndShowTheirPathOnHover) {
+  const nlohmann::json tentacle = run_script("demo:tentacle", "", 3, "--window-size 1280,720");
+  ASSERT_TRUE(tentacle.is_object());
+  const Tree deep = tree_of(tentacle);
+  EXPECT_LE(deep.rect.width, 200.0f);
+  EXPECT_GT(deep.scroll_max_x, 0.0f) << "no horizontal scrolling";
+  EXPECT_GT(deep.content_width, 299.0f * 7.0f);  // every level indents by at least a character
+
+  const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
+  const nlohmann::json still = run_script("'" + cesium + "'", "", 3, "--window-size 1280,720");
+  ASSERT_TRUE(still.is_object());
+  EXPECT_TRUE(still["tooltip"].is_null());
+  const Tree tree = tree_of(still);
+  const int rows = 21;  // CesiumMan's joints, every node open by default
+  const float pitch = tree.content_height / static_cast<float>(rows);
+  // Row 5 is nodes[19], five levels down: its path names six joints.
+  const nlohmann::json hovered =
+      run_script("'" + cesium + "'", "1 move " + at(tree.rect.x + 70.0f, tree.rect.y + 5.4f * pitch) + "\n", 8,
+                 "--window-size 1280,720");
+  ASSERT_TRUE(hovered.is_object());
+  ASSERT_TRUE(hovered["tooltip"].is_array()) << hovered.dump();
+  const ui::Rect tip = rect_of(hovered["tooltip"]);
+  EXPECT_GT(tip.width, rect_of(hovered["panels"]["Skeleton"]).width);  // the path is not cut to the column
+  EXPECT_LE(tip.x + tip.width, 1280.5f);
+  EXPECT_LE(tip.y + tip.height, 720.5f);
+  EXPECT_TRUE(hovered["picked"].is_null());
+}
+
+// The "deforming only" filter (the checkbox right above the tree) leaves out the joints that
+// weight no vertex: CesiumMan's two scene nodes above its skeleton. The tree gets two rows
+// shorter, and its first row, a click on which selected the scene root, now selects the first
+// joint that weights a vertex (which the test finds from the file's weights itself).
+TEST(EditorSkeleton, DeformingOnlyHidesTheJointsThatWeightNothing) {
+  const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
+  io::LoadResult loaded = session::load_source(cesium);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const rig::Rig& r = *loaded.rig;
+  std::vector<int> deforming;
+  for (int j = 0; j < r.skeleton.joint_count(); ++j) {
+    bool weights = false;
+    for (const rig::Mesh& m : r.meshes)
+      for (const rig::Influence& i : m.authored.influences) weights = weights || (int(i.joint) == j && i.weight > 0);
+    if (weights) deforming.push_back(j);
+  }
+  const int all = r.skeleton.joint_count();
+  const int shown = static_cast<int>(deforming.size());
+  ASSERT_LT(shown, all);
+  ASSERT_GT(shown, 0);
+
+  const nlohmann::json before = run_script("'" + cesium + "'", "", 3, "--window-size 1280,720");
+  ASSERT_TRUE(before.is_object());
+  const Tree tree = tree_of(before);
+  const float pitch = tree.content_height / static_cast<float>(all);
+  const std::string checkbox = at(tree.rect.x + 30.0f, tree.rect.y - 13.0f);
+  const std::string first_row = at(tree.rect.x + 60.0f, tree.rect.y + 0.4f * pitch);
+  const nlohmann::json unfiltered =
+      run_script("'" + cesium + "'", "1 move " + first_row + "\n2 click left\n", 8, "--window-size 1280,720");
+  const nlohmann::json filtered =
+      run_script("'" + cesium + "'", "1 move " + checkbox + "\n2 click left\n5 move " + first_row + "\n6 click left\n",
+                 12, "--window-size 1280,720");
+  ASSERT_TRUE(unfiltered.is_object() && filtered.is_object());
+  EXPECT_EQ(unfiltered["selected_joint"], r.skeleton.names[0]);
+  EXPECT_EQ(filtered["selected_joint"], r.skeleton.names[static_cast<size_t>(deforming[0])]);
+  const Tree after = tree_of(filtered);
+  EXPECT_NEAR(after.content_height, tree.content_height - static_cast<float>(all - shown) * pitch, 1.0f);
 }
 
 // 300 joints: the GPU must skin the tip (joint 299) where the CPU puts it, with every skinning

@@ -43,4 +43,31 @@ TEST(WeightStats, CleanWeightsRaiseNoWarning) {
   EXPECT_TRUE(d.empty());
 }
 
+// Per joint, the vertices with a weight > 0 on it: once per vertex even when the joint is listed
+// twice, not for zero, negative or NaN weights, and not for a joint past the counts (which are
+// added to, so several meshes accumulate).
+TEST(WeightStats, WeightedVertexCountsCountEachVertexOncePerJoint) {
+  rig::WeightsBuilder b;
+  b.add(0, 0, 0.5f);
+  b.add(0, 0, 0.25f);  // joint 0 twice on vertex 0: one vertex
+  b.add(0, 1, 0.25f);
+  b.add(1, 1, 0.0f);           // zero: not weighted
+  b.add(1, 2, -0.5f);          // negative: not weighted
+  b.add(2, 2, std::nanf(""));  // NaN: not weighted
+  b.add(2, 3, 1.0f);           // past the counts: skipped
+  b.add(3, 1, 1.0f);
+  const rig::VertexWeights w = b.build(5);  // vertex 4 has no influence
+  std::vector<uint32_t> counts(3, 0);
+  rig::count_weighted_vertices(w, &counts);
+  EXPECT_EQ(counts, (std::vector<uint32_t>{1, 2, 0}));
+  rig::count_weighted_vertices(w, &counts);
+  EXPECT_EQ(counts, (std::vector<uint32_t>{2, 4, 0}));
+  std::vector<uint32_t> none;
+  rig::count_weighted_vertices(w, &none);  // no joints: nothing to count into
+  EXPECT_TRUE(none.empty());
+  std::vector<uint32_t> empty_mesh(2, 7);
+  rig::count_weighted_vertices(rig::VertexWeights{}, &empty_mesh);
+  EXPECT_EQ(empty_mesh, (std::vector<uint32_t>{7, 7}));
+}
+
 }  // namespace

@@ -27,7 +27,7 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   ASSERT_TRUE(s.session.loaded());
   EXPECT_TRUE(s.error.empty());
   EXPECT_EQ(s.report.schemes.size(), rig::kSchemeCount);
-  EXPECT_EQ(s.joint_depth, (std::vector<int>{0, 1, 2, 3, 4}));
+  EXPECT_EQ(s.joint_rows.depths, (std::vector<int>{0, 1, 2, 3, 4}));
   session::select_joint(&s, 2);
   session::apply_load_result(&s, session::load_source("/nonexistent.fbx"), "/nonexistent.fbx");
   EXPECT_EQ(s.session.rig().source, "demo:arm");
@@ -91,6 +91,67 @@ TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {
   EXPECT_NE(s.session.colors()[0], authored_colors);  // the heatmap followed the switch
   EXPECT_NE(s.status.find("nearest weights computed in"), std::string::npos);
   for (const rig::PackedWeights& p : s.session.packed()) EXPECT_EQ(p.weights[0].y, 0.0f);  // one influence
+}
+
+// The per-joint weighted-vertex counts are, under every scheme of the table, exactly a
+// brute-force count over the drawn weights (per joint, every vertex of every mesh with an
+// influence of weight > 0 on it, once), and the deforming rows are exactly the joints with a
+// count; a scheme switch and a candidates switch refresh them.
+void expect_counts_match_brute_force(const session::EditorState& s, const std::string& what) {
+  const rig::Rig& r = s.session.rig();
+  const int joints = r.skeleton.joint_count();
+  ASSERT_EQ(s.weighted_vertices.size(), static_cast<size_t>(joints)) << what;
+  std::vector<int> deforming;
+  for (int j = 0; j < joints; ++j) {
+    uint32_t expected = 0;
+    for (const rig::VertexWeights& w : s.session.weights())
+      for (size_t v = 0; v < w.vertex_count(); ++v) {
+        bool on = false;
+        for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i)
+          on = on || (static_cast<int>(i->joint) == j && i->weight > 0.0f);
+        expected += on ? 1 : 0;
+      }
+    EXPECT_EQ(s.weighted_vertices[static_cast<size_t>(j)], expected) << what << " joint " << r.skeleton.names[j];
+    if (expected > 0) deforming.push_back(j);
+  }
+  EXPECT_EQ(s.deforming_rows.joints, deforming) << what;
+}
+
+TEST(EditorState, WeightedVertexCountsMatchABruteForceCountUnderEveryScheme) {
+  std::vector<std::string> sources = {"demo:mannequin"};
+  const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (std::filesystem::exists(cesium)) sources.push_back(cesium);
+  for (const std::string& source : sources) {
+    session::EditorState s;
+    load(&s, source);
+    ASSERT_TRUE(s.error.empty()) << s.error;
+    expect_counts_match_brute_force(s, source + " at load");
+    for (const rig::Candidates candidates : {rig::Candidates::kBones, rig::Candidates::kAllJoints}) {
+      session::switch_candidates(&s, candidates);
+      for (const rig::SchemeInfo& scheme : rig::schemes()) {
+        session::switch_scheme(&s, scheme.id);
+        expect_counts_match_brute_force(s, source + " " + scheme.name);
+      }
+    }
+  }
+  if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent (demo:mannequin was checked)";
+}
+
+// The counts follow a switch: the arm's authored weights blend two joints per vertex, nearest
+// gives each vertex one joint (so the counts sum to the vertex count), and switching back
+// restores the authored counts.
+TEST(EditorState, WeightedVertexCountsRefreshOnASchemeSwitch) {
+  session::EditorState s;
+  load(&s, "demo:arm");
+  const std::vector<uint32_t> authored = s.weighted_vertices;
+  session::switch_scheme(&s, rig::Scheme::kNearest);
+  const std::vector<uint32_t> nearest = s.weighted_vertices;
+  EXPECT_NE(nearest, authored);
+  uint32_t total = 0;
+  for (uint32_t c : nearest) total += c;
+  EXPECT_EQ(total, s.session.rig().vertex_count());  // nearest: one joint per vertex
+  session::switch_scheme(&s, rig::Scheme::kAuthored);
+  EXPECT_EQ(s.weighted_vertices, authored);
 }
 
 TEST(EditorState, SelectionIsOneValueForEveryPanel) {
