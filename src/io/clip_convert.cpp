@@ -9,6 +9,7 @@
 
 #include "io/assimp_util.h"
 #include "io/convert_context.h"
+#include "rig/plural.h"
 
 namespace io::detail {
 
@@ -153,19 +154,23 @@ void convert_clips(ConvertContext* ctx) {
     }
     if (unbound > 0)
       ctx->warn("clip.unbound_channel",
-                label + ": " + std::to_string(unbound) + " channels animate nodes that are not in the file");
+                label + ": " +
+                    rig::counted(unbound, "channel animates a node that is", "channels animate nodes that are") +
+                    " not in the file");
     if (duplicate > 0)
       ctx->warn("clip.duplicate_channel",
-                label + ": " + std::to_string(duplicate) + " joints have a second channel, ignored");
+                label + ": " + rig::counted(duplicate, "joint has", "joints have") + " a second channel, ignored");
     if (problems.unsorted_tracks > 0)
-      ctx->warn("clip.unsorted_keys", label + ": " + std::to_string(problems.unsorted_tracks) +
-                                          " tracks have keys out of time order: sorted");
+      ctx->warn("clip.unsorted_keys", label + ": " +
+                                          rig::counted(problems.unsorted_tracks, "track has", "tracks have") +
+                                          " keys out of time order: sorted");
     if (problems.non_finite > 0)
-      ctx->warn("clip.non_finite_key",
-                label + ": " + std::to_string(problems.non_finite) + " keys have a non-finite time or value: dropped");
+      ctx->warn("clip.non_finite_key", label + ": " + rig::counted(problems.non_finite, "key has", "keys have") +
+                                           " a non-finite time or value: dropped");
     if (problems.bad_quaternions > 0)
-      ctx->warn("clip.bad_rotation", label + ": " + std::to_string(problems.bad_quaternions) +
-                                         " rotation keys are zero or not finite: dropped");
+      ctx->warn("clip.bad_rotation",
+                label + ": " + rig::counted(problems.bad_quaternions, "rotation key is", "rotation keys are") +
+                    " zero or not finite: dropped");
     r.clips.push_back(std::move(clip));
   }
 }

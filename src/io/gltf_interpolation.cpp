@@ -7,6 +7,7 @@
 #include <unordered_map>
 
 #include "io/gltf_samplers.h"
+#include "rig/plural.h"
 
 namespace io::detail {
 
@@ -107,12 +108,14 @@ void restore_gltf_interpolation(const std::string& path, const std::vector<uint8
   }
   if (steps + cubics > 0)
     r->warnings.push_back({"clip.interpolation", std::to_string(steps) + " STEP and " + std::to_string(cubics) +
-                                                     " CUBICSPLINE channels restored from the glTF file "
+                                                     " CUBICSPLINE " +
+                                                     rig::plural(steps + cubics, "channel", "channels") +
+                                                     " restored from the glTF file "
                                                      "(Assimp reports every channel as linear)"});
   if (mismatched > 0)
     r->warnings.push_back(
-        {"gltf.modes", std::to_string(mismatched) +
-                           " STEP or CUBICSPLINE channels do not match the keys Assimp gave: shown as linear"});
+        {"gltf.modes", rig::counted(mismatched, "STEP or CUBICSPLINE channel does", "STEP or CUBICSPLINE channels do") +
+                           " not match the keys Assimp gave: shown as linear"});
 }
 
 }  // namespace io::detail

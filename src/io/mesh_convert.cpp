@@ -7,6 +7,7 @@
 
 #include "io/assimp_util.h"
 #include "io/convert_context.h"
+#include "rig/plural.h"
 #include "rig/weight_stats.h"
 
 namespace io::detail {
@@ -162,18 +163,21 @@ void convert_meshes(ConvertContext* ctx) {
   }
 
   if (rigid_meshes > 0)
-    ctx->warn("mesh.rigid", std::to_string(rigid_meshes) + " meshes have no bones (" + rigid_names +
-                                (rigid_meshes > 3 ? ", ..." : "") +
-                                "): each is bound rigidly to the node that holds it");
+    ctx->warn("mesh.rigid", rig::counted(rigid_meshes, "mesh has", "meshes have") + " no bones (" + rigid_names +
+                                (rigid_meshes > 3 ? ", ..." : "") + "): " + (rigid_meshes == 1 ? "it" : "each") +
+                                " is bound rigidly to the node that holds it");
   if (skipped_faces > 0)
-    ctx->warn("mesh.non_triangle", std::to_string(skipped_faces) + " point or line primitives are not drawn");
+    ctx->warn("mesh.non_triangle",
+              rig::counted(skipped_faces, "point or line primitive is", "point or line primitives are") + " not drawn");
   if (bad_indices > 0)
-    ctx->warn("mesh.bad_index",
-              std::to_string(bad_indices) + " faces index past their mesh's vertices and were dropped");
+    ctx->warn("mesh.bad_index", rig::counted(bad_indices, "face indexes past its mesh's vertices and was dropped",
+                                             "faces index past their mesh's vertices and were dropped"));
   if (bad_weight_vertices > 0)
-    ctx->warn("weights.bad_vertex", std::to_string(bad_weight_vertices) +
-                                        " bone weights name a vertex past their mesh's vertices and were dropped");
-  if (null_bones > 0) ctx->warn("bones.null", std::to_string(null_bones) + " bones are missing from the file");
+    ctx->warn("weights.bad_vertex",
+              rig::counted(bad_weight_vertices, "bone weight names a vertex past its mesh's vertices and was dropped",
+                           "bone weights name a vertex past their mesh's vertices and were dropped"));
+  if (null_bones > 0)
+    ctx->warn("bones.null", rig::counted(null_bones, "bone is", "bones are") + " missing from the file");
 
   int empty_bones = 0;
   std::string names;
@@ -184,7 +188,7 @@ void convert_meshes(ConvertContext* ctx) {
     }
   }
   if (empty_bones > 0)
-    ctx->warn("bones.no_weight", std::to_string(empty_bones) + " bones carry no weight (" + names +
+    ctx->warn("bones.no_weight", rig::counted(empty_bones, "bone carries", "bones carry") + " no weight (" + names +
                                      (empty_bones > 5 ? ", ..." : "") + ")");
 
   rig::WeightStats stats;

@@ -8,6 +8,7 @@
 #include "io/assimp_util.h"
 #include "io/convert_context.h"
 #include "io/export_names.h"
+#include "rig/plural.h"
 
 namespace io::detail {
 
@@ -72,14 +73,15 @@ void collect_nodes(ConvertContext* ctx) {
       if (item.node->mChildren[c]) stack.push_back({item.node->mChildren[c], index});
   }
   if (duplicates > 0)
-    ctx->warn(
-        "nodes.duplicate_name",
-        std::to_string(duplicates) + " nodes share a name with an earlier node; bones and channels bind to the first");
+    ctx->warn("nodes.duplicate_name", rig::counted(duplicates, "node shares", "nodes share") +
+                                          " a name with an earlier node; bones and channels bind to the first");
   if (instances > 0)
-    ctx->warn("mesh.instanced",
-              std::to_string(instances) + " extra mesh instances are ignored: each mesh is shown at its first node");
+    ctx->warn("mesh.instanced", rig::counted(instances, "extra mesh instance is", "extra mesh instances are") +
+                                    " ignored: each mesh is shown at its first node");
   if (bad_mesh_refs > 0)
-    ctx->warn("nodes.bad_mesh", std::to_string(bad_mesh_refs) + " node mesh references point past the mesh list");
+    ctx->warn("nodes.bad_mesh",
+              rig::counted(bad_mesh_refs, "node mesh reference points", "node mesh references point") +
+                  " past the mesh list");
 }
 
 void build_skeleton(ConvertContext* ctx) {
@@ -149,8 +151,11 @@ void build_skeleton(ConvertContext* ctx) {
     std::string list;
     for (size_t k = 0; k < synthetic.size() && k < 5; ++k) list += (k ? ", '" : "'") + synthetic[k] + "'";
     if (synthetic.size() > 5) list += ", ...";
-    ctx->warn("bones.no_node", std::to_string(synthetic.size()) + " bones name no node (" + list +
-                                   "): kept as joints fixed at their bind pose so that their weights still count");
+    ctx->warn(
+        "bones.no_node",
+        rig::counted(synthetic.size(), "bone names", "bones name") + " no node (" + list +
+            (synthetic.size() == 1 ? "): kept as a joint fixed at its bind pose so that its weights still count"
+                                   : "): kept as joints fixed at their bind pose so that their weights still count"));
   }
 
   // Inverse binds from the offset matrices: Assimp's offset maps the mesh's own space to the
@@ -183,12 +188,13 @@ void build_skeleton(ConvertContext* ctx) {
   }
   if (bad_offsets > 0)
     ctx->warn("bind.singular",
-              std::to_string(bad_offsets) +
-                  " bone offset matrices are singular or not finite: those joints take their bind from the hierarchy");
+              rig::counted(bad_offsets,
+                           "bone offset matrix is singular or not finite: that joint takes its bind from the hierarchy",
+                           "bone offset matrices are singular or not finite: those joints take their bind from the "
+                           "hierarchy"));
   if (inconsistent > 0)
-    ctx->warn("bind.inconsistent",
-              std::to_string(inconsistent) +
-                  " bones are bound differently by different meshes; the first mesh's binding is used");
+    ctx->warn("bind.inconsistent", rig::counted(inconsistent, "bone is", "bones are") +
+                                       " bound differently by different meshes; the first mesh's binding is used");
 
   // Synthetic joints rest where they were bound.
   for (int j = 0; j < joints; ++j)
@@ -215,9 +221,8 @@ void build_skeleton(ConvertContext* ctx) {
     }
   }
   if (bad_rest > 0)
-    ctx->warn(
-        "joint.singular_rest",
-        std::to_string(bad_rest) + " joints have a singular or non-finite rest transform: replaced by the identity");
+    ctx->warn("joint.singular_rest", rig::counted(bad_rest, "joint has", "joints have") +
+                                         " a singular or non-finite rest transform: replaced by the identity");
 
   std::vector<glm::mat4> rest_model;
   rig::rest_model_matrices(s, &rest_model);
@@ -226,9 +231,10 @@ void build_skeleton(ConvertContext* ctx) {
     if (has_bind[j] && max_abs_difference(rest_model[j], bind_model[j]) > 1e-3f * (1.0f + max_abs(bind_model[j])))
       ++differs;
   if (differs > 0)
-    ctx->warn("pose.rest_differs", std::to_string(differs) +
-                                       " bones rest (node transforms) elsewhere than where the meshes were bound; "
-                                       "the bind pose comes from the offset matrices");
+    ctx->warn("pose.rest_differs",
+              rig::counted(differs, "bone rests (node transform)", "bones rest (node transforms)") +
+                  " elsewhere than where the meshes were bound; "
+                  "the bind pose comes from the offset matrices");
 }
 
 }  // namespace io::detail

@@ -11,8 +11,9 @@ namespace rig {
 
 namespace {
 
-void add(Diagnostics* out, const char* code, size_t count, const std::string& text) {
-  if (count > 0) out->push_back({code, std::to_string(count) + " " + text});
+// Adds warning `code` when `count` > 0: the count and `one` when it is 1, `many` otherwise.
+void add(Diagnostics* out, const char* code, size_t count, const std::string& one, const std::string& many) {
+  if (count > 0) out->push_back({code, std::to_string(count) + " " + (count == 1 ? one : many)});
 }
 
 std::string quoted(const Skeleton& s, int j) {
@@ -49,9 +50,11 @@ void check_skeleton_at(const Skeleton& s, const std::vector<glm::vec3>& at, floa
       if (zero_length++ == 0) first_zero = j;
     }
   }
+  const std::string zero = first_zero >= 0 ? quoted(s, first_zero) : std::string();
   add(out, "skeleton.zero_length_bone", zero_length,
-      "joints sit at their parent's bind position (zero-length bones), first " +
-          (first_zero >= 0 ? quoted(s, first_zero) : std::string()) +
+      "joint sits at its parent's bind position (a zero-length bone), " + zero +
+          ": it has no direction, and nearest-joint weighting cannot tell it from its parent",
+      "joints sit at their parent's bind position (zero-length bones), first " + zero +
           ": they have no direction, and nearest-joint weighting cannot tell them apart");
 
   // Coincident pairs that are not parent and child: sort by x, compare within the tolerance.
@@ -71,9 +74,11 @@ void check_skeleton_at(const Skeleton& s, const std::vector<glm::vec3>& at, floa
       if (coincident++ == 0) first_a = std::min(a, b), first_b = std::max(a, b);
     }
   }
+  const std::string pair = first_a >= 0 ? quoted(s, first_a) + " and " + quoted(s, first_b) : std::string();
   add(out, "skeleton.coincident_joints", coincident,
-      "pairs of joints share a bind position without being parent and child, first " +
-          (first_a >= 0 ? quoted(s, first_a) + " and " + quoted(s, first_b) : std::string()) +
+      "pair of joints shares a bind position without being parent and child, " + pair +
+          ": computed weights go to the lower-numbered one",
+      "pairs of joints share a bind position without being parent and child, first " + pair +
           ": computed weights go to the lower-numbered one");
 
   if (n > kByteIndexJointLimit)
@@ -100,9 +105,10 @@ void check_meshes_at(const Skeleton& s, const std::vector<glm::vec3>& at, const 
       }
     }
   }
+  const std::string joint = first_joint >= 0 ? quoted(s, first_joint) : std::string();
   add(out, "mesh.vertex_on_joint", on_joint,
-      "vertices lie on a joint's bind position, first on " +
-          (first_joint >= 0 ? quoted(s, first_joint) : std::string()) + ": distance weighting binds them to it alone");
+      "vertex lies on a joint's bind position, on " + joint + ": distance weighting binds it to that joint alone",
+      "vertices lie on a joint's bind position, first on " + joint + ": distance weighting binds them to it alone");
 }
 
 }  // namespace
@@ -151,18 +157,25 @@ void check_clip(const Clip& c, const Skeleton& s, Diagnostics* out) {
     }
   }
   const std::string in = " in clip '" + c.name + "'";
+  // The joint named after the count: the only one, or the first of several.
+  auto only = [&](int j) { return j >= 0 ? " (" + quoted(s, j) + ")" : std::string(); };
   auto first = [&](int j) { return j >= 0 ? ", first " + quoted(s, j) : std::string(); };
+  const std::string collapse =
+      ": the joint and everything below it collapse (normals there fall back to the bind normals)";
   add(out, "clip.zero_scale", zero_scale,
-      "joints have a scale key with a zero component" + in + first(first_zero) +
-          ": the joint and everything below it collapse (normals there fall back to the bind normals)");
+      "joint has a scale key with a zero component" + in + only(first_zero) + collapse,
+      "joints have a scale key with a zero component" + in + first(first_zero) + collapse);
   add(out, "clip.single_key", single,
+      "channel has a single key" + in + only(first_single) + ": it holds that value for the whole clip",
       "channels have a single key" + in + first(first_single) + ": they hold that value for the whole clip");
+  const std::string jumps = ": the value jumps there, the later key wins";
   add(out, "clip.duplicate_key_times", duplicate,
-      "channels have two keys at the same time" + in + first(first_duplicate) +
-          ": the value jumps there, the later key wins");
+      "channel has two keys at the same time" + in + only(first_duplicate) + jumps,
+      "channels have two keys at the same time" + in + first(first_duplicate) + jumps);
+  const std::string unseen = ": playback starts at 0 s and never shows them";
   add(out, "clip.negative_key_times", negative,
-      "channels have keys before the clip's start" + in + first(first_negative) +
-          ": playback starts at 0 s and never shows them");
+      "channel has keys before the clip's start" + in + only(first_negative) + unseen,
+      "channels have keys before the clip's start" + in + first(first_negative) + unseen);
 }
 
 void check_rig(const Rig& rig, Diagnostics* out) {

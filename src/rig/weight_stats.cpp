@@ -79,16 +79,21 @@ std::string percent(float share) {
 }  // namespace
 
 void report(const WeightStats& s, const std::string& what, Diagnostics* out) {
-  auto add = [&](const char* code, size_t n, const std::string& text) {
-    if (n > 0) out->push_back({code, std::to_string(n) + " " + text});
+  // The count and `one` when it is 1, `many` otherwise.
+  auto add = [&](const char* code, size_t n, const std::string& one, const std::string& many) {
+    if (n > 0) out->push_back({code, std::to_string(n) + " " + (n == 1 ? one : many)});
   };
-  add("weights.over_four", s.over_four,
-      "vertices have more than 4 " + what + " influences (at most " + std::to_string(s.max_influences) +
-          "); the GPU keeps the 4 largest and renormalises them, dropping up to " + percent(s.max_dropped) +
-          " of a vertex's weight");
-  add("weights.sum", s.sum_off, "vertices have " + what + " weights that do not sum to 1 (off by more than 1e-3)");
-  add("weights.range", s.out_of_range, what + " weights lie outside [0,1] or are not finite");
-  add("weights.unweighted", s.unweighted, "vertices have no " + what + " weight: they stay at their bind position");
+  const std::string over = " more than 4 " + what + " influences (at most " + std::to_string(s.max_influences) +
+                           "); the GPU keeps the 4 largest and renormalises them, dropping up to " +
+                           percent(s.max_dropped) + " of ";
+  add("weights.over_four", s.over_four, "vertex has" + over + "its weight",
+      "vertices have" + over + "a vertex's weight");
+  const std::string sum = " " + what + " weights that do not sum to 1 (off by more than 1e-3)";
+  add("weights.sum", s.sum_off, "vertex has" + sum, "vertices have" + sum);
+  add("weights.range", s.out_of_range, what + " weight lies outside [0,1] or is not finite",
+      what + " weights lie outside [0,1] or are not finite");
+  add("weights.unweighted", s.unweighted, "vertex has no " + what + " weight: it stays at its bind position",
+      "vertices have no " + what + " weight: they stay at their bind position");
 }
 
 }  // namespace rig

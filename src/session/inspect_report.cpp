@@ -1,5 +1,6 @@
 #include "session/inspect_report.h"
 
+#include "rig/plural.h"
 #include "session/missing_parts.h"
 
 #include <chrono>
@@ -52,15 +53,15 @@ std::string format_text(const InspectReport& report) {
     << "\n";
   for (size_t i = 0; i < r.meshes.size(); ++i) {
     const rig::Mesh& m = r.meshes[i];
-    o << "  [" << i << "] " << m.name << ": " << m.vertex_count() << " vertices, " << m.triangle_count()
-      << " triangles";
+    o << "  [" << i << "] " << m.name << ": " << rig::counted(m.vertex_count(), "vertex", "vertices") << ", "
+      << rig::counted(m.triangle_count(), "triangle", "triangles");
     if (m.has_color)
       o << ", colour " << fmt("%.3g", m.color.r) << " " << fmt("%.3g", m.color.g) << " " << fmt("%.3g", m.color.b);
     o << "\n";
   }
   int bones = 0;
   for (int j = 0; j < s.joint_count(); ++j) bones += s.is_bone(j) ? 1 : 0;
-  o << "joints: " << s.joint_count() << " (" << bones << " bones)\n";
+  o << "joints: " << s.joint_count() << " (" << rig::counted(static_cast<size_t>(bones), "bone", "bones") << ")\n";
   // Indentation alone shows the tree because joints are in depth-first pre-order (rig::validate).
   std::vector<int> depth(static_cast<size_t>(s.joint_count()), 0);
   for (int j = 0; j < s.joint_count(); ++j) {
@@ -75,7 +76,8 @@ std::string format_text(const InspectReport& report) {
     const rig::Clip& c = r.clips[i];
     o << "  [" << i << "] " << (c.name.empty() ? "(unnamed)" : c.name) << ": " << fmt("%.4g", c.duration_s)
       << " s = " << fmt("%.6g", c.duration_ticks) << " ticks at " << fmt("%.6g", c.ticks_per_second)
-      << " ticks/s (file: " << fmt("%.6g", c.ticks_per_second_raw) << "), " << c.channel_count() << " channels";
+      << " ticks/s (file: " << fmt("%.6g", c.ticks_per_second_raw) << "), "
+      << rig::counted(static_cast<size_t>(c.channel_count()), "channel", "channels");
     const int step = c.track_count(rig::Interpolation::kStep), cubic = c.track_count(rig::Interpolation::kCubicSpline);
     if (step + cubic > 0)
       o << " (tracks: " << c.track_count(rig::Interpolation::kLinear) << " linear, " << step << " step, " << cubic
@@ -83,7 +85,7 @@ std::string format_text(const InspectReport& report) {
     o << "\n";
   }
   o << "schemes (candidates: " << (report.candidates == rig::Candidates::kBones ? "bones" : "all joints") << ", "
-    << report.candidate_count << " joints):\n";
+    << rig::counted(report.candidate_count, "joint", "joints") << "):\n";
   for (const SchemeReport& sr : report.schemes) {
     const rig::WeightStats& st = sr.stats;
     o << "  " << rig::to_string(sr.scheme) << ": max influences " << st.max_influences << ", >4: " << st.over_four

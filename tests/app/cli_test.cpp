@@ -40,6 +40,15 @@ bool assimp_info_counts(const std::string& path, int* meshes, int* animations) {
   return true;
 }
 
+// The first place in `text` where a count of 1 takes a plural noun ("1 clips", "1 vertices lie"),
+// or "" when there is none.
+std::string one_with_a_plural(const std::string& text) {
+  static const std::regex one_of_many(
+      R"((^|[^0-9.])1 (meshes|vertices|triangles|joints|bones|clips|channels|tracks|keys|nodes|faces|pairs|primitives|references|instances|matrices|weights)\b)");
+  std::smatch m;
+  return std::regex_search(text, m, one_of_many) ? m.str() : std::string();
+}
+
 class InspectReal : public ::testing::TestWithParam<test_models::Model> {};
 
 TEST_P(InspectReal, CountsAgreeWithAssimpInfo) {
@@ -66,6 +75,7 @@ TEST_P(InspectReal, CountsAgreeWithAssimpInfo) {
   ASSERT_EQ(text.exit_code, 0) << text.err;
   EXPECT_NE(text.out.find("meshes: " + std::to_string(meshes)), std::string::npos);
   EXPECT_NE(text.out.find("clips: " + std::to_string(animations)), std::string::npos);
+  EXPECT_EQ(one_with_a_plural(text.out), "") << text.out;
 }
 
 TEST_P(InspectReal, WeightsJsonCoversEveryVertexWithNormalisedComputedWeights) {
@@ -123,6 +133,34 @@ TEST(InspectInvalid, EveryFileAssimpRefusesExitsTwoWithOneLine) {
     EXPECT_TRUE(r.out.empty()) << name;
   }
   EXPECT_GT(refused, 10);
+}
+
+// Issue 12's labels: inspect's text says "1 channel", "1 joint sits at its parent's...", never
+// "1 channels", for the demos and the test assets as for the real models above.
+TEST(Cli, InspectCountsAgreeWithTheirNouns) {
+  for (const std::string& source :
+       {std::string("demo:arm"), std::string("demo:mannequin"), std::string("demo:tentacle"),
+        std::string(RIGSCOPE_TEST_ASSETS) + "/skeleton_only.gltf",
+        std::string(RIGSCOPE_TEST_ASSETS) + "/skinned_bar.dae"}) {
+    const Outcome r = rigscope("inspect " + quote(source));
+    ASSERT_EQ(r.exit_code, 0) << source << ": " << r.err;
+    EXPECT_EQ(one_with_a_plural(r.out), "") << r.out;
+  }
+  // The skeleton-only asset: one clip animating one joint, no bone.
+  const Outcome one = rigscope("inspect " + quote(std::string(RIGSCOPE_TEST_ASSETS) + "/skeleton_only.gltf"));
+  EXPECT_NE(one.out.find(", 1 channel\n"), std::string::npos) << one.out;
+  EXPECT_NE(one.out.find("(0 bones)"), std::string::npos) << one.out;
+  // A glTF with one zero-length bone and one vertex on a joint: singular sentences.
+  const std::string simple_skin = std::string(RIGSCOPE_ASSIMP_MODELS) + "/glTF2/simple_skin/simple_skin.gltf";
+  if (!test_models::available(simple_skin)) GTEST_SKIP() << simple_skin << " is not installed";
+  const Outcome skin = rigscope("inspect " + quote(simple_skin));
+  EXPECT_NE(skin.out.find("] 1 joint sits at its parent's bind position (a zero-length bone), 'nodes[2]': it has"),
+            std::string::npos)
+      << skin.out;
+  EXPECT_NE(skin.out.find("] 1 vertex lies on a joint's bind position, on 'nodes[0]': distance weighting binds it"),
+            std::string::npos)
+      << skin.out;
+  EXPECT_EQ(one_with_a_plural(skin.out), "") << skin.out;
 }
 
 TEST(Cli, HelpListsTheSubcommands) {

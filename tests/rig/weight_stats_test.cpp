@@ -30,6 +30,19 @@ TEST(WeightStats, CountsEveryKindOfProblem) {
   EXPECT_EQ(rig::count_code(d, "weights.sum"), 1);
   EXPECT_EQ(rig::count_code(d, "weights.range"), 1);
   EXPECT_EQ(rig::count_code(d, "weights.unweighted"), 1);
+  // Each sentence agrees with its count: one vertex over four, two off their sum.
+  auto message = [&](const char* code) {
+    for (const rig::Diagnostic& x : d)
+      if (x.code == code) return x.message;
+    return std::string();
+  };
+  EXPECT_EQ(message("weights.over_four").rfind("1 vertex has more than 4 authored influences (at most 6)", 0), 0u)
+      << message("weights.over_four");
+  EXPECT_NE(message("weights.over_four").find("of its weight"), std::string::npos) << message("weights.over_four");
+  EXPECT_EQ(message("weights.sum").rfind("2 vertices have authored weights", 0), 0u) << message("weights.sum");
+  EXPECT_EQ(message("weights.range").rfind("2 authored weights lie outside", 0), 0u) << message("weights.range");
+  EXPECT_EQ(message("weights.unweighted").rfind("2 vertices have no authored weight: they stay", 0), 0u)
+      << message("weights.unweighted");
 }
 
 TEST(WeightStats, CleanWeightsRaiseNoWarning) {
