@@ -565,7 +565,7 @@ std::string at(float x, float y) {
 // hovering a row of CesiumMan's tree shows a tooltip with the joint's name and path, wider than
 // the column and inside the window; without the hover there is none.
 TEST(EditorSkeleton, DeepNamesScrollSidewaysAndShowTheirPathOnHover) {
-  const nlohmann::json tentacle = run_script("demo:tentacle", "", 3, "--window-size 1280,720");
+  const nlohmann::json tentacle = run_script("demo:tentacle", "", 12, "--window-size 1280,720");
   ASSERT_TRUE(tentacle.is_object());
   const Tree deep = tree_of(tentacle);
   EXPECT_LE(deep.rect.width, 200.0f);
@@ -574,15 +574,16 @@ TEST(EditorSkeleton, DeepNamesScrollSidewaysAndShowTheirPathOnHover) {
 
   const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
   if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
-  const nlohmann::json still = run_script("'" + cesium + "'", "", 3, "--window-size 1280,720");
+  const nlohmann::json still = run_script("'" + cesium + "'", "", 12, "--window-size 1280,720");
   ASSERT_TRUE(still.is_object());
   EXPECT_TRUE(still["tooltip"].is_null());
   const Tree tree = tree_of(still);
+  ASSERT_GT(tree.content_height, 0.0f);
   const int rows = 21;  // CesiumMan's joints, every node open by default
   const float pitch = tree.content_height / static_cast<float>(rows);
   // Row 5 is nodes[19], five levels down: its path names six joints.
   const nlohmann::json hovered =
-      run_script("'" + cesium + "'", "1 move " + at(tree.rect.x + 70.0f, tree.rect.y + 5.4f * pitch) + "\n", 8,
+      run_script("'" + cesium + "'", "1 move " + at(tree.rect.x + 70.0f, tree.rect.y + 5.4f * pitch) + "\n", 20,
                  "--window-size 1280,720");
   ASSERT_TRUE(hovered.is_object());
   ASSERT_TRUE(hovered["tooltip"].is_array()) << hovered.dump();
@@ -615,17 +616,18 @@ TEST(EditorSkeleton, DeformingOnlyHidesTheJointsThatWeightNothing) {
   ASSERT_LT(shown, all);
   ASSERT_GT(shown, 0);
 
-  const nlohmann::json before = run_script("'" + cesium + "'", "", 3, "--window-size 1280,720");
+  const nlohmann::json before = run_script("'" + cesium + "'", "", 12, "--window-size 1280,720");
   ASSERT_TRUE(before.is_object());
   const Tree tree = tree_of(before);
+  ASSERT_GT(tree.content_height, 0.0f);
   const float pitch = tree.content_height / static_cast<float>(all);
   const std::string checkbox = at(tree.rect.x + 30.0f, tree.rect.y - 13.0f);
   const std::string first_row = at(tree.rect.x + 60.0f, tree.rect.y + 0.4f * pitch);
   const nlohmann::json unfiltered =
-      run_script("'" + cesium + "'", "1 move " + first_row + "\n2 click left\n", 8, "--window-size 1280,720");
+      run_script("'" + cesium + "'", "1 move " + first_row + "\n2 click left\n", 20, "--window-size 1280,720");
   const nlohmann::json filtered =
       run_script("'" + cesium + "'", "1 move " + checkbox + "\n2 click left\n5 move " + first_row + "\n6 click left\n",
-                 12, "--window-size 1280,720");
+                 20, "--window-size 1280,720");
   ASSERT_TRUE(unfiltered.is_object() && filtered.is_object());
   EXPECT_EQ(unfiltered["selected_joint"], r.skeleton.names[0]);
   EXPECT_EQ(filtered["selected_joint"], r.skeleton.names[static_cast<size_t>(deforming[0])]);
