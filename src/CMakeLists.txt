@@ -119,6 +119,7 @@ add_library(rigscope_ui STATIC
   ui/layout.cpp
   ui/joint_inspector_panel.cpp
   ui/scene_panel.cpp
+  ui/scene_text.cpp
   ui/skeleton_panel.cpp
   ui/timeline_panel.cpp
   ui/vertex_inspector_panel.cpp

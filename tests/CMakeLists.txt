@@ -84,6 +84,7 @@ add_dependencies(session_tests rigscope-import)
 rigscope_test(ui_tests
   SOURCES
     ui/layout_test.cpp
+    ui/scene_text_test.cpp
     ui/wrap_text_test.cpp
   LIBS rigscope_ui)
 

@@ -47,7 +47,10 @@ void select_joint(EditorState* s, int joint) {
 void switch_scheme(EditorState* s, rig::Scheme scheme) {
   const double ms = s->session.set_scheme(scheme);
   char buf[96];
-  std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme), ms);
+  if (rig::scheme_info(scheme).work == rig::SchemeWork::kFile)
+    std::snprintf(buf, sizeof buf, "%s weights (from the file)", rig::to_string(scheme));
+  else
+    std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme), ms);
   s->status = buf;
   refresh_weighted_vertices(s);
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);

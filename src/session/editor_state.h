@@ -99,7 +99,9 @@ void request_load(EditorState* state, const std::string& source);
 void select_joint(EditorState* state, int joint);
 
 // Switches the scheme and refreshes what derives from the weights (the picked vertex's weights,
-// weighted_vertices and deforming_rows), and records how long the recomputation took in `status`.
+// weighted_vertices and deforming_rows). `status` says how long a computed scheme took ("nearest
+// weights computed in 0.204 ms"), or that the file's weights are shown ("authored weights (from
+// the file)"): those are copied, not computed.
 void switch_scheme(EditorState* state, rig::Scheme scheme);
 
 // Switches which joints the computed schemes may bind to, and refreshes what derives from it at

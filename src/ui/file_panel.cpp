@@ -8,6 +8,7 @@
 #include <imgui.h>
 #include <imgui_stdlib.h>
 
+#include "rig/demo_rig.h"
 #include "session/editor_state.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
@@ -26,8 +27,10 @@ bool is_model_file(const std::filesystem::path& p) {
 }
 
 // The panel's own scratch, not editor state: its path field and the folder it shows with that
-// folder's listing, read again only when the folder changes. The editor has one file panel.
+// folder's listing, read again only when the folder changes, and a button per demo rig (from the
+// demo table, made once). The editor has one file panel.
 struct FilePanel {
+  std::vector<std::string> demos;  // "demo:NAME" for every name of rig::demo_rig_names()
   std::string path;
   std::string dir;
   std::string listed;                                 // the folder `entries` was read from
@@ -49,9 +52,16 @@ void draw_file_panel(session::EditorState& s) {
   const bool enter = ImGui::InputText("##path", &p.path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Open") || enter) && !p.path.empty()) session::request_load(&s, p.path);
-  if (ImGui::Button("demo:arm")) session::request_load(&s, "demo:arm");
-  ImGui::SameLine();
-  if (ImGui::Button("demo:mannequin")) session::request_load(&s, "demo:mannequin");
+  if (p.demos.empty())
+    for (const std::string& name : rig::demo_rig_names()) p.demos.push_back("demo:" + name);
+  // One button per demo, as many to a line as the column holds.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+  for (size_t i = 0; i < p.demos.size(); ++i) {
+    const float width = ImGui::CalcTextSize(p.demos[i].c_str()).x + 2.0f * style.FramePadding.x;
+    if (i > 0 && ImGui::GetItemRectMax().x + style.ItemSpacing.x + width <= right) ImGui::SameLine();
+    if (ImGui::Button(p.demos[i].c_str())) session::request_load(&s, p.demos[i]);
+  }
 
   // The folder listing is read when the folder changes, not every frame.
   std::vector<std::pair<std::string, bool>>& entries = p.entries;

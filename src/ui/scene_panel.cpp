@@ -7,6 +7,8 @@
 #include "session/missing_parts.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
+#include "ui/scene_text.h"
+#include "ui/wrap_text.h"
 
 namespace ui {
 
@@ -37,7 +39,7 @@ void draw_scene_panel(session::EditorState& s) {
     show_wrapped(s.error);
     ImGui::PopStyleColor();
   }
-  if (!s.status.empty()) show_wrapped(s.status);
+  if (!s.status.empty()) text_wrapped_at_spaces(s.status.data(), s.status.data() + s.status.size());
   if (!s.session.loaded()) {
     ImGui::TextDisabled("No model loaded.");
     ImGui::End();
@@ -45,35 +47,43 @@ void draw_scene_panel(session::EditorState& s) {
   }
   const rig::Rig& r = s.session.rig();
   ImGui::Separator();
-  ImGui::TextWrapped("%s", r.source.c_str());
-  int bones = 0;
-  for (int j = 0; j < r.skeleton.joint_count(); ++j) bones += r.skeleton.is_bone(j) ? 1 : 0;
-  ImGui::Text("%zu meshes, %zu vertices, %zu triangles", r.meshes.size(), r.vertex_count(), r.triangle_count());
-  ImGui::Text("%d joints (%d bones), %zu clips", r.skeleton.joint_count(), bones, r.clips.size());
+  text_wrapped_at_spaces(r.source.data(), r.source.data() + r.source.size());
+  // Formatted into a buffer, not std::strings: a frame allocates nothing. Lines wrap at spaces in
+  // the narrow column.
+  char line[512];
+  format_mesh_counts(r, line, sizeof line);
+  text_wrapped_at_spaces(line);
+  format_joint_counts(r, line, sizeof line);
+  text_wrapped_at_spaces(line);
   const char* missing[session::kMaxMissingParts];
   const int missing_count = session::missing_parts(r, missing);
   ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1, 0.8f, 0.3f, 1));
-  for (int i = 0; i < missing_count; ++i) ImGui::TextWrapped("%s", missing[i]);
+  for (int i = 0; i < missing_count; ++i) text_wrapped_at_spaces(missing[i]);
   ImGui::PopStyleColor();
   if (ImGui::TreeNode("Meshes")) {
-    for (const rig::Mesh& m : r.meshes)
-      ImGui::BulletText("%s: %zu vertices, %zu triangles", m.name.c_str(), m.vertex_count(), m.triangle_count());
+    for (const rig::Mesh& m : r.meshes) {
+      format_mesh_line(m, line, sizeof line);
+      ImGui::Bullet();
+      text_wrapped_at_spaces(line);
+    }
     ImGui::TreePop();
   }
   if (ImGui::TreeNode("Clips")) {
-    for (const rig::Clip& c : r.clips)
-      ImGui::BulletText("%s: %.3f s, %.6g ticks at %.6g/s (file: %.6g), %d channels",
-                        c.name.empty() ? "(unnamed)" : c.name.c_str(), c.duration_s, c.duration_ticks,
-                        c.ticks_per_second, c.ticks_per_second_raw, c.channel_count());
+    for (const rig::Clip& c : r.clips) {
+      format_clip_line(c, line, sizeof line);
+      ImGui::Bullet();
+      text_wrapped_at_spaces(line);
+    }
     ImGui::TreePop();
   }
-  char header[64];  // formatted here, not in a std::string: a frame allocates nothing
+  char header[64];
   std::snprintf(header, sizeof header, "Warnings (%zu)###warnings", r.warnings.size());
   if (ImGui::CollapsingHeader(header, r.warnings.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
     for (const rig::Diagnostic& d : r.warnings) {
       ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "[%s]", d.code.c_str());
       ImGui::SameLine();
-      ImGui::TextWrapped("%s", d.message.c_str());
+      // At spaces only: ImGui's own wrapping split "6.0%" into "6." and "0%".
+      text_wrapped_at_spaces(d.message.data(), d.message.data() + d.message.size());
     }
   }
   ImGui::End();

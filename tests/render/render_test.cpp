@@ -635,6 +635,56 @@ TEST(EditorSkeleton, DeformingOnlyHidesTheJointsThatWeightNothing) {
   EXPECT_NEAR(after.content_height, tree.content_height - static_cast<float>(all - shown) * pitch, 1.0f);
 }
 
+// The Open panel has a button for every demo rig of the table (it lacked demo:tentacle), all
+// inside the panel at 1280x720: found in the screenshot by the buttons' colour, each opens its rig.
+TEST(EditorFiles, TheOpenPanelOpensEveryDemoRig) {
+  const std::string shot = testing::TempDir() + "/rigscope_open_" + std::to_string(getpid()) + ".png";
+  // Opened on a rig that is none of the demos, so that each demo's source shows its button worked.
+  const nlohmann::json r = run_script("synthetic:200x3", "", 12, "--window-size 1280,720 --screenshot '" + shot + "'");
+  ASSERT_TRUE(r.is_object());
+  const Image img = load_png(shot);
+  std::filesystem::remove(shot);
+  ASSERT_EQ(img.width, 1280);
+  const ui::Rect open = rect_of(r["panels"]["Open"]);
+  // ImGui's button colour over the panel's background, flood-filled into one box per button.
+  auto button = [&](int x, int y) { return glm::length(glm::vec3(img.at(x, y) - glm::ivec3(36, 70, 110))) < 4.0f; };
+  std::vector<uint8_t> seen(static_cast<size_t>(img.width * img.height), 0);
+  std::vector<ui::Rect> boxes;
+  for (int y = static_cast<int>(open.y); y < static_cast<int>(open.y + open.height); ++y)
+    for (int x = static_cast<int>(open.x); x < static_cast<int>(open.x + open.width); ++x) {
+      if (seen[static_cast<size_t>(y * img.width + x)] || !button(x, y)) continue;
+      int x0 = x, x1 = x, y0 = y, y1 = y, area = 0;
+      std::vector<std::pair<int, int>> stack = {{x, y}};
+      seen[static_cast<size_t>(y * img.width + x)] = 1;
+      while (!stack.empty()) {
+        const auto [px, py] = stack.back();
+        stack.pop_back();
+        ++area;
+        x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+        for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int nx = px + dx, ny = py + dy;
+          if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) continue;
+          if (seen[static_cast<size_t>(ny * img.width + nx)] || !button(nx, ny)) continue;
+          seen[static_cast<size_t>(ny * img.width + nx)] = 1;
+          stack.push_back({nx, ny});
+        }
+      }
+      if (area > 100) boxes.push_back({float(x0), float(y0), float(x1 - x0 + 1), float(y1 - y0 + 1)});
+    }
+  const std::vector<std::string> demos = rig::demo_rig_names();
+  // The path field's "Open" button comes first, then the demos in the table's order.
+  ASSERT_EQ(boxes.size(), demos.size() + 1) << "buttons found in the Open panel";
+  for (const ui::Rect& b : boxes) EXPECT_LE(b.x + b.width, open.x + open.width) << "a button is cut";
+  for (size_t i = 0; i < demos.size(); ++i) {
+    const ui::Rect& b = boxes[i + 1];
+    const nlohmann::json opened =
+        run_script("synthetic:200x3", "1 move " + at(b.x + b.width / 2, b.y + b.height / 2) + "\n2 click left\n", 40,
+                   "--window-size 1280,720");
+    ASSERT_TRUE(opened.is_object());
+    EXPECT_EQ(opened["source"], "demo:" + demos[i]);
+  }
+}
+
 // 300 joints: the GPU must skin the tip (joint 299) where the CPU puts it, with every skinning
 // method of the table (its CPU path over the packed weights against its shader).
 TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {

@@ -93,6 +93,23 @@ TEST(EditorState, SwitchingSchemesRecomputesWeightsAndColoursAtOnce) {
   for (const rig::PackedWeights& p : s.session.packed()) EXPECT_EQ(p.weights[0].y, 0.0f);  // one influence
 }
 
+// Back to the file's weights, the status says where they come from: nothing was computed, so no
+// time is claimed (it said "authored weights computed in 0.009 ms"). Every computed row of the
+// table still says how long it took.
+TEST(EditorState, TheStatusClaimsAComputationOnlyForAComputedScheme) {
+  session::EditorState s;
+  load(&s, "demo:arm");
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    session::switch_scheme(&s, scheme.id);
+    if (scheme.work == rig::SchemeWork::kFile) {
+      EXPECT_EQ(s.status, std::string(scheme.name) + " weights (from the file)");
+    } else {
+      EXPECT_EQ(s.status.rfind(std::string(scheme.name) + " weights computed in ", 0), 0u) << s.status;
+      EXPECT_EQ(s.status.substr(s.status.size() - 3), " ms") << s.status;
+    }
+  }
+}
+
 // The per-joint weighted-vertex counts are, under every scheme of the table, exactly a
 // brute-force count over the drawn weights (per joint, every vertex of every mesh with an
 // influence of weight > 0 on it, once), and the deforming rows are exactly the joints with a
