@@ -10,6 +10,7 @@
 #include "render/orbit_camera.h"
 #include "session/async_loader.h"
 #include "session/inspect_report.h"
+#include "session/joint_rows.h"
 #include "session/playback.h"
 #include "session/rig_session.h"
 
@@ -62,7 +63,10 @@ struct EditorState {
   std::string error;             // the last failure (load, shader, ...), shown until the next success
   std::vector<float> key_times;  // the selected joint's key times, refreshed when joint or clip change
   int key_times_joint = -2, key_times_clip = -2;
-  std::vector<int> joint_depth;           // depth of each joint in the tree, set on load
+  // The Skeleton panel's tree: every joint at its depth (set on load), and the joints the current
+  // weights use with the depths they take when the others are left out (refresh_weighted_vertices,
+  // from the session's weighted_vertex_counts()).
+  JointRows joint_rows, deforming_rows;
   bool frame_requested = true;            // frame the whole model next frame (F)
   bool frame_selected_requested = false;  // frame the selected joint's region next frame (.)
 
@@ -93,13 +97,20 @@ void request_load(EditorState* state, const std::string& source);
 // selection; an index outside the loaded rig, or any index while no rig is loaded, clears it too.
 void select_joint(EditorState* state, int joint);
 
-// Switches the scheme and records how long the recomputation took in `status`.
+// Switches the scheme and refreshes what derives from the weights (the picked vertex's weights
+// and deforming_rows; the session recounts its weighted vertices). `status` says how long a computed scheme took
+// ("nearest weights computed in 0.204 ms"), or that the file's weights are shown ("authored weights (from the file)"):
+// those are copied, not computed.
 void switch_scheme(EditorState* state, rig::Scheme scheme);
 
 // Switches which joints the computed schemes may bind to, and refreshes what derives from it at
-// once: the weights and colours (through the session), the inspect report, and the picked
-// vertex's per-scheme weights.
+// once: the weights and colours (through the session), the inspect report, the picked vertex's
+// per-scheme weights and deforming_rows.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
+
+// Rebuilds deforming_rows from the session's weighted-vertex counts (empty without a rig).
+// Allocates only to grow; apply_load_result, switch_scheme and switch_candidates call it.
+void refresh_weighted_vertices(EditorState* state);
 
 // Plays clip `clip` (-1 or out of range: none, the rest pose) from its start, and refreshes what
 // derives from the clip at once: the session's pose cache, the playback time, the selected

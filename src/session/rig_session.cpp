@@ -4,6 +4,7 @@
 
 #include "render/region_colors.h"
 #include "rig/deforming.h"
+#include "rig/weight_stats.h"
 
 namespace session {
 
@@ -51,19 +52,7 @@ void RigSession::recompute_weights() {
 
 void RigSession::count_weighted_vertices() {
   std::fill(weighted_counts_.begin(), weighted_counts_.end(), 0u);
-  const size_t n = weighted_counts_.size();
-  for (const rig::VertexWeights& w : weights_) {
-    for (size_t v = 0; v < w.vertex_count(); ++v) {
-      // A joint listed twice for one vertex counts once.
-      for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
-        if (i->joint >= n || !(i->weight > 0.0f)) continue;
-        bool seen = false;
-        for (const rig::Influence* k = w.begin(v); k != i && !seen; ++k)
-          seen = k->joint == i->joint && k->weight > 0.0f;
-        if (!seen) ++weighted_counts_[i->joint];
-      }
-    }
-  }
+  for (const rig::VertexWeights& w : weights_) rig::count_weighted_vertices(w, &weighted_counts_);
 }
 
 void RigSession::recolor() {

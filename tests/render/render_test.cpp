@@ -31,6 +31,7 @@
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
 #include "session/camera_view.h"
+#include "session/rig_source.h"
 #include "ui/layout.h"
 
 namespace {
@@ -608,6 +609,154 @@ TEST(EditorFiles, AScreenshotOverTheOpenedModelIsRefused) {
   }
   EXPECT_EQ(std::distance(std::filesystem::directory_iterator(dir + "/model"), {}), 1);
   std::filesystem::remove_all(dir);
+}
+
+// The Skeleton panel's scrolling tree from a report: its rectangle, the extent of its rows and how
+// far it scrolls.
+struct Tree {
+  ui::Rect rect;
+  float content_width = 0, content_height = 0, scroll_max_x = 0;
+};
+
+Tree tree_of(const nlohmann::json& r) {
+  Tree t;
+  const nlohmann::json& j = r["skeleton_tree"];
+  EXPECT_TRUE(j.is_object()) << r.dump();
+  if (!j.is_object()) return t;
+  t.rect = rect_of(j["rect"]);
+  t.content_width = j["content"][0].get<float>();
+  t.content_height = j["content"][1].get<float>();
+  t.scroll_max_x = j["scroll_max"][0].get<float>();
+  return t;
+}
+
+std::string at(float x, float y) {
+  return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y));
+}
+
+// Issue 12.10: in the 200-pixel left column at 1280x720, deep names stay readable. The tentacle's
+// 300-deep chain scrolls sideways (a horizontal scrollbar, rows as wide as 299 indents), and
+// hovering a row of CesiumMan's tree shows a tooltip with the joint's name and path, wider than
+// the column and inside the window; without the hover there is none.
+TEST(EditorSkeleton, DeepNamesScrollSidewaysAndShowTheirPathOnHover) {
+  const nlohmann::json tentacle = run_script("demo:tentacle", "", 12, "--window-size 1280,720");
+  ASSERT_TRUE(tentacle.is_object());
+  const Tree deep = tree_of(tentacle);
+  EXPECT_LE(deep.rect.width, 200.0f);
+  EXPECT_GT(deep.scroll_max_x, 0.0f) << "no horizontal scrolling";
+  EXPECT_GT(deep.content_width, 299.0f * 7.0f);  // every level indents by at least a character
+
+  const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
+  const nlohmann::json still = run_script("'" + cesium + "'", "", 12, "--window-size 1280,720");
+  ASSERT_TRUE(still.is_object());
+  EXPECT_TRUE(still["tooltip"].is_null());
+  const Tree tree = tree_of(still);
+  ASSERT_GT(tree.content_height, 0.0f);
+  const int rows = 21;  // CesiumMan's joints, every node open by default
+  const float pitch = tree.content_height / static_cast<float>(rows);
+  // Row 5 is nodes[19], five levels down: its path names six joints.
+  const nlohmann::json hovered =
+      run_script("'" + cesium + "'", "1 move " + at(tree.rect.x + 70.0f, tree.rect.y + 5.4f * pitch) + "\n", 20,
+                 "--window-size 1280,720");
+  ASSERT_TRUE(hovered.is_object());
+  ASSERT_TRUE(hovered["tooltip"].is_array()) << hovered.dump();
+  const ui::Rect tip = rect_of(hovered["tooltip"]);
+  EXPECT_GT(tip.width, rect_of(hovered["panels"]["Skeleton"]).width);  // the path is not cut to the column
+  EXPECT_LE(tip.x + tip.width, 1280.5f);
+  EXPECT_LE(tip.y + tip.height, 720.5f);
+  EXPECT_TRUE(hovered["picked"].is_null());
+}
+
+// The "deforming only" filter (the checkbox right above the tree) leaves out the joints that
+// weight no vertex: CesiumMan's two scene nodes above its skeleton. The tree gets two rows
+// shorter, and its first row, a click on which selected the scene root, now selects the first
+// joint that weights a vertex (which the test finds from the file's weights itself).
+TEST(EditorSkeleton, DeformingOnlyHidesTheJointsThatWeightNothing) {
+  const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
+  io::LoadResult loaded = session::load_source(cesium);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const rig::Rig& r = *loaded.rig;
+  std::vector<int> deforming;
+  for (int j = 0; j < r.skeleton.joint_count(); ++j) {
+    bool weights = false;
+    for (const rig::Mesh& m : r.meshes)
+      for (const rig::Influence& i : m.authored.influences) weights = weights || (int(i.joint) == j && i.weight > 0);
+    if (weights) deforming.push_back(j);
+  }
+  const int all = r.skeleton.joint_count();
+  const int shown = static_cast<int>(deforming.size());
+  ASSERT_LT(shown, all);
+  ASSERT_GT(shown, 0);
+
+  const nlohmann::json before = run_script("'" + cesium + "'", "", 12, "--window-size 1280,720");
+  ASSERT_TRUE(before.is_object());
+  const Tree tree = tree_of(before);
+  ASSERT_GT(tree.content_height, 0.0f);
+  const float pitch = tree.content_height / static_cast<float>(all);
+  const std::string checkbox = at(tree.rect.x + 30.0f, tree.rect.y - 13.0f);
+  const std::string first_row = at(tree.rect.x + 60.0f, tree.rect.y + 0.4f * pitch);
+  const nlohmann::json unfiltered =
+      run_script("'" + cesium + "'", "1 move " + first_row + "\n2 click left\n", 20, "--window-size 1280,720");
+  const nlohmann::json filtered =
+      run_script("'" + cesium + "'", "1 move " + checkbox + "\n2 click left\n5 move " + first_row + "\n6 click left\n",
+                 20, "--window-size 1280,720");
+  ASSERT_TRUE(unfiltered.is_object() && filtered.is_object());
+  EXPECT_EQ(unfiltered["selected_joint"], r.skeleton.names[0]);
+  EXPECT_EQ(filtered["selected_joint"], r.skeleton.names[static_cast<size_t>(deforming[0])]);
+  const Tree after = tree_of(filtered);
+  EXPECT_NEAR(after.content_height, tree.content_height - static_cast<float>(all - shown) * pitch, 1.0f);
+}
+
+// The Open panel has a button for every demo rig of the table (it lacked demo:tentacle), all
+// inside the panel at 1280x720: found in the screenshot by the buttons' colour, each opens its rig.
+TEST(EditorFiles, TheOpenPanelOpensEveryDemoRig) {
+  const std::string shot = testing::TempDir() + "/rigscope_open_" + std::to_string(getpid()) + ".png";
+  // Opened on a rig that is none of the demos, so that each demo's source shows its button worked.
+  const nlohmann::json r = run_script("synthetic:200x3", "", 12, "--window-size 1280,720 --screenshot '" + shot + "'");
+  ASSERT_TRUE(r.is_object());
+  const Image img = load_png(shot);
+  std::filesystem::remove(shot);
+  ASSERT_EQ(img.width, 1280);
+  const ui::Rect open = rect_of(r["panels"]["Open"]);
+  // ImGui's button colour over the panel's background, flood-filled into one box per button.
+  auto button = [&](int x, int y) { return glm::length(glm::vec3(img.at(x, y) - glm::ivec3(36, 70, 110))) < 4.0f; };
+  std::vector<uint8_t> seen(static_cast<size_t>(img.width * img.height), 0);
+  std::vector<ui::Rect> boxes;
+  for (int y = static_cast<int>(open.y); y < static_cast<int>(open.y + open.height); ++y)
+    for (int x = static_cast<int>(open.x); x < static_cast<int>(open.x + open.width); ++x) {
+      if (seen[static_cast<size_t>(y * img.width + x)] || !button(x, y)) continue;
+      int x0 = x, x1 = x, y0 = y, y1 = y, area = 0;
+      std::vector<std::pair<int, int>> stack = {{x, y}};
+      seen[static_cast<size_t>(y * img.width + x)] = 1;
+      while (!stack.empty()) {
+        const auto [px, py] = stack.back();
+        stack.pop_back();
+        ++area;
+        x0 = std::min(x0, px), x1 = std::max(x1, px), y0 = std::min(y0, py), y1 = std::max(y1, py);
+        for (const auto& [dx, dy] : {std::pair{1, 0}, {-1, 0}, {0, 1}, {0, -1}}) {
+          const int nx = px + dx, ny = py + dy;
+          if (nx < 0 || ny < 0 || nx >= img.width || ny >= img.height) continue;
+          if (seen[static_cast<size_t>(ny * img.width + nx)] || !button(nx, ny)) continue;
+          seen[static_cast<size_t>(ny * img.width + nx)] = 1;
+          stack.push_back({nx, ny});
+        }
+      }
+      if (area > 100) boxes.push_back({float(x0), float(y0), float(x1 - x0 + 1), float(y1 - y0 + 1)});
+    }
+  const std::vector<std::string> demos = rig::demo_rig_names();
+  // The path field's "Open" button comes first, then the demos in the table's order.
+  ASSERT_EQ(boxes.size(), demos.size() + 1) << "buttons found in the Open panel";
+  for (const ui::Rect& b : boxes) EXPECT_LE(b.x + b.width, open.x + open.width) << "a button is cut";
+  for (size_t i = 0; i < demos.size(); ++i) {
+    const ui::Rect& b = boxes[i + 1];
+    const nlohmann::json opened =
+        run_script("synthetic:200x3", "1 move " + at(b.x + b.width / 2, b.y + b.height / 2) + "\n2 click left\n", 40,
+                   "--window-size 1280,720");
+    ASSERT_TRUE(opened.is_object());
+    EXPECT_EQ(opened["source"], "demo:" + demos[i]);
+  }
 }
 
 // 300 joints: the GPU must skin the tip (joint 299) where the CPU puts it, with every skinning
