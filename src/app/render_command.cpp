@@ -8,6 +8,7 @@
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
+#include "rig/plural.h"
 #include "session/camera_view.h"
 #include "session/rig_session.h"
 #include "session/rig_source.h"
@@ -35,7 +36,7 @@ std::string prepare_session(const RenderArgs& args, RigSession* session, int* jo
   const int clip_count = static_cast<int>(r.clips.size());
   if (args.animation_index_set && (args.animation_index < 0 || args.animation_index >= clip_count))
     return "animation index " + std::to_string(args.animation_index) + " is out of range: '" + args.source + "' has " +
-           std::to_string(clip_count) + " clips";
+           rig::counted(static_cast<size_t>(clip_count), "clip", "clips");
   session->set_scheme(args.scheme);
   session->set_candidates(args.candidates);
   session->set_view_mode(args.view);

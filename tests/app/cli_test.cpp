@@ -219,6 +219,13 @@ TEST(Cli, HelpAndOptionsFollowTheTables) {
   EXPECT_NE(bad.err.find("--skinning: 'nope' is not one of {"), std::string::npos) << bad.err;
 }
 
+// The out-of-range clip message counts in words that agree ("has 1 clip", not "1 clips").
+TEST(Cli, AnOutOfRangeClipIsCountedInTheSingular) {
+  const Outcome r = rigscope("render demo:arm --output /tmp/rigscope_never.png --animation-index 3");
+  EXPECT_EQ(r.exit_code, 2);
+  EXPECT_NE(r.err.find("'demo:arm' has 1 clip\n"), std::string::npos) << r.err;
+}
+
 TEST(Cli, RenderRefusesBadArgumentsAndAMissingDisplayWithOneLine) {
   const std::string out = testing::TempDir() + "/rigscope_never.png";
   for (const std::string& args :
