@@ -4,6 +4,7 @@ add_library(rigscope_rig STATIC
   rig/clip.cpp
   rig/demo_rig.cpp
   rig/diagnostics.cpp
+  rig/euler.cpp
   rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp

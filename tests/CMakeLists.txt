@@ -26,6 +26,7 @@ rigscope_test(rig_tests
     rig/clip_test.cpp
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
+    rig/euler_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp

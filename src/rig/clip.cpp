@@ -30,6 +30,18 @@ const char* to_string(Interpolation mode) {
   return "?";
 }
 
+const char* to_string(Channel channel) {
+  switch (channel) {
+    case Channel::kTranslation:
+      return "translation";
+    case Channel::kRotation:
+      return "rotation";
+    case Channel::kScale:
+      return "scale";
+  }
+  return "?";
+}
+
 double effective_ticks_per_second(double raw) {
   return (std::isfinite(raw) && raw > 0.0) ? raw : 25.0;
 }

@@ -31,12 +31,23 @@ struct Track {
   Interpolation interpolation = Interpolation::kLinear;
 };
 
+// The three channels of a joint, in the order of JointChannels' tracks.
+enum class Channel : uint8_t { kTranslation, kRotation, kScale };
+inline constexpr int kChannelCount = 3;
+
+// Returns "translation", "rotation" or "scale".
+const char* to_string(Channel channel);
+
 // The three tracks of one joint. Extrapolation is per joint as in Assimp's aiNodeAnim.
 struct JointChannels {
   Track translation, rotation, scale;
   Extrapolation pre = Extrapolation::kDefault;
   Extrapolation post = Extrapolation::kDefault;
   bool animated() const { return translation.count + rotation.count + scale.count > 0; }
+  // The track of `channel`.
+  const Track& track(Channel channel) const {
+    return channel == Channel::kTranslation ? translation : channel == Channel::kRotation ? rotation : scale;
+  }
 };
 
 // One animation. Key times are in seconds from the clip start, ascending within each track
@@ -60,6 +71,14 @@ struct Clip {
   std::vector<glm::vec3> translation_in_tangents, translation_out_tangents;
   std::vector<glm::quat> rotation_in_tangents, rotation_out_tangents;
   std::vector<glm::vec3> scale_in_tangents, scale_out_tangents;
+
+  // The key times (seconds) of every track of `channel`; a track's keys are
+  // times_s(channel)[track.first .. track.first + track.count).
+  const std::vector<float>& times_s(Channel channel) const {
+    return channel == Channel::kTranslation ? translation_times_s
+           : channel == Channel::kRotation  ? rotation_times_s
+                                            : scale_times_s;
+  }
 
   // Number of joints with at least one animated track.
   int channel_count() const;

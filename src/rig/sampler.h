@@ -54,6 +54,10 @@ struct JointProbe {
   bool animated = false;
   ChannelProbe translation, rotation, scale;
   Transform local;
+  // The probe of `c`.
+  const ChannelProbe& channel(Channel c) const {
+    return c == Channel::kTranslation ? translation : c == Channel::kRotation ? rotation : scale;
+  }
 };
 
 // Samples joint `joint` of `skeleton` in `clip` at clip time `time_s` (seconds, see clip_time)

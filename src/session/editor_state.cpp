@@ -4,6 +4,7 @@
 #include <cmath>
 #include <cstdio>
 
+#include "rig/euler.h"
 #include "rig/sampler.h"
 
 namespace session {
@@ -154,7 +155,7 @@ void refresh_curves(EditorState* s) {
   for (int i = 0; i < n; ++i) {
     const float t = c->duration_s * static_cast<float>(i) / static_cast<float>(n - 1);
     const rig::JointProbe p = rig::probe_joint(*c, s->session.rig().skeleton, joint, t);
-    const glm::vec3 euler = glm::degrees(glm::eulerAngles(p.local.rotation));
+    const glm::vec3 euler = rig::euler_xyz_degrees(p.local.rotation);
     const glm::vec3 values[3] = {p.local.translation, euler, p.local.scale};
     for (int ch = 0; ch < 3; ++ch)
       for (int k = 0; k < 3; ++k) s->curves[static_cast<size_t>((ch * 3 + k) * n + i)] = values[ch][k];
@@ -183,6 +184,22 @@ void selected_key_times(const EditorState& s, std::vector<float>* out) {
   add(j.scale, c->scale_times_s);
   std::sort(out->begin(), out->end());
   out->erase(std::unique(out->begin(), out->end()), out->end());
+}
+
+KeyTimes channel_key_times(const EditorState& s, rig::Channel channel) {
+  const rig::Clip* c = s.session.current_clip();
+  const int joint = s.selected_joint();
+  if (!c || joint < 0 || joint >= static_cast<int>(c->joints.size())) return {};
+  const rig::Track& t = c->joints[static_cast<size_t>(joint)].track(channel);
+  if (t.count == 0) return {};
+  return {c->times_s(channel).data() + t.first, static_cast<int>(t.count)};
+}
+
+void jump_to_channel_key(EditorState* s, rig::Channel channel, int key) {
+  const KeyTimes keys = channel_key_times(*s, channel);
+  if (key < 0 || key >= keys.count) return;
+  s->playback.set_playing(false);
+  s->playback.set_time(keys.times_s[key], s->session.current_clip()->duration_s);
 }
 
 }  // namespace session

@@ -8,6 +8,7 @@
 #include <vector>
 
 #include "render/orbit_camera.h"
+#include "rig/clip.h"
 #include "session/async_loader.h"
 #include "session/inspect_report.h"
 #include "session/playback.h"
@@ -130,5 +131,22 @@ void refresh_key_times(EditorState* state);
 // The key times (seconds) of the selected joint in the current clip, sorted and unique, into
 // `out` (cleared; storage reused).
 void selected_key_times(const EditorState& state, std::vector<float>* out);
+
+// The key times of one channel of one joint: `count` times in seconds, ascending, at `times_s`.
+struct KeyTimes {
+  const float* times_s = nullptr;
+  int count = 0;
+};
+
+// The key times of channel `channel` of the selected joint in the current clip: a view into the
+// clip's own key array, valid until the rig or the clip changes, so that reading it every frame
+// neither copies nor allocates. Empty (count 0) when no joint is selected, no clip plays or the
+// channel has no keys.
+KeyTimes channel_key_times(const EditorState& state, rig::Channel channel);
+
+// Moves the playback time to key `key` (0: the channel's first) of channel `channel` of the
+// selected joint in the current clip, and pauses so that the key's pose stays (a click on a key
+// marker in the Joint panel). Nothing when there is no such key, joint or clip.
+void jump_to_channel_key(EditorState* state, rig::Channel channel, int key);
 
 }  // namespace session

@@ -51,3 +51,31 @@ TEST(ClipValidate, RejectsBadInput) {
 }
 
 }  // namespace
+
+namespace channels {
+
+// A channel names its track and its key times: the keys of joint 1's rotation are found through
+// Channel::kRotation alone, apart from the other channels' and joints'.
+TEST(ClipChannels, AChannelNamesItsTrackAndKeyTimes) {
+  rig::Clip c = fixture::empty_clip(2, 2.0f);
+  fixture::key_rotation(&c, 0, {0.0f, 2.0f}, {glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0)});
+  fixture::key_rotation(&c, 1, {0.5f, 1.0f, 1.5f},
+                        {glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0), glm::quat(1, 0, 0, 0)});
+  fixture::key_translation(&c, 1, {0.25f}, {glm::vec3(1)});
+  const rig::JointChannels& j = c.joints[1];
+  EXPECT_EQ(&j.track(rig::Channel::kTranslation), &j.translation);
+  EXPECT_EQ(&j.track(rig::Channel::kRotation), &j.rotation);
+  EXPECT_EQ(&j.track(rig::Channel::kScale), &j.scale);
+  EXPECT_EQ(&c.times_s(rig::Channel::kRotation), &c.rotation_times_s);
+  const rig::Track& r = j.track(rig::Channel::kRotation);
+  ASSERT_EQ(r.count, 3u);
+  const float* t = c.times_s(rig::Channel::kRotation).data() + r.first;
+  EXPECT_EQ(std::vector<float>(t, t + r.count), (std::vector<float>{0.5f, 1.0f, 1.5f}));
+  EXPECT_EQ(c.times_s(rig::Channel::kTranslation)[j.track(rig::Channel::kTranslation).first], 0.25f);
+  EXPECT_EQ(j.track(rig::Channel::kScale).count, 0u);
+  EXPECT_STREQ(rig::to_string(rig::Channel::kTranslation), "translation");
+  EXPECT_STREQ(rig::to_string(rig::Channel::kRotation), "rotation");
+  EXPECT_STREQ(rig::to_string(rig::Channel::kScale), "scale");
+}
+
+}  // namespace channels

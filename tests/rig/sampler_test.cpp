@@ -221,4 +221,17 @@ TEST(SampleMethod, EveryMethodHasAName) {
     EXPECT_STRNE(rig::to_string(static_cast<rig::SampleMethod>(m)), "?");
 }
 
+// JointProbe::channel gives the probe of each channel, in the order of rig::Channel.
+TEST(Probe, ChannelNamesEachChannelsProbe) {
+  rig::Skeleton skeleton = fixture::chain(1);
+  rig::Clip clip = fixture::empty_clip(1, 1.0f);
+  fixture::key_rotation(&clip, 0, {0.0f, 1.0f}, {glm::quat(1, 0, 0, 0), glm::angleAxis(1.0f, kZ)});
+  const rig::JointProbe p = rig::probe_joint(clip, skeleton, 0, 0.5f);
+  EXPECT_EQ(&p.channel(rig::Channel::kTranslation), &p.translation);
+  EXPECT_EQ(&p.channel(rig::Channel::kRotation), &p.rotation);
+  EXPECT_EQ(&p.channel(rig::Channel::kScale), &p.scale);
+  EXPECT_EQ(p.channel(rig::Channel::kRotation).method, rig::SampleMethod::kSlerp);
+  EXPECT_EQ(p.channel(rig::Channel::kTranslation).method, rig::SampleMethod::kRest);
+}
+
 }  // namespace

@@ -245,3 +245,79 @@ TEST(EditorState, SwitchingTheClipRefreshesPlaybackKeysAndCurves) {
 }
 
 }  // namespace clips
+
+namespace channel_keys {
+
+std::vector<float> as_vector(const session::KeyTimes& k) {
+  return k.count ? std::vector<float>(k.times_s, k.times_s + k.count) : std::vector<float>();
+}
+
+// Each channel's keys of the selected joint, together, are the joint's key times (the Timeline's
+// ticks); a channel without keys, no selection and no clip give none.
+TEST(EditorState, ChannelKeyTimesAreTheSelectedJointsKeysPerChannel) {
+  const std::string model = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  std::vector<std::string> sources = {"demo:arm"};
+  if (std::filesystem::exists(model)) sources.push_back(model);
+  for (const std::string& source : sources) {
+    SCOPED_TRACE(source);
+    session::EditorState s;
+    load(&s, source);
+    ASSERT_TRUE(s.session.loaded());
+    for (int c = 0; c < rig::kChannelCount; ++c) EXPECT_EQ(session::channel_key_times(s, rig::Channel(c)).count, 0);
+    bool some_channel_keyed = false;
+    for (int j = 0; j < s.session.rig().skeleton.joint_count(); ++j) {
+      session::select_joint(&s, j);
+      std::vector<float> together;
+      for (int c = 0; c < rig::kChannelCount; ++c) {
+        const std::vector<float> keys = as_vector(session::channel_key_times(s, rig::Channel(c)));
+        EXPECT_TRUE(std::is_sorted(keys.begin(), keys.end()));
+        some_channel_keyed |= !keys.empty();
+        together.insert(together.end(), keys.begin(), keys.end());
+      }
+      std::sort(together.begin(), together.end());
+      together.erase(std::unique(together.begin(), together.end()), together.end());
+      std::vector<float> expected;
+      session::selected_key_times(s, &expected);
+      EXPECT_EQ(together, expected) << "joint " << j;
+    }
+    EXPECT_TRUE(some_channel_keyed);
+    session::switch_clip(&s, -1);
+    for (int c = 0; c < rig::kChannelCount; ++c) EXPECT_EQ(session::channel_key_times(s, rig::Channel(c)).count, 0);
+  }
+  // The arm's elbow turns: its rotation has keys, its translation and scale rest.
+  session::EditorState arm;
+  load(&arm, "demo:arm");
+  session::select_joint(&arm, 1);
+  EXPECT_GT(session::channel_key_times(arm, rig::Channel::kRotation).count, 2);
+  EXPECT_EQ(session::channel_key_times(arm, rig::Channel::kTranslation).count, 0);
+  EXPECT_EQ(session::channel_key_times(arm, rig::Channel::kScale).count, 0);
+}
+
+// A click on a key marker: the time becomes the key's and playback pauses; a key that is not
+// there changes nothing.
+TEST(EditorState, JumpingToAChannelKeySetsItsTimeAndPauses) {
+  session::EditorState s;
+  load(&s, "demo:arm");
+  session::select_joint(&s, 1);
+  const session::KeyTimes keys = session::channel_key_times(s, rig::Channel::kRotation);
+  ASSERT_GT(keys.count, 10);
+  s.playback.set_playing(true);
+  s.playback.update(0.3f, s.session.current_clip()->duration_s);
+  session::jump_to_channel_key(&s, rig::Channel::kRotation, 7);
+  EXPECT_EQ(s.playback.time_s(), keys.times_s[7]);
+  EXPECT_GT(s.playback.time_s(), 0.0f);
+  EXPECT_FALSE(s.playback.playing());
+  s.playback.set_playing(true);
+  for (int bad : {-1, keys.count}) {
+    session::jump_to_channel_key(&s, rig::Channel::kRotation, bad);
+    EXPECT_EQ(s.playback.time_s(), keys.times_s[7]) << bad;
+    EXPECT_TRUE(s.playback.playing()) << bad;
+  }
+  session::jump_to_channel_key(&s, rig::Channel::kTranslation, 0);  // the elbow's translation rests
+  EXPECT_TRUE(s.playback.playing());
+  session::select_joint(&s, -1);
+  session::jump_to_channel_key(&s, rig::Channel::kRotation, 3);
+  EXPECT_EQ(s.playback.time_s(), keys.times_s[7]);
+}
+
+}  // namespace channel_keys
