@@ -117,6 +117,7 @@ add_library(rigscope_ui STATIC
   ui/help_panel.cpp
   ui/layout.cpp
   ui/joint_inspector_panel.cpp
+  ui/joint_plot.cpp
   ui/scene_panel.cpp
   ui/skeleton_panel.cpp
   ui/timeline_panel.cpp

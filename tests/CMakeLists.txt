@@ -82,6 +82,7 @@ add_dependencies(session_tests rigscope-import)
 
 rigscope_test(ui_tests
   SOURCES
+    ui/joint_plot_test.cpp
     ui/layout_test.cpp
   LIBS rigscope_ui)
 
@@ -118,7 +119,8 @@ target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTe
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
   RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
   RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}")
+  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}"
+  RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -143,6 +145,9 @@ rigscope_render_test(EditorInput.*)
 add_test(NAME render.EditorLayout.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)
 set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
+add_test(NAME render.EditorJoint.*
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorJoint.*)
+set_tests_properties(render.EditorJoint.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 

@@ -4,15 +4,43 @@
 #include <imgui_internal.h>
 #include <nlohmann/json.hpp>
 
+#include "ui/panels.h"
+
 namespace app {
+
+namespace {
+
+// Whether `panel` or a child window inside it (a table's scrolling region) shows a horizontal
+// scrollbar or holds content wider than its visible width: what a user would scroll sideways for.
+bool overflows_x(const ImGuiWindow* panel) {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  for (const ImGuiWindow* w : g.Windows) {
+    if (w->RootWindow != panel || !w->Active) continue;
+    if (w->ScrollbarX || w->ContentSize.x > w->ContentRegionRect.GetWidth() + 0.5f) return true;
+  }
+  return false;
+}
+
+}  // namespace
 
 std::string editor_report_json(const session::EditorState& s, int frames, const ui::Rect& viewport, int window_width,
                                int window_height) {
   using nlohmann::json;
   json panels = json::object();
+  json overflow = json::array();
   for (const char* name : {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help"}) {
     const ImGuiWindow* w = ImGui::FindWindowByName(name);
-    if (w && w->Active) panels[name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+    if (!w || !w->Active) continue;
+    panels[name] = {w->Pos.x, w->Pos.y, w->Size.x, w->Size.y};
+    if (overflows_x(w)) overflow.push_back(name);
+  }
+  json plots = json::object();
+  for (int c = 0; c < rig::kChannelCount; ++c) {
+    const ui::PlotGeometry& p = ui::joint_panel_plot(static_cast<rig::Channel>(c));
+    if (!p.visible) continue;
+    plots[rig::to_string(static_cast<rig::Channel>(c))] = {{"rect", {p.rect.x, p.rect.y, p.rect.width, p.rect.height}},
+                                                           {"time_axis", {p.time0_x, p.time1_x}},
+                                                           {"marker_y", p.marker_y}};
   }
   const bool loaded = s.session.loaded();
   const rig::Skeleton* skeleton = loaded ? &s.session.rig().skeleton : nullptr;
@@ -22,6 +50,8 @@ std::string editor_report_json(const session::EditorState& s, int frames, const 
       {"window", {window_width, window_height}},
       {"viewport", {viewport.x, viewport.y, viewport.width, viewport.height}},
       {"panels", panels},
+      {"overflow_x", overflow},
+      {"joint_plots", plots},
       {"selected_joint",
        skeleton && s.selected_joint() >= 0 ? json(skeleton->names[static_cast<size_t>(s.selected_joint())]) : json()},
       {"picked", s.picked.mesh >= 0 ? json{{"mesh", s.picked.mesh}, {"vertex", s.picked.vertex}} : json()},

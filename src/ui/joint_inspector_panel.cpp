@@ -1,10 +1,14 @@
+#include <algorithm>
+#include <array>
+#include <cmath>
 #include <cstdio>
-#include <string>
 
 #include <imgui.h>
 
+#include "rig/euler.h"
 #include "rig/sampler.h"
 #include "session/editor_state.h"
+#include "ui/joint_plot.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 
@@ -12,116 +16,197 @@ namespace ui {
 
 namespace {
 
-// Cells are formatted into a stack buffer, not std::string: a frame allocates nothing.
-using Cell = char[96];
+// Text is formatted into stack buffers, never std::string: a frame allocates nothing.
+using Text = char[96];
 
-void vec_text(const glm::vec4& v, bool rotation, Cell out) {
-  if (rotation) {
-    std::snprintf(out, sizeof(Cell), "(%.3f, %.3f, %.3f, %.3f)", v.x, v.y, v.z, v.w);
-  } else {
-    std::snprintf(out, sizeof(Cell), "(%.3f, %.3f, %.3f)", v.x, v.y, v.z);
-  }
+// Where each channel's plot was drawn in the last frame (joint_panel_plot).
+std::array<PlotGeometry, rig::kChannelCount> g_plots;
+
+// The label column of a block: wide enough for its longest label, "XYZ deg".
+float label_width() {
+  return ImGui::CalcTextSize("XYZ deg ").x;
 }
 
-void key_text(int index, float time_s, Cell out) {
-  if (index < 0) {
-    std::snprintf(out, sizeof(Cell), "-");
-  } else {
-    std::snprintf(out, sizeof(Cell), "#%d at %.4f s", index, time_s);
+// `v` with as many decimals (at most `decimals`) as fit `width` pixels.
+void fit_number(float v, int decimals, float width, Text out) {
+  for (int d = decimals; d >= 0; --d) {
+    std::snprintf(out, sizeof(Text), "%.*f", d, v);
+    if (ImGui::CalcTextSize(out).x <= width) return;
   }
+  std::snprintf(out, sizeof(Text), "%.2g", v);
 }
 
-// One row of the probe table: a property of the T, R and S channels side by side.
-template <class Fn>
-void probe_row(const char* label, const rig::JointProbe& p, Fn cell) {
-  ImGui::TableNextRow();
-  ImGui::TableNextColumn();
+// One line of a block: `label` in a column `label_w` wide, then `n` numbers (or `n` strings when
+// `v` is null) right-aligned in the first `n` of `grid` equal columns that share the rest of the
+// content width, so that the line never reaches past the panel's edge.
+void columns_row(const char* label, const float* v, const char* const* strings, int n, int grid, int decimals, bool dim,
+                 float label_w) {
+  const float start = ImGui::GetCursorPosX();
+  const float column =
+      std::max(1.0f, std::floor((ImGui::GetContentRegionAvail().x - label_w) / static_cast<float>(grid)));
+  if (dim) ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
   ImGui::TextUnformatted(label);
-  const rig::ChannelProbe* channels[3] = {&p.translation, &p.rotation, &p.scale};
-  for (int k = 0; k < 3; ++k) {
-    ImGui::TableNextColumn();
-    Cell text;
-    cell(*channels[k], k == 1, text);
-    ImGui::TextUnformatted(text);
+  for (int i = 0; i < n; ++i) {
+    Text cell;
+    if (v) {
+      fit_number(v[i], decimals, column - 6.0f, cell);
+    } else {
+      std::snprintf(cell, sizeof cell, "%s", strings[i]);
+    }
+    const float w = ImGui::CalcTextSize(cell).x;
+    ImGui::SameLine();
+    ImGui::SetCursorPosX(start + label_w + column * static_cast<float>(i + 1) - w);
+    ImGui::TextUnformatted(cell);
   }
+  if (dim) ImGui::PopStyleColor();
+}
+
+void number_row(const char* label, const float* v, int n, int decimals = 3, int grid = 0) {
+  columns_row(label, v, nullptr, n, grid > 0 ? grid : n, decimals, false, label_width());
+}
+
+// The column heads of a block's vectors: x y z, and w for a quaternion.
+void heading_row(int n) {
+  static const char* const kNames[4] = {"x", "y", "z", "w"};
+  columns_row("", nullptr, kNames, n, n, 0, true, label_width());
+}
+
+// `label` in the label column, then free text.
+void text_row(const char* label, const char* text) {
+  const float start = ImGui::GetCursorPosX();
+  ImGui::TextUnformatted(label);
+  ImGui::SameLine();
+  ImGui::SetCursorPosX(start + label_width());
+  ImGui::TextUnformatted(text);
+}
+
+void key_row(const char* label, int index, float time_s) {
+  Text text;
+  if (index < 0) {
+    std::snprintf(text, sizeof text, "-");
+  } else {
+    std::snprintf(text, sizeof text, "#%d at %.4f s", index, time_s);
+  }
+  text_row(label, text);
+}
+
+constexpr const char* kChannelTitle[rig::kChannelCount] = {"Translation", "Rotation", "Scale"};
+constexpr const char* kChannelLetter[rig::kChannelCount] = {"T", "R", "S"};
+constexpr const char* kPlotTitle[rig::kChannelCount] = {"T", "R (deg)", "S"};
+
+// One channel's block: its method, the keys around the time with their values, the factors, the
+// negation (rotation), the result (rotation: the quaternion and XYZ Euler degrees) and, for a
+// channel with keys, its plot. A block's lines depend on the joint and clip only, not on the time,
+// so playing never moves the plot under the cursor.
+void channel_block(session::EditorState& s, const rig::Clip& clip, int channel, const rig::ChannelProbe& p,
+                   float clip_time_s) {
+  const rig::Channel ch = static_cast<rig::Channel>(channel);
+  const bool rotation = ch == rig::Channel::kRotation;
+  const int n = rotation ? 4 : 3;
+  const session::KeyTimes keys = session::channel_key_times(s, ch);
+  Text title;
+  if (keys.count > 0) {
+    std::snprintf(title, sizeof title, "%s: %s, %d key%s###%s", kChannelTitle[channel], rig::to_string(p.method),
+                  keys.count, keys.count == 1 ? "" : "s", kChannelLetter[channel]);
+  } else {
+    std::snprintf(title, sizeof title, "%s: %s (no keys)###%s", kChannelTitle[channel], rig::to_string(p.method),
+                  kChannelLetter[channel]);
+  }
+  if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
+  ImGui::PushID(channel);
+  heading_row(n);
+  const float* before = &p.value_before.x;
+  const float* after = &p.value_after.x;
+  if (keys.count > 0) {
+    key_row("before", p.key_before, p.time_before_s);
+    number_row("", before, n);
+    key_row("after", p.key_after, p.time_after_s);
+    number_row("", after, n);
+    Text factor;
+    std::snprintf(factor, sizeof factor, "%.4f used, %.4f raw", p.factor, p.factor_raw);
+    text_row("factor", factor);
+    if (rotation) text_row("negated", p.negated ? "yes (shorter arc)" : "no");
+  }
+  number_row("result", &p.result.x, n);
+  if (rotation) {
+    const glm::vec3 euler = rig::euler_xyz_degrees(glm::quat(p.result.w, p.result.x, p.result.y, p.result.z));
+    number_row("XYZ deg", &euler.x, 3, 2, 4);  // under the quaternion's x, y, z
+  }
+  if (keys.count > 0) {
+    const int samples = session::EditorState::kCurveSamples;
+    ChannelPlot plot;
+    for (int k = 0; k < 3; ++k) plot.samples[k] = s.curves.data() + static_cast<size_t>((channel * 3 + k) * samples);
+    plot.sample_count = samples;
+    plot.keys = keys;
+    plot.duration_s = clip.duration_s;
+    plot.time_s = clip_time_s;
+    plot.key_before = p.key_before;
+    plot.key_after = p.key_after;
+    plot.title = kPlotTitle[channel];
+    const PlotEvent e = draw_channel_plot("plot", plot, 72.0f, &g_plots[static_cast<size_t>(channel)]);
+    if (e.clicked_key >= 0) session::jump_to_channel_key(&s, ch, e.clicked_key);
+    if (e.hovered_key >= 0) {
+      ImGui::SetTooltip("%s key #%d at %.4f s\nclick: go to this key", kChannelTitle[channel], e.hovered_key,
+                        keys.times_s[e.hovered_key]);
+    } else if (e.hovered) {
+      // The exact value under the cursor, sampled as playback samples it, not the plotted points.
+      const rig::JointProbe at = rig::probe_joint(clip, s.session.rig().skeleton, s.selected_joint(), e.hovered_time_s);
+      glm::vec3 v = at.local.translation;
+      if (rotation) v = rig::euler_xyz_degrees(at.local.rotation);
+      if (ch == rig::Channel::kScale) v = at.local.scale;
+      ImGui::SetTooltip("%.4f s\nx %.4f\ny %.4f\nz %.4f%s", e.hovered_time_s, v.x, v.y, v.z,
+                        rotation ? "\n(XYZ Euler, degrees)" : "");
+    }
+  }
+  ImGui::PopID();
 }
 
 void matrix(const char* label, const glm::mat4& m) {
-  ImGui::TextUnformatted(label);
-  for (int r = 0; r < 4; ++r) ImGui::Text("  %10.4f %10.4f %10.4f %10.4f", m[0][r], m[1][r], m[2][r], m[3][r]);
+  ImGui::TextWrapped("%s", label);
+  for (int r = 0; r < 4; ++r) {
+    const float row[4] = {m[0][r], m[1][r], m[2][r], m[3][r]};
+    columns_row("", row, nullptr, 4, 4, 4, false, 0.0f);  // the whole width for the four columns
+  }
 }
 
 }  // namespace
 
+const PlotGeometry& joint_panel_plot(rig::Channel channel) {
+  return g_plots[static_cast<size_t>(channel)];
+}
+
 void draw_joint_inspector_panel(session::EditorState& s) {
+  for (PlotGeometry& g : g_plots) g = PlotGeometry{};
   if (!place_next(Slot::kJoint)) return;
   ImGui::Begin("Joint", nullptr, kPanelFlags);
   const int j = s.selected_joint();
   if (!s.session.loaded() || j < 0) {
-    ImGui::TextDisabled("Select a joint in the viewport or the Skeleton panel.");
+    ImGui::TextWrapped("Select a joint in the viewport or the Skeleton panel.");
     ImGui::End();
     return;
   }
   const rig::Rig& r = s.session.rig();
-  ImGui::Text("%s (joint %d, parent %s)%s", r.skeleton.names[j].c_str(), j,
-              r.skeleton.parents[j] < 0 ? "none" : r.skeleton.names[r.skeleton.parents[j]].c_str(),
-              r.skeleton.is_bone(j) ? "" : ", binds no vertex");
+  const int parent = r.skeleton.parents[static_cast<size_t>(j)];
+  ImGui::TextWrapped("%s (joint %d, parent %s)%s", r.skeleton.names[static_cast<size_t>(j)].c_str(), j,
+                     parent < 0 ? "none" : r.skeleton.names[static_cast<size_t>(parent)].c_str(),
+                     r.skeleton.is_bone(j) ? "" : ", binds no vertex");
   const rig::Clip* c = s.session.current_clip();
-  if (c && !s.bind_pose) {
+  if (!c) {
+    ImGui::TextWrapped("No clip: the joint keeps its rest transform.");
+  } else if (s.bind_pose) {
+    ImGui::TextWrapped("Bind pose shown: the clip is not sampled.");
+  } else {
     const float t = rig::clip_time(*c, s.playback.time_s(), s.playback.loop());
     const rig::JointProbe probe = rig::probe_joint(*c, r.skeleton, j, t);
-    if (!probe.animated) ImGui::TextDisabled("not animated in this clip: its rest transform is used");
-    const char* interp[] = {"linear", "step", "cubic spline"};
-    const rig::JointChannels& ch = c->joints[static_cast<size_t>(j)];
-    ImGui::Text("interpolation T/R/S: %s / %s / %s", interp[static_cast<int>(ch.translation.interpolation)],
-                interp[static_cast<int>(ch.rotation.interpolation)], interp[static_cast<int>(ch.scale.interpolation)]);
-    const ImVec2 table_size(0.0f, ImGui::GetTextLineHeightWithSpacing() * 10.5f);
-    if (ImGui::BeginTable("probe", 4, ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_ScrollX,
-                          table_size)) {
-      for (const char* h : {"", "translation", "rotation (x, y, z, w)", "scale"}) ImGui::TableSetupColumn(h);
-      ImGui::TableHeadersRow();
-      using CP = const rig::ChannelProbe&;
-      probe_row("method", probe,
-                [](CP pr, bool, Cell out) { std::snprintf(out, sizeof(Cell), "%s", rig::to_string(pr.method)); });
-      probe_row("key before", probe, [](CP pr, bool, Cell out) { key_text(pr.key_before, pr.time_before_s, out); });
-      probe_row("value before", probe, [](CP pr, bool rot, Cell out) {
-        pr.key_before < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_before, rot, out);
-      });
-      probe_row("key after", probe, [](CP pr, bool, Cell out) { key_text(pr.key_after, pr.time_after_s, out); });
-      probe_row("value after", probe, [](CP pr, bool rot, Cell out) {
-        pr.key_after < 0 ? (void)std::snprintf(out, sizeof(Cell), "-") : vec_text(pr.value_after, rot, out);
-      });
-      probe_row("factor raw / used", probe, [](CP pr, bool, Cell out) {
-        std::snprintf(out, sizeof(Cell), "%.4f / %.4f", pr.factor_raw, pr.factor);
-      });
-      probe_row("negated", probe, [](CP pr, bool rot, Cell out) {
-        std::snprintf(out, sizeof(Cell), "%s", rot ? (pr.negated ? "yes" : "no") : "");
-      });
-      probe_row("result", probe, [](CP pr, bool rot, Cell out) { vec_text(pr.result, rot, out); });
-      ImGui::EndTable();
-    }
+    // The same words as the blocks' titles: what each channel's sample did at this time.
+    ImGui::TextWrapped("T %s, R %s, S %s", rig::to_string(probe.translation.method),
+                       rig::to_string(probe.rotation.method), rig::to_string(probe.scale.method));
+    if (!probe.animated) ImGui::TextWrapped("Not animated in this clip: its rest transform is used.");
     session::refresh_curves(&s);
-    const int n = session::EditorState::kCurveSamples;
-    const char* names[3] = {"T", "R (deg)", "S"};
-    const float marker = c->duration_s > 0.0f ? t / c->duration_s : 0.0f;
-    for (int channel = 0; channel < 3; ++channel) {
-      for (int k = 0; k < 3; ++k) {
-        ImGui::PushID(channel * 3 + k);
-        const char axis[3] = {'x', 'y', 'z'};
-        char label[32];
-        std::snprintf(label, sizeof label, "%s.%c", names[channel], axis[k]);
-        const float width = ImGui::GetContentRegionAvail().x - 80.0f;
-        ImGui::PlotLines(label, s.curves.data() + static_cast<size_t>((channel * 3 + k) * n), n, 0, nullptr, FLT_MAX,
-                         FLT_MAX, ImVec2(width, 36.0f));
-        // The item rectangle includes the label: the plot itself is the first `width` pixels.
-        const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-        const float x = lo.x + width * marker;
-        ImGui::GetWindowDrawList()->AddLine(ImVec2(x, lo.y), ImVec2(x, hi.y), IM_COL32(255, 140, 20, 255));
-        ImGui::PopID();
-      }
-    }
+    for (int channel = 0; channel < rig::kChannelCount; ++channel)
+      channel_block(s, *c, channel, probe.channel(static_cast<rig::Channel>(channel)), t);
   }
-  if (ImGui::CollapsingHeader("matrices")) {
+  if (ImGui::CollapsingHeader("Matrices")) {
     matrix("local", s.session.pose().local()[static_cast<size_t>(j)]);
     matrix("model", s.session.pose().model()[static_cast<size_t>(j)]);
     matrix("skinning (model x inverse bind)", s.session.pose().skinning()[static_cast<size_t>(j)]);

@@ -6,6 +6,9 @@
 
 #include <cstddef>
 
+#include "rig/clip.h"
+#include "ui/joint_plot.h"
+
 namespace session {
 struct EditorState;
 }
@@ -22,9 +25,16 @@ void draw_weights_panel(session::EditorState& state);
 void draw_skeleton_panel(session::EditorState& state);
 // Clip choice, play/pause, loop, speed, the scrub bar with the selected joint's key ticks.
 void draw_timeline_panel(session::EditorState& state);
-// Per channel of the selected joint at the current time: keys, factors, method, result; its
-// matrices; and a plot of each channel over the clip.
+// The selected joint at the current time, in a column as narrow as 260 pixels: a line with each
+// channel's sampling method, then per channel (T, R, S) a block with the method, the keys before
+// and after (index, time, value), the raw and used factor, the negation (rotation) and the result
+// (rotation also in XYZ Euler degrees), and a plot of the channel over the clip whose key markers
+// jump to their key when clicked; its local, model and skinning matrices.
 void draw_joint_inspector_panel(session::EditorState& state);
+// Where draw_joint_inspector_panel drew the plot of `channel` in the last frame (for the editor
+// report); not visible when it drew none (no joint, no keys, a closed block) or it was scrolled
+// out of sight.
+const PlotGeometry& joint_panel_plot(rig::Channel channel);
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.
 void draw_vertex_inspector_panel(session::EditorState& state);
 // The display toggles (bones, x-ray, wireframe, grid, bind pose), camera views and the help button.

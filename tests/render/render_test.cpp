@@ -30,6 +30,7 @@
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
 #include "session/camera_view.h"
+#include "session/rig_source.h"
 #include "ui/layout.h"
 
 namespace {
@@ -426,6 +427,75 @@ TEST(EditorLayout, ASplitterDragMovesTheViewsEdge) {
   ASSERT_TRUE(after.is_object());
   EXPECT_NEAR(rect_of(after["viewport"]).x, view.x + 80.0f, 2.0f);
   EXPECT_TRUE(after["picked"].is_null());  // a splitter drag is not a pick
+}
+
+// The Joint panel fits its column: at 1280 x 720 and 1600 x 1000, with a joint of CesiumMan
+// selected (translation, rotation and scale keyed), nothing in it is wider than the panel and no
+// table inside it scrolls sideways (the report's "overflow_x"); a click on a key marker of the
+// rotation plot moves the time to that key, read from the model, and pauses.
+TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
+  const std::string model = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
+  if (!std::filesystem::exists(model)) GTEST_SKIP() << model << " is absent";
+  io::LoadResult loaded = session::load_source(model);
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  const rig::Rig& rig = *loaded.rig;
+  ASSERT_FALSE(rig.clips.empty());
+  const rig::Clip& clip = rig.clips[0];
+  // The first joint whose three channels all have keys, so that every block is a full one.
+  int joint = -1;
+  for (int j = 0; j < rig.skeleton.joint_count() && joint < 0; ++j) {
+    const rig::JointChannels& c = clip.joints[static_cast<size_t>(j)];
+    if (c.translation.count > 2 && c.rotation.count > 2 && c.scale.count > 2) joint = j;
+  }
+  ASSERT_GE(joint, 0);
+  const std::string name = rig.skeleton.names[static_cast<size_t>(joint)];
+  const std::string args = "--joint '" + name + "' --window-size ";
+
+  for (const char* size : {"1600,1000", "1280,720"}) {
+    // Frames count from the start, the script's from the model's first: 12 leave the panel a few
+    // frames with the model to settle (ImGui sizes a window's content one frame late).
+    const nlohmann::json r = run_script(model, "", 12, args + size);
+    ASSERT_TRUE(r.is_object());
+    SCOPED_TRACE(size);
+    EXPECT_EQ(r["selected_joint"], name);
+    ASSERT_TRUE(r["panels"].contains("Joint"));
+    for (const auto& panel : r["overflow_x"]) EXPECT_NE(panel, "Joint") << r["overflow_x"].dump();
+  }
+
+  // Scroll the panel down until the rotation plot is in view.
+  const nlohmann::json first = run_script(model, "", 2, args + "1280,720");
+  ASSERT_TRUE(first.is_object());
+  const ui::Rect panel = rect_of(first["panels"]["Joint"]);
+  const std::string inside =
+      std::to_string(panel.x + panel.width / 2) + " " + std::to_string(panel.y + panel.height / 2);
+  std::string scroll;
+  nlohmann::json plot;
+  for (int notches = 0; notches <= 12 && plot.is_null(); notches += 2) {
+    scroll = "1 move " + inside + "\n2 scroll -" + std::to_string(notches) + "\n";
+    const nlohmann::json r = run_script(model, scroll, 12, args + "1280,720");
+    ASSERT_TRUE(r.is_object());
+    if (r["joint_plots"].contains("rotation")) plot = r["joint_plots"]["rotation"];
+    for (const auto& p : r["overflow_x"]) EXPECT_NE(p, "Joint") << "scrolled " << notches;
+  }
+  ASSERT_FALSE(plot.is_null()) << "the rotation plot never came into view";
+
+  // A key a third of the way in: neither the first nor one the playing time reaches by itself.
+  const rig::Track& track = clip.joints[static_cast<size_t>(joint)].rotation;
+  const int key = static_cast<int>(track.count / 3);
+  const float key_time_s = clip.rotation_times_s[track.first + static_cast<uint32_t>(key)];
+  const float x0 = plot["time_axis"][0].get<float>(), x1 = plot["time_axis"][1].get<float>();
+  const float x = x0 + (x1 - x0) * key_time_s / clip.duration_s;
+  const std::string marker = std::to_string(x) + " " + std::to_string(plot["marker_y"].get<float>());
+  const nlohmann::json clicked =
+      run_script(model, scroll + "3 move " + marker + "\n4 click left\n", 14, args + "1280,720 --play");
+  ASSERT_TRUE(clicked.is_object());
+  EXPECT_NEAR(clicked["time_s"].get<double>(), key_time_s, 1e-5);
+  EXPECT_FALSE(clicked["playing"].get<bool>());
+  // The same run without the click keeps playing, elsewhere than the key.
+  const nlohmann::json played = run_script(model, scroll + "3 move " + marker + "\n", 14, args + "1280,720 --play");
+  ASSERT_TRUE(played.is_object());
+  EXPECT_TRUE(played["playing"].get<bool>());
+  EXPECT_GT(std::abs(played["time_s"].get<double>() - key_time_s), 1e-3);
 }
 
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
