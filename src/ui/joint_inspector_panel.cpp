@@ -27,13 +27,26 @@ float label_width() {
   return ImGui::CalcTextSize("XYZ deg ").x;
 }
 
-// `v` with as many decimals (at most `decimals`) as fit `width` pixels.
+// "%.*f" of `v`, without the sign of a value that prints as zero ("-0.000" is 0.000).
+void fixed(float v, int decimals, Text out) {
+  std::snprintf(out, sizeof(Text), "%.*f", decimals, v);
+  if (out[0] != '-') return;
+  for (const char* c = out + 1; *c; ++c)
+    if (*c != '0' && *c != '.') return;
+  std::snprintf(out, sizeof(Text), "%.*f", decimals, 0.0f);
+}
+
+// `v` with as many decimals (at most `decimals`) as fit `width` pixels; when none fits, the
+// narrower of no decimals and two significant digits (which clips rather than overflow).
 void fit_number(float v, int decimals, float width, Text out) {
   for (int d = decimals; d >= 0; --d) {
-    std::snprintf(out, sizeof(Text), "%.*f", d, v);
+    fixed(v, d, out);
     if (ImGui::CalcTextSize(out).x <= width) return;
   }
-  std::snprintf(out, sizeof(Text), "%.2g", v);
+  Text short_form;
+  std::snprintf(short_form, sizeof short_form, "%.2g", v);
+  if (ImGui::CalcTextSize(short_form).x < ImGui::CalcTextSize(out).x)
+    std::snprintf(out, sizeof(Text), "%s", short_form);
 }
 
 // One line of a block: `label` in a column `label_w` wide, then `n` numbers (or `n` strings when
@@ -71,13 +84,16 @@ void heading_row(int n) {
   columns_row("", nullptr, kNames, n, n, 0, true, label_width());
 }
 
-// `label` in the label column, then free text.
+// `label` in the label column, then free text, wrapped inside the value column when the panel is
+// narrower than the line.
 void text_row(const char* label, const char* text) {
   const float start = ImGui::GetCursorPosX();
   ImGui::TextUnformatted(label);
   ImGui::SameLine();
   ImGui::SetCursorPosX(start + label_width());
+  ImGui::PushTextWrapPos(0.0f);
   ImGui::TextUnformatted(text);
+  ImGui::PopTextWrapPos();
 }
 
 void key_row(const char* label, int index, float time_s) {
@@ -104,13 +120,23 @@ void channel_block(session::EditorState& s, const rig::Clip& clip, int channel, 
   const bool rotation = ch == rig::Channel::kRotation;
   const int n = rotation ? 4 : 3;
   const session::KeyTimes keys = session::channel_key_times(s, ch);
+  // The title as long as the header has room for: with the key count, without it, or the
+  // channel's letter alone (a header's label counts as content however narrow the panel is).
+  const float room = ImGui::GetContentRegionAvail().x - ImGui::GetFontSize() - 2.0f * ImGui::GetStyle().FramePadding.x;
+  const char* method = rig::to_string(p.method);
   Text title;
-  if (keys.count > 0) {
-    std::snprintf(title, sizeof title, "%s: %s, %d key%s###%s", kChannelTitle[channel], rig::to_string(p.method),
-                  keys.count, keys.count == 1 ? "" : "s", kChannelLetter[channel]);
-  } else {
-    std::snprintf(title, sizeof title, "%s: %s (no keys)###%s", kChannelTitle[channel], rig::to_string(p.method),
-                  kChannelLetter[channel]);
+  for (int form = 0; form < 3; ++form) {
+    if (form == 0 && keys.count > 0) {
+      std::snprintf(title, sizeof title, "%s: %s, %d key%s###%s", kChannelTitle[channel], method, keys.count,
+                    keys.count == 1 ? "" : "s", kChannelLetter[channel]);
+    } else if (form == 0) {
+      std::snprintf(title, sizeof title, "%s: %s (no keys)###%s", kChannelTitle[channel], method,
+                    kChannelLetter[channel]);
+    } else {
+      std::snprintf(title, sizeof title, "%s: %s###%s", form == 1 ? kChannelTitle[channel] : kChannelLetter[channel],
+                    method, kChannelLetter[channel]);
+    }
+    if (ImGui::CalcTextSize(title, nullptr, true).x <= room) break;
   }
   if (!ImGui::CollapsingHeader(title, ImGuiTreeNodeFlags_DefaultOpen)) return;
   ImGui::PushID(channel);

@@ -144,9 +144,11 @@ PlotEvent draw_channel_plot(const char* id, const ChannelPlot& plot, float heigh
 
   char text[32];
   const float line = ImGui::GetTextLineHeight();
-  std::snprintf(text, sizeof text, "%.5g", vmax);
+  // An end within rounding of zero (-1e-8 on an axis 0.7 long) is written as 0.
+  auto tidy = [&](float v) { return std::fabs(v) < 1e-5f * (vmax - vmin) ? 0.0f : v; };
+  std::snprintf(text, sizeof text, "%.5g", tidy(vmax));
   label(dl, ImVec2(lo.x + 3.0f, lo.y + 1.0f), text, kLabelColour);
-  std::snprintf(text, sizeof text, "%.5g", vmin);
+  std::snprintf(text, sizeof text, "%.5g", tidy(vmin));
   label(dl, ImVec2(lo.x + 3.0f, curve_bottom - line + 1.0f), text, kLabelColour);
   // The title and a legend, "x y z" in the components' colours, at the top right.
   float right = hi.x - 3.0f;

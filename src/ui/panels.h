@@ -25,7 +25,8 @@ void draw_weights_panel(session::EditorState& state);
 void draw_skeleton_panel(session::EditorState& state);
 // Clip choice, play/pause, loop, speed, the scrub bar with the selected joint's key ticks.
 void draw_timeline_panel(session::EditorState& state);
-// The selected joint at the current time, in a column as narrow as 260 pixels: a line with each
+// The selected joint at the current time, fitting the right column's default width (about 266
+// pixels of content at 1280x720) without sideways scrolling: a line with each
 // channel's sampling method, then per channel (T, R, S) a block with the method, the keys before
 // and after (index, time, value), the raw and used factor, the negation (rotation) and the result
 // (rotation also in XYZ Euler degrees), and a plot of the channel over the clip whose key markers

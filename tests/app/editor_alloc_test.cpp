@@ -3,6 +3,7 @@
 // Runs under xvfb-run (tests/CMakeLists.txt).
 
 #include <cstdlib>
+#include <fstream>
 #include <string>
 
 #include <gtest/gtest.h>
@@ -10,6 +11,7 @@
 
 #include "alloc_counter.h"
 #include "app/editor.h"
+#include "ui/panels.h"
 
 namespace {
 // ImGui allocates through its own functions (malloc by default): count those too.
@@ -60,6 +62,51 @@ TEST(EditorAllocation, PlayingFramesAllocateNothing) {
   EXPECT_EQ(allocations_over_frames("demo:mannequin", "thigh_l", render::ViewMode::kHeatmap, true), 0);
   EXPECT_EQ(allocations_over_frames("demo:arm", "", render::ViewMode::kShaded, false), 0);
   EXPECT_EQ(allocations_over_frames("demo:tentacle", "segment_150", render::ViewMode::kDominant, true), 0);
+}
+
+// Hovering a Joint plot draws its cursor line and a tooltip with the value sampled at the
+// cursor's time every frame: that allocates nothing either. A first run finds where the rotation
+// plot lies once the panel is scrolled to it; the counted run holds the cursor on its curves.
+TEST(EditorAllocation, HoveringAJointPlotAllocatesNothing) {
+  const std::string script = testing::TempDir() + "/rigscope_alloc_hover.txt";
+  const std::string scroll = "1 move 1130 400\n2 scroll -2\n";
+  std::ofstream(script, std::ios::trunc) << scroll;
+  app::EditorArgs find;
+  find.source = "demo:mannequin";
+  find.joint = "thigh_l";
+  find.width = 1280;
+  find.height = 720;
+  find.frames = 10;
+  find.script = script;
+  ui::PlotGeometry plot;
+  find.on_frame = [&](int) { plot = ui::joint_panel_plot(rig::Channel::kRotation); };
+  ASSERT_EQ(app::run_editor(find), 0);
+  ASSERT_TRUE(plot.visible) << "the rotation plot is not in view after the scroll";
+  const float x = plot.rect.x + 0.4f * plot.rect.width, y = plot.rect.y + 0.4f * plot.rect.height;
+  std::ofstream(script, std::ios::trunc) << scroll << "3 move " << x << " " << y << "\n";
+
+  ImGui::SetAllocatorFunctions(counted_imgui_alloc, counted_imgui_free, nullptr);
+  app::EditorArgs args = find;
+  args.frames = 170;
+  args.fixed_step_s = 1.0f / 60.0f;
+  args.play = true;
+  long counted = -1;
+  bool hovering = false;
+  args.on_frame = [&](int frame) {
+    if (frame == 130) {
+      const ImVec2 mouse = ImGui::GetIO().MousePos;
+      const ui::PlotGeometry& now = ui::joint_panel_plot(rig::Channel::kRotation);
+      hovering = now.visible && now.rect.contains(mouse.x, mouse.y) && ImGui::IsAnyItemHovered();
+      alloc_counter::allocations = 0;
+      alloc_counter::counting = true;
+    } else if (frame == 160) {
+      alloc_counter::counting = false;
+      counted = alloc_counter::allocations.load();
+    }
+  };
+  EXPECT_EQ(app::run_editor(args), 0);
+  EXPECT_TRUE(hovering) << "the cursor is not on the plot";
+  EXPECT_EQ(counted, 0);
 }
 
 TEST(EditorAllocation, TheCounterSeesAllocations) {
