@@ -5,6 +5,7 @@ add_library(rigscope_rig STATIC
   rig/deforming.cpp
   rig/demo_rig.cpp
   rig/diagnostics.cpp
+  rig/euler.cpp
   rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp
@@ -123,6 +124,7 @@ add_library(rigscope_ui STATIC
   ui/layout.cpp
   ui/legend_panel.cpp
   ui/joint_inspector_panel.cpp
+  ui/joint_plot.cpp
   ui/scene_panel.cpp
   ui/scene_text.cpp
   ui/skeleton_panel.cpp

@@ -26,6 +26,7 @@ rigscope_test(rig_tests
     rig/clip_test.cpp
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
+    rig/euler_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
@@ -85,6 +86,7 @@ add_dependencies(session_tests rigscope-import)
 
 rigscope_test(ui_tests
   SOURCES
+    ui/joint_plot_test.cpp
     ui/layout_test.cpp
     ui/scene_text_test.cpp
     ui/wrap_text_test.cpp
@@ -123,7 +125,8 @@ target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTe
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
   RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
   RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}" RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}")
+  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}"
+  RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -151,6 +154,9 @@ rigscope_render_test(EditorIdle.*)
 add_test(NAME render.EditorLayout.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)
 set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
+add_test(NAME render.EditorJoint.*
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorJoint.*)
+set_tests_properties(render.EditorJoint.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(EditorSkeleton.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)

@@ -6,6 +6,8 @@
 #include <imgui_internal.h>
 #include <nlohmann/json.hpp>
 
+#include "ui/panels.h"
+
 namespace app {
 
 namespace {
@@ -23,16 +25,38 @@ const ImGuiWindow* skeleton_tree() {
   return nullptr;
 }
 
+// Whether `panel` or a child window inside it (a table's scrolling region) shows a horizontal
+// scrollbar or holds content wider than its visible width: what a user would scroll sideways for.
+bool overflows_x(const ImGuiWindow* panel) {
+  const ImGuiContext& g = *ImGui::GetCurrentContext();
+  for (const ImGuiWindow* w : g.Windows) {
+    if (w->RootWindow != panel || !w->Active) continue;
+    if (w->ScrollbarX || w->ContentSize.x > w->ContentRegionRect.GetWidth() + 0.5f) return true;
+  }
+  return false;
+}
+
 }  // namespace
 
 std::string editor_report_json(const session::EditorState& s, const session::ViewHit& hover, int frames,
                                const ui::Rect& viewport, int window_width, int window_height) {
   using nlohmann::json;
   json panels = json::object();
+  json overflow = json::array();
   for (const char* name :
        {"Scene", "Skeleton", "Open", "View", "Timeline", "Weights", "Joint", "Vertex", "Help", "Legend"}) {
     const ImGuiWindow* w = ImGui::FindWindowByName(name);
-    if (w && w->Active) panels[name] = rect_json(w);
+    if (!w || !w->Active) continue;
+    panels[name] = rect_json(w);
+    if (overflows_x(w)) overflow.push_back(name);
+  }
+  json plots = json::object();
+  for (int c = 0; c < rig::kChannelCount; ++c) {
+    const ui::PlotGeometry& p = ui::joint_panel_plot(static_cast<rig::Channel>(c));
+    if (!p.visible) continue;
+    plots[rig::to_string(static_cast<rig::Channel>(c))] = {{"rect", {p.rect.x, p.rect.y, p.rect.width, p.rect.height}},
+                                                           {"time_axis", {p.time0_x, p.time1_x}},
+                                                           {"marker_y", p.marker_y}};
   }
   const ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
   const ImGuiWindow* tree = skeleton_tree();
@@ -49,6 +73,8 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
                                     {"content", {tree->ContentSize.x, tree->ContentSize.y}},
                                     {"scroll_max", {tree->ScrollMax.x, tree->ScrollMax.y}}}
                              : json()},
+      {"overflow_x", overflow},
+      {"joint_plots", plots},
       {"selected_joint",
        skeleton && s.selected_joint() >= 0 ? json(skeleton->names[static_cast<size_t>(s.selected_joint())]) : json()},
       {"picked", s.picked.mesh >= 0 ? json{{"mesh", s.picked.mesh}, {"vertex", s.picked.vertex}} : json()},
