@@ -22,6 +22,7 @@ add_library(rigscope_rig STATIC
   rig/skeleton.cpp
   rig/skinning.cpp
   rig/skinning_methods.cpp
+  rig/texture.cpp
   rig/transform.cpp
   rig/weight_stats.cpp
   rig/weights.cpp)

@@ -41,6 +41,7 @@ rigscope_test(rig_tests
     rig/skinning_methods_test.cpp
     rig/skinning_test.cpp
     rig/synthetic_rig_test.cpp
+    rig/texture_test.cpp
     rig/transform_test.cpp
     rig/weight_stats_test.cpp
     rig/weights_test.cpp

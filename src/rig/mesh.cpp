@@ -6,6 +6,10 @@ namespace rig {
 
 std::string validate(const Mesh& m, int joint_count) {
   if (m.normals.size() != m.positions.size()) return "mesh '" + m.name + "' has normals for a different vertex count";
+  if (!m.uvs.empty() && m.uvs.size() != m.positions.size())
+    return "mesh '" + m.name + "' has texture coordinates for a different vertex count";
+  if (m.texture < -1) return "mesh '" + m.name + "' has a negative texture index";
+  if (m.texture >= 0 && m.uvs.empty()) return "mesh '" + m.name + "' has a texture but no texture coordinates";
   if (m.indices.size() % 3 != 0) return "mesh '" + m.name + "' has an index count that is not a multiple of 3";
   for (uint32_t i : m.indices)
     if (i >= m.positions.size()) return "mesh '" + m.name + "' has an index past its vertices";

@@ -8,6 +8,7 @@
 #include "rig/diagnostics.h"
 #include "rig/mesh.h"
 #include "rig/skeleton.h"
+#include "rig/texture.h"
 
 namespace rig {
 
@@ -20,6 +21,7 @@ struct Rig {
   std::vector<std::string> source_files;
   Skeleton skeleton;
   std::vector<Mesh> meshes;
+  std::vector<Texture> textures;  // the meshes' base-colour textures, each once (Mesh::texture)
   std::vector<Clip> clips;
   Diagnostics warnings;
 
@@ -27,8 +29,9 @@ struct Rig {
   size_t triangle_count() const;
 };
 
-// Returns an empty string when skeleton, meshes and clips are consistent with each other
-// (see the validate functions of each); otherwise the first problem.
+// Returns an empty string when skeleton, meshes, textures and clips are consistent with each
+// other (see the validate functions of each), every mesh's texture index names one of
+// `textures` and the textures take at most kMaxTextureBytesPerRig; otherwise the first problem.
 std::string validate(const Rig& rig);
 
 }  // namespace rig

@@ -8,7 +8,7 @@ namespace rig {
 
 namespace {
 
-constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '2'};
+constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '3'};
 
 template <class T>
 constexpr bool kRaw = std::is_trivially_copyable<T>::value && !std::is_same<T, bool>::value;
@@ -32,6 +32,21 @@ class Writer {
 
  private:
   std::string* out_;
+};
+
+// Counts the bytes Writer would append, so that encode_rig allocates its output once (a rig with
+// textures is megabytes, and a string grown by doubling copies and touches them several times).
+class Counter {
+ public:
+  size_t bytes = 0;
+  template <class T>
+  std::enable_if_t<kRaw<T>> field(const T&) {
+    bytes += sizeof(T);
+  }
+  void field(const bool&) { bytes += 1; }
+  void field(const std::string& s) { bytes += 8 + s.size(); }
+  template <class T>
+  void field(const std::vector<T>& v);
 };
 
 // Reads what Writer wrote; every read checks the bytes left first (counts included, so that a
@@ -106,8 +121,18 @@ void visit_element(IO& io, M& m, std::enable_if_t<std::is_same<std::decay_t<M>, 
   io.field(m.indices);
   io.field(m.color);
   io.field(m.has_color);
+  io.field(m.texture);
+  io.field(m.uvs);
   io.field(m.node_to_model);
   visit_weights(io, m.authored);
+}
+
+template <class IO, class T>
+void visit_element(IO& io, T& t, std::enable_if_t<std::is_same<std::decay_t<T>, Texture>::value>* = nullptr) {
+  io.field(t.name);
+  io.field(t.width);
+  io.field(t.height);
+  io.field(t.rgba);
 }
 
 template <class IO, class C>
@@ -149,6 +174,7 @@ void visit_rig(IO& io, R& rig) {
   io.field(rig.source_files);
   visit_skeleton(io, rig.skeleton);
   io.field(rig.meshes);
+  io.field(rig.textures);
   io.field(rig.clips);
   io.field(rig.warnings);
 }
@@ -164,9 +190,19 @@ void Writer::field(const std::vector<T>& v) {
 }
 
 template <class T>
+void Counter::field(const std::vector<T>& v) {
+  bytes += 8;
+  if constexpr (kRaw<T>) {
+    bytes += v.size() * sizeof(T);
+  } else {
+    for (const T& e : v) visit_element(*this, e);
+  }
+}
+
+template <class T>
 void Reader::field(std::vector<T>& v) {
   size_t n = 0;
-  // Plain elements take their size; every structured one (string, mesh, clip, warning) at least
+  // Plain elements take their size; every structured one (string, mesh, texture, clip, warning) at least
   // the 8 bytes of its first count.
   if (!count(&n, kRaw<T> ? sizeof(T) : 8)) return;
   v.resize(n);
@@ -196,6 +232,10 @@ bool enums_known(const Rig& rig) {
 }  // namespace
 
 void encode_rig(const Rig& rig, std::string* out) {
+  Counter counted;
+  counted.field(kMagic);
+  visit_rig(counted, rig);
+  out->reserve(out->size() + counted.bytes);
   Writer w(out);
   w.field(kMagic);
   visit_rig(w, rig);

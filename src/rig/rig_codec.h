@@ -9,7 +9,7 @@
 
 namespace rig {
 
-// Appends the whole rig (source, skeleton, meshes, clips, warnings) to `out`.
+// Appends the whole rig (source, skeleton, meshes, textures, clips, warnings) to `out`.
 void encode_rig(const Rig& rig, std::string* out);
 
 // Rebuilds a rig from encode_rig's bytes. Returns false, with a reason in `error` and `out`
