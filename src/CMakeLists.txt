@@ -29,6 +29,10 @@ add_library(rigscope_rig STATIC
 target_include_directories(rigscope_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigscope_warnings)
 
+# stb (Debian's libstb): io decodes textures with stb_image, render writes PNGs with stb_image_write.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
+
 # src/io: the only code that includes Assimp.
 add_library(rigscope_io STATIC
   io/caching_io.cpp
@@ -46,8 +50,11 @@ add_library(rigscope_io STATIC
   io/memory_output_io.cpp
   io/mesh_convert.cpp
   io/scene_convert.cpp
-  io/skeleton_convert.cpp)
-target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlohmann_json::nlohmann_json rigscope_warnings)
+  io/skeleton_convert.cpp
+  io/texture_convert.cpp
+  io/texture_decode.cpp)
+target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlohmann_json::nlohmann_json
+  PkgConfig::STB rigscope_warnings)
 
 # The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
 # the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
@@ -56,8 +63,6 @@ set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -f
 set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 # src/render: OpenGL 3.3 drawing (knows rig/, never ImGui).
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB REQUIRED IMPORTED_TARGET stb)
 add_library(rigscope_render STATIC
   render/bounds.cpp
   render/flat_geometry.cpp

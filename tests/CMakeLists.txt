@@ -1,5 +1,8 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
+# stb for the tests: images made with stb_image_write, read back with stb_image.
+find_package(PkgConfig REQUIRED)
+pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
 
 # Where the read-only test models live: Debian's assimp-testmodels and the workspace's
 # ../shared/models. Tests that need them skip with a message when they are absent.
@@ -64,8 +67,10 @@ rigscope_test(io_tests
     io/reference_pose_test.cpp
     io/rig_compare.cpp
     io/test_models.cpp
+    io/texture_convert_test.cpp
+    io/texture_decode_test.cpp
     io/unit_scale_test.cpp
-  LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json)
+  LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB_TESTS)
 
 rigscope_test(session_tests
   SOURCES
@@ -109,8 +114,6 @@ set_source_files_properties(rig/pose_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -
 # Render tests draw with the real executable under a virtual X server (Mesa llvmpipe). Each is
 # one line: rigscope_render_test(Suite.Test) runs that GoogleTest case under xvfb-run.
 find_program(RIGSCOPE_XVFB_RUN xvfb-run REQUIRED)
-find_package(PkgConfig REQUIRED)
-pkg_check_modules(STB_TESTS REQUIRED IMPORTED_TARGET stb)
 add_executable(render_tests render/render_test.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main

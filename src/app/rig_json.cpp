@@ -31,6 +31,10 @@ json to_json(const InspectReport& report) {
   for (const rig::Mesh& m : r.meshes) {
     json jm = {{"name", m.name}, {"vertices", m.vertex_count()}, {"triangles", m.triangle_count()}};
     if (m.has_color) jm["color"] = {m.color.r, m.color.g, m.color.b, m.color.a};
+    if (m.texture >= 0) {
+      const rig::Texture& t = r.textures[static_cast<size_t>(m.texture)];
+      jm["texture"] = {{"name", t.name}, {"width", t.width}, {"height", t.height}};
+    }
     meshes.push_back(jm);
   }
   json joints = json::array();

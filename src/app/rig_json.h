@@ -13,7 +13,9 @@
 
 namespace app {
 
-// The inspect report as JSON: "source", "meshes", "joints" (name, parent index, bone flag),
+// The inspect report as JSON: "source", "meshes" (name, vertices, triangles, "color" when the
+// file gives one, "texture" {name, width, height} when the mesh has one), "joints" (name, parent
+// index, bone flag),
 // "clips" (duration_s, duration_ticks, ticks_per_second, ticks_per_second_raw, channels),
 // "schemes" (keyed by each row's name of rig::schemes(): its statistics, "dominant" {joint name:
 // vertices}, "compute_ms", the row's "label", "work" and "slow"), "missing", "warnings".

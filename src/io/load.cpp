@@ -54,9 +54,14 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       result.error = reason.empty() ? "Assimp could not read it" : reason;
       return result;
     }
-    result = convert_scene(*scene, path);
+    // External textures are looked for beside the model, however the path to it was given.
+    std::error_code folder_error;
+    const std::string folder = std::filesystem::absolute(path, folder_error).lexically_normal().parent_path().string();
+    result = convert_scene(*scene, path, folder_error ? std::string() : folder);
     if (result.ok()) {
       files->record(path.c_str());  // the model itself, however the importer opened it
+      // Then what Assimp opened, then the texture files the conversion read.
+      for (const std::string& texture : result.rig->source_files) files->record(texture.c_str());
       result.rig->source_files = files->opened();
     }
     if (result.ok() && gltf) {

@@ -1,4 +1,5 @@
-// Meshes: model-space bind geometry, triangles, material colour and every authored weight.
+// Meshes: model-space bind geometry, triangles, material colour and texture, and every authored
+// weight.
 
 #include <cmath>
 
@@ -74,7 +75,8 @@ void convert_meshes(ConvertContext* ctx) {
   rig::Rig& r = ctx->rig;
   const int joints = r.skeleton.joint_count();
   size_t skipped_faces = 0, bad_indices = 0, bad_weight_vertices = 0, null_bones = 0, rigid_meshes = 0;
-  std::string rigid_names;
+  size_t no_uv_meshes = 0;
+  std::string rigid_names, no_uv_names;
   std::vector<size_t> bone_weight_count(static_cast<size_t>(joints), 0);
   std::vector<uint8_t> bone_listed(static_cast<size_t>(joints), 0);
 
@@ -92,13 +94,27 @@ void convert_meshes(ConvertContext* ctx) {
     mesh.node_to_model = node >= 0 ? ctx->nodes[node].global : glm::mat4(1.0f);
     if (node < 0) ctx->warn("mesh.no_node", "mesh '" + mesh.name + "' is held by no node: shown at the origin");
     mesh.color = material_color(scene, src->mMaterialIndex, &mesh.has_color);
+    const unsigned nv = src->mVertices ? src->mNumVertices : 0;
+    unsigned uv_channel = 0;
+    const int texture = base_color_texture(ctx, src->mMaterialIndex, &uv_channel);
+    if (texture >= 0 && nv > 0) {
+      const aiVector3D* uv = uv_channel < AI_MAX_NUMBER_OF_TEXTURECOORDS ? src->mTextureCoords[uv_channel] : nullptr;
+      if (uv) {
+        mesh.texture = texture;
+        mesh.uvs.resize(nv);
+        for (unsigned v = 0; v < nv; ++v)
+          mesh.uvs[v] =
+              std::isfinite(uv[v].x) && std::isfinite(uv[v].y) ? glm::vec2(uv[v].x, uv[v].y) : glm::vec2(0.0f);
+      } else if (no_uv_meshes++ < 3) {
+        no_uv_names += (no_uv_meshes > 1 ? ", '" : "'") + mesh.name + "'";
+      }
+    }
 
     const glm::mat4& M = mesh.node_to_model;
     const glm::mat3 basis(M);
     const glm::mat3 normal_matrix(glm::cross(basis[1], basis[2]), glm::cross(basis[2], basis[0]),
                                   glm::cross(basis[0], basis[1]));
     const float det = glm::dot(basis[0], normal_matrix[0]);
-    const unsigned nv = src->mVertices ? src->mNumVertices : 0;
     mesh.positions.resize(nv);
     for (unsigned v = 0; v < nv; ++v) mesh.positions[v] = glm::vec3(M * glm::vec4(to_glm(src->mVertices[v]), 1.0f));
 
@@ -165,6 +181,10 @@ void convert_meshes(ConvertContext* ctx) {
     ctx->warn("mesh.rigid", std::to_string(rigid_meshes) + " meshes have no bones (" + rigid_names +
                                 (rigid_meshes > 3 ? ", ..." : "") +
                                 "): each is bound rigidly to the node that holds it");
+  if (no_uv_meshes > 0)
+    ctx->warn("texture.no_uvs", std::to_string(no_uv_meshes) + " meshes have a base-colour texture but not the " +
+                                    "texture coordinates it is mapped with (" + no_uv_names +
+                                    (no_uv_meshes > 3 ? ", ..." : "") + "): they are drawn untextured");
   if (skipped_faces > 0)
     ctx->warn("mesh.non_triangle", std::to_string(skipped_faces) + " point or line primitives are not drawn");
   if (bad_indices > 0)

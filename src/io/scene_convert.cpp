@@ -10,7 +10,7 @@
 
 namespace io {
 
-LoadResult convert_scene(const aiScene& scene, const std::string& source) {
+LoadResult convert_scene(const aiScene& scene, const std::string& source, const std::string& texture_folder) {
   LoadResult result;
   if (!scene.mRootNode) {
     result.error = "the file has no node tree";
@@ -20,6 +20,7 @@ LoadResult convert_scene(const aiScene& scene, const std::string& source) {
     detail::ConvertContext ctx;
     ctx.scene = &scene;
     ctx.rig.source = source;
+    ctx.texture_folder = texture_folder;
     detail::collect_nodes(&ctx);
     detail::build_skeleton(&ctx);
     detail::convert_meshes(&ctx);

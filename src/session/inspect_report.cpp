@@ -56,6 +56,10 @@ std::string format_text(const InspectReport& report) {
       << " triangles";
     if (m.has_color)
       o << ", colour " << fmt("%.3g", m.color.r) << " " << fmt("%.3g", m.color.g) << " " << fmt("%.3g", m.color.b);
+    if (m.texture >= 0) {
+      const rig::Texture& t = r.textures[static_cast<size_t>(m.texture)];
+      o << ", texture '" << t.name << "' " << t.width << " x " << t.height;
+    }
     o << "\n";
   }
   int bones = 0;

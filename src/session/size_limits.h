@@ -3,6 +3,13 @@
 // ("synthetic:VERTICESxJOINTS") and images ("--resolution", "--window-size"). A size over a limit
 // is refused before any work, so that every command on the largest accepted size ends within about
 // a minute and a few GiB on a 2-core, 24 GiB machine. README.md lists the same numbers.
+//
+// What a model file holds is bounded where the data is defined, since the import child's
+// converter (io/) and the codec's check (rig/) apply those limits and neither may include this
+// layer: textures in rig/texture.h, rig::kMaxTextureSide (8192 pixels a side: 256 MiB of RGBA,
+// within every GL 3.3 driver's texture size; a 8192 x 8192 JPEG decodes in about a second here)
+// and rig::kMaxTextureBytesPerRig (1 GiB for all of a model's textures, which cross the import
+// pipe and are kept beside their GPU copy).
 
 #include <cstddef>
 #include <cstdint>

@@ -95,6 +95,27 @@ TEST(InspectJson, DemoArmHasItsJointsClipAndSchemes) {
   EXPECT_EQ(j["joints"].size(), 5u);
   EXPECT_EQ(j["clips"][0]["name"], "bend_twist");
   EXPECT_EQ(j["schemes"]["nearest"]["unweighted"], 0);
+  EXPECT_FALSE(j["meshes"][0].contains("texture"));
+}
+
+// A mesh's texture is named with its size; a mesh without one has no "texture" key.
+TEST(InspectJson, ATexturedMeshNamesItsTextureAndSize) {
+  io::LoadResult loaded = session::load_source("demo:arm");
+  ASSERT_TRUE(loaded.ok());
+  rig::Rig& r = *loaded.rig;
+  rig::Texture t;
+  t.name = "skin.png";
+  t.width = 3;
+  t.height = 2;
+  t.rgba.assign(3 * 2 * 4, 200);
+  r.textures.push_back(t);
+  r.meshes.at(0).texture = 0;
+  r.meshes[0].uvs.assign(r.meshes[0].vertex_count(), glm::vec2(0.5f));
+  ASSERT_EQ(rig::validate(r), "");
+  const session::InspectReport report = session::make_inspect_report(r, rig::Candidates::kBones);
+  const nlohmann::json j = app::to_json(report);
+  EXPECT_EQ(j["meshes"][0]["texture"], (nlohmann::json{{"name", "skin.png"}, {"width", 3}, {"height", 2}}));
+  EXPECT_NE(session::format_text(report).find(", texture 'skin.png' 3 x 2\n"), std::string::npos);
 }
 
 }  // namespace
