@@ -69,6 +69,7 @@ add_library(rigscope_render STATIC
   render/gl_program.cpp
   render/gpu_buffers.cpp
   render/gpu_mesh.cpp
+  render/gpu_texture.cpp
   render/offscreen.cpp
   render/orbit_camera.cpp
   render/picking.cpp

@@ -114,14 +114,14 @@ set_source_files_properties(rig/pose_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -
 # Render tests draw with the real executable under a virtual X server (Mesa llvmpipe). Each is
 # one line: rigscope_render_test(Suite.Test) runs that GoogleTest case under xvfb-run.
 find_program(RIGSCOPE_XVFB_RUN xvfb-run REQUIRED)
-add_executable(render_tests render/render_test.cpp)
+add_executable(render_tests render/render_test.cpp render/texture_render_test.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main
   rigscope_warnings)
 target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigscope>"
   RIGSCOPE_BASELINE_DIR="${CMAKE_CURRENT_SOURCE_DIR}/render/baselines"
   RIGSCOPE_SHADER_SOURCE_DIR="${PROJECT_SOURCE_DIR}/shaders"
-  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}")
+  RIGSCOPE_ASSIMP_MODELS="${RIGSCOPE_ASSIMP_MODELS}" RIGSCOPE_SHARED_MODELS="${RIGSCOPE_SHARED_MODELS}")
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
@@ -148,6 +148,7 @@ add_test(NAME render.EditorLayout.*
 set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
+rigscope_render_test(CesiumTexture.*)
 
 # The editor opens every real model for a few frames and exits 0 (one line per model).
 function(rigscope_editor_smoke name file)

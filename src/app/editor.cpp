@@ -27,6 +27,7 @@
 #include "render/picking.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
+#include "render/view_modes.h"
 #include "session/camera_view.h"
 #include "session/editor_state.h"
 #include "session/vertex_pick.h"
@@ -479,6 +480,7 @@ void display(Run& r) {
   options.show_bones = s.show_bones;
   options.xray = s.xray;
   options.wireframe = s.wireframe;
+  options.textured = render::view_mode_info(s.session.view_mode()).textured;
   options.selected_joint = s.selected_joint();
   options.skinning_method = s.session.skinning_method();
   if (s.session.loaded()) {

@@ -8,6 +8,7 @@
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
+#include "render/view_modes.h"
 #include "session/camera_view.h"
 #include "session/rig_session.h"
 #include "session/rig_source.h"
@@ -78,6 +79,7 @@ std::string draw_png(const RenderArgs& args, const RigSession& session, int join
   options.show_bones = args.bones;
   options.xray = args.xray;
   options.wireframe = args.wireframe;
+  options.textured = render::view_mode_info(session.view_mode()).textured;
   options.selected_joint = joint;  // --joint: the heatmap's joint is also the highlighted bone
   options.skinning_method = session.skinning_method();
   target.bind();

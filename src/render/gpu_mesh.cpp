@@ -36,17 +36,19 @@ GpuMesh& GpuMesh::operator=(GpuMesh&& o) noexcept {
     joints_ = std::exchange(o.joints_, 0);
     weights_ = std::exchange(o.weights_, 0);
     colors_ = std::exchange(o.colors_, 0);
+    uvs_ = std::exchange(o.uvs_, 0);
     indices_ = std::exchange(o.indices_, 0);
     vertex_count_ = std::exchange(o.vertex_count_, 0);
     index_count_ = std::exchange(o.index_count_, 0);
+    texture_ = std::exchange(o.texture_, -1);
   }
   return *this;
 }
 
 void GpuMesh::release() {
   if (!vao_) return;
-  const GLuint buffers[] = {positions_, normals_, joints_, weights_, colors_, indices_};
-  glDeleteBuffers(6, buffers);
+  const GLuint buffers[] = {positions_, normals_, joints_, weights_, colors_, uvs_, indices_};
+  glDeleteBuffers(7, buffers);  // a zero (no texture coordinates) is skipped
   glDeleteVertexArrays(1, &vao_);
   vao_ = 0;
 }
@@ -76,6 +78,14 @@ void GpuMesh::create(const rig::Mesh& mesh) {
   colors_ = make_buffer(GL_ARRAY_BUFFER, n * sizeof(glm::u8vec4), grey.data(), GL_DYNAMIC_DRAW);
   glEnableVertexAttribArray(4);
   glVertexAttribPointer(4, 4, GL_UNSIGNED_BYTE, GL_TRUE, sizeof(glm::u8vec4), nullptr);
+  uvs_ = 0;
+  texture_ = -1;
+  if (mesh.uvs.size() == n && n > 0) {
+    uvs_ = make_buffer(GL_ARRAY_BUFFER, n * sizeof(glm::vec2), mesh.uvs.data(), GL_STATIC_DRAW);
+    glEnableVertexAttribArray(5);
+    glVertexAttribPointer(5, 2, GL_FLOAT, GL_FALSE, sizeof(glm::vec2), nullptr);
+    texture_ = mesh.texture;
+  }
   indices_ =
       make_buffer(GL_ELEMENT_ARRAY_BUFFER, mesh.indices.size() * sizeof(uint32_t), mesh.indices.data(), GL_STATIC_DRAW);
   glBindVertexArray(0);

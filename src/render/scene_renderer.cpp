@@ -19,6 +19,8 @@ bool SceneRenderer::init(const std::string& shader_dir, std::string* error) {
     p.u_light = p.program.uniform("u_light_dir");
     p.u_flat = p.program.uniform("u_flat");
     p.u_flat_color = p.program.uniform("u_flat_color");
+    p.u_textured = p.program.uniform("u_textured");
+    p.u_base_color = p.program.uniform("u_base_color");
   }
   if (!flat_program_.load(shader_dir, "flat.vert", "flat.frag", error)) return false;
   u_flat_vp_ = flat_program_.uniform("u_view_projection");
@@ -29,6 +31,9 @@ void SceneRenderer::load(const rig::Rig& rig) {
   meshes_.clear();
   meshes_.resize(rig.meshes.size());
   bounds_ = mesh_bounds(rig);
+  textures_.clear();
+  textures_.resize(rig.textures.size());
+  for (size_t t = 0; t < rig.textures.size(); ++t) textures_[t].create(rig.textures[t]);
   rig::PackedWeights packed;
   for (size_t m = 0; m < rig.meshes.size(); ++m) {
     meshes_[m].create(rig.meshes[m]);
@@ -84,7 +89,15 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
   glUniform1i(p.u_skin, skinning.empty() ? 0 : 1);
   glUniform3fv(p.u_light, 1, &o.light_dir[0]);
   glUniform1i(p.u_flat, 0);
-  for (const GpuMesh& m : meshes_) m.draw();
+  glUniform1i(p.u_base_color, 1);  // texture unit 1; the skinning matrices take unit 0
+  for (const GpuMesh& m : meshes_) {
+    const bool textured = o.textured && m.texture() >= 0 && static_cast<size_t>(m.texture()) < textures_.size();
+    if (textured) textures_[static_cast<size_t>(m.texture())].bind(1);
+    glUniform1i(p.u_textured, textured ? 1 : 0);
+    m.draw();
+  }
+  glUniform1i(p.u_textured, 0);
+  glActiveTexture(GL_TEXTURE0);
   if (o.wireframe) {
     glUniform1i(p.u_flat, 1);
     glUniform4f(p.u_flat_color, 0.05f, 0.05f, 0.05f, 1.0f);

@@ -15,6 +15,7 @@
 #include "render/gl_program.h"
 #include "render/gpu_buffers.h"
 #include "render/gpu_mesh.h"
+#include "render/gpu_texture.h"
 #include "render/orbit_camera.h"
 #include "rig/rig.h"
 #include "rig/skinning_methods.h"
@@ -30,6 +31,7 @@ struct DrawOptions {
   bool show_bones = false;
   bool xray = false;       // bones drawn over the mesh instead of depth-tested
   bool wireframe = false;  // triangle edges over the shaded mesh
+  bool textured = false;   // each mesh's base-colour texture multiplies its colours (the shaded view)
   int selected_joint = -1;
   rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
 
@@ -46,8 +48,8 @@ class SceneRenderer {
   // Compiles the programs from `shader_dir`: skinned.vert with each skinning method's file, and
   // the flat one. Returns false with "FILE:LINE: message" lines.
   bool init(const std::string& shader_dir, std::string* error);
-  // Creates the GPU meshes and buffers for `rig` (its meshes' authored weights are uploaded
-  // until set_weights replaces them). Allocates; call per load.
+  // Creates the GPU meshes, textures and buffers for `rig` (its meshes' authored weights are
+  // uploaded until set_weights replaces them). Allocates; call per load.
   void load(const rig::Rig& rig);
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
@@ -65,11 +67,13 @@ class SceneRenderer {
   struct MeshProgram {
     Program program;
     int u_vp = -1, u_skinning = -1, u_skin = -1, u_light = -1, u_flat = -1, u_flat_color = -1;
+    int u_textured = -1, u_base_color = -1;
   };
   std::array<MeshProgram, rig::kSkinningMethodCount> mesh_programs_;
   Program flat_program_;
   int u_flat_vp_ = -1;
   std::vector<GpuMesh> meshes_;
+  std::vector<GpuTexture> textures_;  // one per rig texture, GpuMesh::texture() indexes it
   JointTexture joints_;
   FlatBuffer grid_, bones_;
   std::vector<FlatVertex> bone_vertices_;  // reused every frame

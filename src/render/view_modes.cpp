@@ -7,12 +7,12 @@ namespace render {
 namespace {
 
 const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
-    {ViewMode::kShaded, "shaded", "shaded", "", false, shaded_colors},
-    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", "", true, heatmap_colors},
-    {ViewMode::kDominant, "dominant", "dominant joint", "", false, dominant_colors},
+    {ViewMode::kShaded, "shaded", "shaded", "", false, true, shaded_colors},
+    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", "", true, false, heatmap_colors},
+    {ViewMode::kDominant, "dominant", "dominant joint", "", false, false, dominant_colors},
     {ViewMode::kInfluences, "influences", "influence count",
-     "1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey", false, influence_colors},
-    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", "", false, weight_sum_colors},
+     "1 blue, 2 green, 3 yellow, 4 orange, >4 magenta, none grey", false, false, influence_colors},
+    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", "", false, false, weight_sum_colors},
 }};
 
 }  // namespace

@@ -39,6 +39,7 @@ struct ViewModeInfo {
   const char* label;   // for people: the Weights panel's list
   const char* legend;  // what the colours mean, one line for the panel ("" when the label says it)
   bool uses_joint;     // colours depend on the selected joint (the panel asks for one when none is)
+  bool textured;       // a mesh's base-colour texture multiplies the colours (render::DrawOptions::textured)
   ViewColorFunction color;
 };
 

@@ -56,8 +56,15 @@ void draw_scene_panel(session::EditorState& s) {
   for (int i = 0; i < missing_count; ++i) ImGui::TextWrapped("%s", missing[i]);
   ImGui::PopStyleColor();
   if (ImGui::TreeNode("Meshes")) {
-    for (const rig::Mesh& m : r.meshes)
+    for (const rig::Mesh& m : r.meshes) {
       ImGui::BulletText("%s: %zu vertices, %zu triangles", m.name.c_str(), m.vertex_count(), m.triangle_count());
+      if (m.texture >= 0 && static_cast<size_t>(m.texture) < r.textures.size()) {
+        const rig::Texture& t = r.textures[static_cast<size_t>(m.texture)];
+        ImGui::Indent();
+        ImGui::TextWrapped("texture %s, %d x %d", t.name.c_str(), t.width, t.height);
+        ImGui::Unindent();
+      }
+    }
     ImGui::TreePop();
   }
   if (ImGui::TreeNode("Clips")) {
