@@ -7,11 +7,13 @@ namespace render {
 namespace {
 
 const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
-    {ViewMode::kShaded, "shaded", "shaded", LegendKind::kNone, false, shaded_colors},
-    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", LegendKind::kWeightRamp, true, heatmap_colors},
-    {ViewMode::kDominant, "dominant", "dominant joint", LegendKind::kJointList, false, dominant_colors},
-    {ViewMode::kInfluences, "influences", "influence count", LegendKind::kCountSwatches, false, influence_colors},
-    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", LegendKind::kErrorRamp, false, weight_sum_colors},
+    {ViewMode::kShaded, "shaded", "shaded", LegendKind::kNone, false, true, shaded_colors},
+    {ViewMode::kHeatmap, "heatmap", "heatmap of the selected joint", LegendKind::kWeightRamp, true, false,
+     heatmap_colors},
+    {ViewMode::kDominant, "dominant", "dominant joint", LegendKind::kJointList, false, false, dominant_colors},
+    {ViewMode::kInfluences, "influences", "influence count", LegendKind::kCountSwatches, false, false,
+     influence_colors},
+    {ViewMode::kWeightSum, "weight-sum", "weight-sum error", LegendKind::kErrorRamp, false, false, weight_sum_colors},
 }};
 
 }  // namespace

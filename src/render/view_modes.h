@@ -50,6 +50,7 @@ struct ViewModeInfo {
   const char* label;  // for people: the Weights panel's list
   LegendKind legend;  // what the viewport's legend shows
   bool uses_joint;    // colours depend on the selected joint (the heatmap's options apply)
+  bool textured;      // a mesh's base-colour texture multiplies the colours (render::DrawOptions::textured)
   ViewColorFunction color;
 };
 

@@ -65,6 +65,14 @@ void draw_scene_panel(session::EditorState& s) {
       format_mesh_line(m, line, sizeof line);
       ImGui::Bullet();
       text_wrapped_at_spaces(line);
+      if (m.texture >= 0 && static_cast<size_t>(m.texture) < r.textures.size()) {
+        const rig::Texture& t = r.textures[static_cast<size_t>(m.texture)];
+        ImGui::Indent();
+        char texture_line[256];
+        std::snprintf(texture_line, sizeof texture_line, "texture %s, %d x %d", t.name.c_str(), t.width, t.height);
+        text_wrapped_at_spaces(texture_line);
+        ImGui::Unindent();
+      }
     }
     ImGui::TreePop();
   }
