@@ -129,6 +129,7 @@ add_library(rigscope_ui STATIC
   ui/help_panel.cpp
   ui/hover_tooltip.cpp
   ui/layout.cpp
+  ui/pose_controls.cpp
   ui/legend_panel.cpp
   ui/joint_inspector_panel.cpp
   ui/joint_plot.cpp
@@ -153,6 +154,7 @@ add_library(rigscope_app STATIC
   app/input_script.cpp
   app/inspect_command.cpp
   app/output_file.cpp
+  app/pose_file.cpp
   app/render_command.cpp
   app/rig_json.cpp
   app/shortcuts.cpp

@@ -106,6 +106,7 @@ rigscope_test(app_tests
     app/input_script_test.cpp
     app/output_cli_test.cpp
     app/output_file_test.cpp
+    app/pose_file_test.cpp
     app/rig_json_test.cpp
     app/shortcuts_test.cpp
     app/temp_files_test.cpp
@@ -147,6 +148,7 @@ rigscope_render_test(RenderArm.TheSelectionIsInFrontAndOtherBonesShowThroughWith
 rigscope_render_test(RenderArm.AnimatedFrameDiffersFromTheBindPose)
 rigscope_render_test(RenderArm.SameRenderTwiceIsIdentical)
 rigscope_render_test(RenderHeatmap.*)
+rigscope_render_test(RenderPose.*)
 rigscope_render_test(Views/RenderBaseline.*)
 rigscope_render_test(RenderErrors.*)
 rigscope_render_test(EditorErrors.*)

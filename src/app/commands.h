@@ -47,6 +47,7 @@ struct RenderArgs {
   float animation_time_s = 0.0f;
   bool bones = false, xray = false, wireframe = false, bind_pose = false, grid = true, dark_zero = false;
   bool deforming_only = false;  // bones: only the joints that weight a vertex
+  std::string pose;             // a hand pose file (app/pose_file.h) applied on top of the clip; "" none
   session::CameraView camera = session::CameraView::kThreeQuarter;
 };
 

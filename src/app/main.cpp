@@ -168,6 +168,7 @@ CLI::App* add_render_command(CLI::App* cli, app::RenderArgs* render, std::string
   cmd->add_flag("--dark-zero-weight", render->dark_zero, "Heatmap: paint zero-weight vertices dark, not blue");
   cmd->add_flag("--show-zero-weight", "Heatmap: paint zero-weight vertices blue (the default; kept for old scripts)");
   cmd->add_flag("--deforming-bones-only", render->deforming_only, "Bones: only the joints that weight a vertex");
+  cmd->add_option("--pose", render->pose, "Hand pose JSON (docs/EDITOR.md): joint rotations on top of the clip");
   cmd->add_option("--camera", render->camera, "Camera direction")
       ->transform(one_of(kCameraNames))
       ->default_str("three-quarter");

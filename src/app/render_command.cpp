@@ -4,6 +4,7 @@
 #include "app/commands.h"
 #include "app/gl_context.h"
 #include "app/output_file.h"
+#include "app/pose_file.h"
 #include "render/offscreen.h"
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"
@@ -45,6 +46,8 @@ std::string prepare_session(const RenderArgs& args, RigSession* session, int* jo
   session->set_skinning_method(args.skinning);
   session->reset(std::move(*loaded.rig));
   session->set_heatmap_joint(*joint);
+  if (!args.pose.empty())
+    if (const std::string error = apply_pose_file(args.pose, session); !error.empty()) return error;
   session->set_clip(clip_count == 0 ? -1 : args.animation_index);
   if (!session->evaluate(args.animation_time_s, false, args.bind_pose))
     return "cannot pose '" + args.source + "': the pose refused its clip (a rigscope bug)";
@@ -96,15 +99,19 @@ std::string draw_png(const RenderArgs& args, const RigSession& session, int join
 }  // namespace
 
 int run_render(const RenderArgs& args) {
-  if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
+  if (const std::string refused =
+          refuse_input_overwrite(args.output, args.pose.empty() ? std::vector<std::string>{args.source}
+                                                                : std::vector<std::string>{args.source, args.pose});
+      !refused.empty())
     return fail(refused);
   RigSession session;
   int joint = -1;
   if (const std::string error = prepare_session(args, &session, &joint); !error.empty()) return fail(error);
   std::string png;
   if (const std::string error = draw_png(args, session, joint, &png); !error.empty()) return fail(error);
-  if (const std::string written = write_output(args.output, png, session.rig().source_files); !written.empty())
-    return fail(written);
+  std::vector<std::string> inputs = session.rig().source_files;
+  if (!args.pose.empty()) inputs.push_back(args.pose);
+  if (const std::string written = write_output(args.output, png, inputs); !written.empty()) return fail(written);
   if (args.output != "-") std::cout << args.output << "\n";
   return kExitOk;
 }

@@ -1,5 +1,7 @@
 #include "rig/pose.h"
 
+#include <algorithm>
+
 #include <cassert>
 #include <cmath>
 
@@ -127,6 +129,14 @@ bool Pose::evaluate(const Skeleton& skeleton, const Clip& clip, float time_s, bo
   model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
   hold_overflowed_joints(skeleton);
   return true;
+}
+
+void Pose::apply_hand_rotations(const Skeleton& skeleton, const uint8_t* posed, const glm::quat* rotations) {
+  const int n = std::min(skeleton.joint_count(), static_cast<int>(local_.size()));
+  for (int i = 0; i < n; ++i)
+    if (posed[i]) local_[i] = local_[i] * glm::mat4_cast(rotations[i]);
+  model_and_skinning(skeleton, local_.data(), model_.data(), skinning_.data());
+  hold_overflowed_joints(skeleton);
 }
 
 void Pose::evaluate_rest(const Skeleton& skeleton) {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include <glm/glm.hpp>
+#include <glm/gtc/quaternion.hpp>
 
 #include "rig/clip.h"
 #include "rig/sampler.h"
@@ -56,6 +57,12 @@ class Pose {
   // The bind pose: every joint where its inverse bind matrix puts it, so that skinning matrices
   // are the identity and meshes show their bind positions.
   void evaluate_bind(const Skeleton& skeleton);
+
+  // Poses by hand on top of the last evaluation: every joint j with posed[j] != 0 turns by
+  // rotations[j] in its own frame (local = local * rotation), and the model and skinning matrices
+  // are recomputed, checked finite as after any evaluation. Both arrays hold one entry per joint;
+  // the rotations are unit quaternions. Allocates nothing.
+  void apply_hand_rotations(const Skeleton& skeleton, const uint8_t* posed, const glm::quat* rotations);
 
   const std::vector<glm::mat4>& local() const { return local_; }
   const std::vector<glm::mat4>& model() const { return model_; }

@@ -1,6 +1,8 @@
 #include "session/rig_session.h"
 
+#include <algorithm>
 #include <chrono>
+#include <cmath>
 
 #include "render/region_colors.h"
 #include "rig/deforming.h"
@@ -13,6 +15,9 @@ void RigSession::reset(rig::Rig r) {
   loaded_ = true;
   candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
   deforming_ = rig::deforming_joints(rig_);
+  hand_posed_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), 0);
+  hand_rotations_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), glm::quat(1, 0, 0, 0));
+  hand_count_ = 0;
   if (heatmap_joint_ >= rig_.skeleton.joint_count()) heatmap_joint_ = -1;
   weighted_counts_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), 0);
   clip_ = rig_.clips.empty() ? -1 : 0;
@@ -113,18 +118,57 @@ bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out
 }
 
 bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
+  bool ok = true;
   if (bind_pose) {
     pose_.evaluate_bind(rig_.skeleton);
-  } else if (const rig::Clip* c = current_clip()) {
+    return true;  // the bind pose is the file's, never posed by hand
+  }
+  if (const rig::Clip* c = current_clip()) {
     if (!pose_.evaluate(rig_.skeleton, *c, time_s, loop)) {
       // Not a stale frame: a pose that is known, if not the one asked for.
       pose_.evaluate_rest(rig_.skeleton);
-      return false;
+      ok = false;
     }
   } else {
     pose_.evaluate_rest(rig_.skeleton);
   }
-  return true;
+  if (hand_count_ > 0) pose_.apply_hand_rotations(rig_.skeleton, hand_posed_.data(), hand_rotations_.data());
+  return ok;
+}
+
+void RigSession::set_hand_rotation(int joint, const glm::quat& rotation) {
+  if (joint < 0 || static_cast<size_t>(joint) >= hand_posed_.size()) return;
+  const float len = glm::length(rotation);
+  if (!(len > 1e-6f) || !std::isfinite(len)) {
+    clear_hand_rotation(joint);
+    return;
+  }
+  const size_t j = static_cast<size_t>(joint);
+  if (!hand_posed_[j]) ++hand_count_;
+  hand_posed_[j] = 1;
+  hand_rotations_[j] = rotation / len;
+}
+
+void RigSession::clear_hand_rotation(int joint) {
+  if (joint < 0 || static_cast<size_t>(joint) >= hand_posed_.size()) return;
+  const size_t j = static_cast<size_t>(joint);
+  if (hand_posed_[j]) --hand_count_;
+  hand_posed_[j] = 0;
+  hand_rotations_[j] = glm::quat(1, 0, 0, 0);
+}
+
+void RigSession::clear_hand_pose() {
+  std::fill(hand_posed_.begin(), hand_posed_.end(), uint8_t{0});
+  std::fill(hand_rotations_.begin(), hand_rotations_.end(), glm::quat(1, 0, 0, 0));
+  hand_count_ = 0;
+}
+
+glm::quat RigSession::hand_rotation(int joint) const {
+  return hand_posed(joint) ? hand_rotations_[static_cast<size_t>(joint)] : glm::quat(1, 0, 0, 0);
+}
+
+bool RigSession::hand_posed(int joint) const {
+  return joint >= 0 && static_cast<size_t>(joint) < hand_posed_.size() && hand_posed_[static_cast<size_t>(joint)];
 }
 
 }  // namespace session

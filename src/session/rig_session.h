@@ -74,6 +74,19 @@ class RigSession {
   // Returns false, writing nothing, for a mesh index outside the rig. Allocates nothing.
   bool skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const;
 
+  // The hand pose: per joint a rotation in its own frame on top of the clip's pose (or the rest
+  // pose), which evaluate() applies to every pose but the bind pose, so skinning, colours,
+  // picking and framing all follow it. Joint indices outside the rig are ignored; the rotation is
+  // normalised (a non-finite or zero one clears the joint). reset() clears every joint.
+  void set_hand_rotation(int joint, const glm::quat& rotation);
+  void clear_hand_rotation(int joint);
+  void clear_hand_pose();
+  // The joint's hand rotation (identity when it has none) and whether it has one.
+  glm::quat hand_rotation(int joint) const;
+  bool hand_posed(int joint) const;
+  // How many joints have a hand rotation.
+  int hand_posed_count() const { return hand_count_; }
+
   // Chooses the clip to play (-1 or out of range: none, the rest pose) and resets its cursor.
   void set_clip(int clip);
   int clip() const { return clip_; }
@@ -112,6 +125,9 @@ class RigSession {
   rig::Pose pose_;
   rig::SchemeScratch scratch_;
   std::vector<uint8_t> deforming_;
+  std::vector<uint8_t> hand_posed_;
+  std::vector<glm::quat> hand_rotations_;
+  int hand_count_ = 0;
   std::vector<uint32_t> weighted_counts_;
   std::vector<glm::u8vec4> joint_colors_;
   int heatmap_joint_ = -1;

@@ -216,6 +216,7 @@ void draw_joint_inspector_panel(session::EditorState& s) {
   ImGui::TextWrapped("%s (joint %d, parent %s)%s", r.skeleton.names[static_cast<size_t>(j)].c_str(), j,
                      parent < 0 ? "none" : r.skeleton.names[static_cast<size_t>(parent)].c_str(),
                      r.skeleton.is_bone(j) ? "" : ", binds no vertex");
+  draw_pose_controls(s);
   const rig::Clip* c = s.session.current_clip();
   if (!c) {
     ImGui::TextWrapped("No clip: the joint keeps its rest transform.");

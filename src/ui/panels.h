@@ -56,6 +56,11 @@ void draw_hover_tooltip(const session::EditorState& state, const session::ViewHi
 // frames while the editor redraws; 0 when it waits for input) and a short `note` (where it skins).
 void draw_frame_readout(float frame_ms, const char* note);
 
+// Posing the selected joint by hand, at the top of the Joint panel: its rotation on top of the
+// clip as Euler XYZ degrees and as a quaternion, reset for the joint or for all, the count of
+// posed joints. Changes go to session::RigSession's hand pose.
+void draw_pose_controls(session::EditorState& state);
+
 // One line of the Help panel: the keys and what they do.
 struct HelpLine {
   const char* keys;

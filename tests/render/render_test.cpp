@@ -572,6 +572,41 @@ TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
   EXPECT_GT(std::abs(played["time_s"].get<double>() - key_time_s), 1e-3);
 }
 
+// `render --pose` bends the arm by hand: the forearm's half of the image changes, the upper arm's
+// does not; a bad pose file is one line and exit 2, and the output never replaces the pose file.
+TEST(RenderPose, AHandPoseFileBendsTheArm) {
+  const std::string dir = testing::TempDir() + "/rigscope_render_pose_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  const std::string pose = dir + "/pose.json";
+  std::ofstream(pose, std::ios::trunc) << R"({"joints": {"forearm": {"euler_xyz_deg": [0, 0, 60]}}})";
+  const std::string args = std::string(kFront) + "--bind-pose ";
+  const Image straight = render_arm(std::string(kFront) + "--animation-time 0");
+  const Image bent = render_arm(std::string(kFront) + "--animation-time 0 --pose '" + pose + "'");
+  // The framing follows the posed mesh, so compare shapes: the straight arm is a long thin
+  // silhouette; bent 60 degrees at the forearm, its end rises and the silhouette gets taller.
+  auto aspect = [](const Image& img) {
+    const glm::ivec3 bg = img.at(2, 2);
+    int x0 = img.width, x1 = -1, y0 = img.height, y1 = -1;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x)
+        if (glm::length(glm::vec3(img.at(x, y) - bg)) > 40.0f) {
+          x0 = std::min(x0, x), x1 = std::max(x1, x), y0 = std::min(y0, y), y1 = std::max(y1, y);
+        }
+    return x1 > x0 ? static_cast<float>(y1 - y0 + 1) / static_cast<float>(x1 - x0 + 1) : 0.0f;
+  };
+  EXPECT_GT(aspect(bent), 1.5f * aspect(straight)) << aspect(bent) << " vs " << aspect(straight);
+  std::ofstream(pose, std::ios::trunc) << R"({"joints": {"nope": {"euler_xyz_deg": [0, 0, 60]}}})";
+  const auto [code, err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' render demo:arm --output '" + dir +
+                                           "/x.png' --pose '" + pose + "'");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("no joint named 'nope'"), std::string::npos) << err;
+  const auto [same_code, same_err] = run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' render demo:arm --output '" +
+                                                     pose + "' --pose '" + pose + "'");
+  EXPECT_EQ(same_code, 2);
+  EXPECT_NE(same_err.find("refusing to write over the input"), std::string::npos) << same_err;
+  std::filesystem::remove_all(dir);
+}
+
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {

@@ -85,3 +85,60 @@ TEST(RigSession, NeighbouringRegionsGetDifferentColoursAndAHoveredOneStaysBright
 }
 
 }  // namespace regions
+
+namespace hand_pose {
+
+// Posing a joint by hand moves the vertices it and its descendants weight, and no others; the
+// bind pose ignores it; clearing it gives the clip's pose back.
+TEST(RigSession, AHandRotationMovesOnlyTheJointsRegion) {
+  session::RigSession s;
+  rig::Rig r;
+  ASSERT_TRUE(rig::make_demo_rig("mannequin", &r));
+  s.reset(std::move(r));
+  const rig::Skeleton& sk = s.rig().skeleton;
+  const int forearm = rig::find_joint(sk, "forearm_l");
+  ASSERT_GE(forearm, 0);
+  std::vector<uint8_t> region(static_cast<size_t>(sk.joint_count()), 0);  // the joint and its descendants
+  for (int j = forearm; j < sk.joint_count(); ++j)
+    region[static_cast<size_t>(j)] = j == forearm || (sk.parents[j] >= 0 && region[static_cast<size_t>(sk.parents[j])]);
+  const rig::Mesh& m = s.rig().meshes[0];
+  const size_t n = m.vertex_count();
+  std::vector<glm::vec3> before(n), after(n), bind(n);
+  ASSERT_TRUE(s.evaluate(0.3f, true, false));
+  s.skin_mesh(0, before.data(), nullptr);
+  const glm::vec3 pivot(s.pose().model()[static_cast<size_t>(forearm)][3]);
+  s.set_hand_rotation(forearm, glm::angleAxis(glm::radians(70.0f), glm::vec3(0, 0, 1)));
+  EXPECT_EQ(s.hand_posed_count(), 1);
+  EXPECT_TRUE(s.hand_posed(forearm));
+  ASSERT_TRUE(s.evaluate(0.3f, true, false));
+  s.skin_mesh(0, after.data(), nullptr);
+  const rig::PackedWeights& w = s.packed()[0];
+  int moved = 0;
+  for (size_t v = 0; v < n; ++v) {
+    float in_region = 0.0f;
+    for (int k = 0; k < 4; ++k)
+      if (region[w.joints[v][k]]) in_region += w.weights[v][k];
+    const float d = glm::length(after[v] - before[v]);
+    if (in_region == 0.0f) {
+      EXPECT_LT(d, 1e-5f) << "vertex " << v << " outside the forearm's region moved";
+    } else if (in_region > 0.5f && glm::length(before[v] - pivot) > 0.05f) {  // not on the pivot
+      EXPECT_GT(d, 1e-3f) << "vertex " << v << " of the forearm did not move";
+      ++moved;
+    }
+  }
+  EXPECT_GT(moved, 20);
+  ASSERT_TRUE(s.evaluate(0.3f, true, true));  // the bind pose is the file's
+  s.skin_mesh(0, bind.data(), nullptr);
+  for (size_t v = 0; v < n; v += 17) EXPECT_LT(glm::length(bind[v] - m.positions[v]), 1e-4f);
+  s.clear_hand_pose();
+  EXPECT_EQ(s.hand_posed_count(), 0);
+  ASSERT_TRUE(s.evaluate(0.3f, true, false));
+  s.skin_mesh(0, after.data(), nullptr);
+  for (size_t v = 0; v < n; ++v) ASSERT_LT(glm::length(after[v] - before[v]), 1e-6f);
+  s.set_hand_rotation(forearm, glm::quat(0, 0, 0, 0));  // no rotation: clears, never NaN
+  EXPECT_FALSE(s.hand_posed(forearm));
+  s.set_hand_rotation(999, glm::quat(1, 0, 0, 0));  // outside the rig: ignored
+  EXPECT_EQ(s.hand_posed_count(), 0);
+}
+
+}  // namespace hand_pose
