@@ -77,6 +77,7 @@ add_library(rigscope_render STATIC
   render/orbit_camera.cpp
   render/picking.cpp
   render/region_colors.cpp
+  render/rotate_gizmo.cpp
   render/scene_renderer.cpp
   render/shader_source.cpp
   render/vertex_colors.cpp

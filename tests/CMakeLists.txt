@@ -112,6 +112,7 @@ rigscope_test(app_tests
     app/temp_files_test.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
+    render/rotate_gizmo_test.cpp
     render/view_modes_test.cpp
   LIBS rigscope_app assimp::assimp)
 add_dependencies(app_tests rigscope)
@@ -156,6 +157,7 @@ rigscope_render_test(EditorTables.*)
 rigscope_render_test(EditorInput.*)
 rigscope_render_test(EditorReadout.*)
 rigscope_render_test(EditorIdle.*)
+rigscope_render_test(EditorGizmo.*)
 # The layout test opens 1600 x 1000 windows: a screen larger than that.
 add_test(NAME render.EditorLayout.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorLayout.*)

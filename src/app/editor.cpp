@@ -25,6 +25,7 @@
 #include "app/shortcuts.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
+#include "render/rotate_gizmo.h"
 #include "render/scene_renderer.h"
 #include "render/shader_source.h"
 #include "render/view_modes.h"
@@ -75,6 +76,13 @@ struct Editor {
   float hover_time = -1.0f;
   uint64_t hover_weights = ~0ull;
   int64_t hover_key = -1;  // the selection and display toggles the pick depends on
+  // The rotation gizmo: its lines (rebuilt per frame into reused storage), the ring under the
+  // cursor, and a drag in progress (the axis, the gizmo and hand rotation it started from).
+  std::vector<render::FlatVertex> gizmo_lines;
+  int gizmo_hot = -1, gizmo_axis = -1;
+  render::RotateGizmo gizmo_start;
+  glm::quat gizmo_rotation{1, 0, 0, 0};
+  glm::vec2 gizmo_from{0.0f};
 };
 
 Editor* editor_of(GLFWwindow* window) {
@@ -135,6 +143,40 @@ void pick(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
   }
 }
 
+// The selected joint's rotation gizmo, or false when none is shown (no selection, hidden, the
+// bind pose).
+bool current_gizmo(const Editor& e, render::RotateGizmo* out) {
+  const EditorState& s = e.state;
+  const int j = s.selected_joint();
+  if (!s.session.loaded() || j < 0 || !s.show_gizmo || s.bind_pose) return false;
+  *out = render::rotate_gizmo(s.session.pose().model()[static_cast<size_t>(j)],
+                              render::gizmo_radius(e.renderer.bounds().radius()));
+  return true;
+}
+
+// A press on a ring starts turning the selected joint about that ring's axis; returns whether it did.
+bool start_gizmo_drag(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
+  render::RotateGizmo g;
+  if (!current_gizmo(e, &g)) return false;
+  const glm::mat4 vp = e.state.camera.projection(viewport.x / viewport.y) * e.state.camera.view();
+  const int axis = render::pick_gizmo_axis(g, vp, viewport, pixel, 6.0f);
+  if (axis < 0) return false;
+  e.gizmo_axis = axis;
+  e.gizmo_start = g;
+  e.gizmo_from = pixel;
+  e.gizmo_rotation = e.state.session.hand_rotation(e.state.selected_joint());
+  return true;
+}
+
+// The drag's angle from its start, about the joint's own axis as it was then.
+void drag_gizmo(Editor& e, const glm::vec2& pixel, const glm::vec2& viewport) {
+  const glm::mat4 vp = e.state.camera.projection(viewport.x / viewport.y) * e.state.camera.view();
+  const float angle = render::gizmo_drag_angle(e.gizmo_start, e.gizmo_axis, vp, viewport, e.gizmo_from, pixel);
+  glm::vec3 local(0.0f);
+  local[e.gizmo_axis] = 1.0f;
+  e.state.session.set_hand_rotation(e.state.selected_joint(), e.gizmo_rotation * glm::angleAxis(angle, local));
+}
+
 // One queued event: a gesture in the 3D view (`area`, in window pixels; positions are taken
 // relative to it) or a shortcut. A press starts a gesture only inside the view and off the panels.
 void handle_event(Editor& e, const InputEvent& ev, const ui::Rect& area, bool shift) {
@@ -146,15 +188,22 @@ void handle_event(Editor& e, const InputEvent& ev, const ui::Rect& area, bool sh
   switch (ev.kind) {
     case InputEvent::Kind::kButton:
       if (ev.code != GLFW_MOUSE_BUTTON_LEFT && ev.code != GLFW_MOUSE_BUTTON_MIDDLE) break;
-      if (ev.action == GLFW_PRESS && !m.dragging && !io.WantCaptureMouse &&
+      if (ev.action == GLFW_PRESS && !m.dragging && e.gizmo_axis < 0 && !io.WantCaptureMouse &&
           area.contains(static_cast<float>(ev.x), static_cast<float>(ev.y))) {
+        if (ev.code == GLFW_MOUSE_BUTTON_LEFT && start_gizmo_drag(e, glm::vec2(x, y), viewport)) break;
         m = Mouse{true, false, ev.code, x, y, x, y};
+      } else if (ev.action == GLFW_RELEASE && e.gizmo_axis >= 0 && ev.code == GLFW_MOUSE_BUTTON_LEFT) {
+        e.gizmo_axis = -1;
       } else if (ev.action == GLFW_RELEASE && m.dragging && m.button == ev.code) {
         if (!m.moved && ev.code == GLFW_MOUSE_BUTTON_LEFT) pick(e, glm::vec2(x, y), viewport);
         m.dragging = false;
       }
       break;
     case InputEvent::Kind::kCursor:
+      if (e.gizmo_axis >= 0) {
+        drag_gizmo(e, glm::vec2(x, y), viewport);
+        break;
+      }
       if (!m.dragging) break;
       if (std::fabs(x - m.down_x) + std::fabs(y - m.down_y) > 3.0) m.moved = true;
       if (m.moved) {
@@ -204,8 +253,13 @@ void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
       e.hover_weights = s.session.weights_version();
       e.hover_key = key;
     }
-    ui::draw_hover_tooltip(s, e.hover);
+    render::RotateGizmo g;
+    e.gizmo_hot = e.gizmo_axis >= 0      ? e.gizmo_axis
+                  : current_gizmo(e, &g) ? render::pick_gizmo_axis(g, vp, viewport, pixel, 6.0f)
+                                         : -1;
+    if (e.gizmo_hot < 0) ui::draw_hover_tooltip(s, e.hover);
   } else {
+    e.gizmo_hot = e.gizmo_axis;
     e.hover = session::ViewHit{};
     e.hover_pixel = glm::vec2(-1.0f);
   }
@@ -569,6 +623,10 @@ void display(Run& r) {
   options.deforming = s.session.deforming().data();
   options.deforming_only = s.deforming_only;
   options.cpu_skinned = e.cpu_skinning;
+  render::RotateGizmo gizmo;
+  e.gizmo_lines.clear();
+  if (current_gizmo(e, &gizmo)) render::build_rotate_gizmo(gizmo, e.gizmo_hot, &e.gizmo_lines);
+  options.overlay_lines = &e.gizmo_lines;
   if (s.session.loaded()) {
     e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
   } else {

@@ -62,6 +62,12 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
   const ImGuiWindow* tree = skeleton_tree();
   const bool loaded = s.session.loaded();
   const rig::Skeleton* skeleton = loaded ? &s.session.rig().skeleton : nullptr;
+  json hand = json::object();
+  for (int j = 0; skeleton && j < skeleton->joint_count(); ++j) {
+    if (!s.session.hand_posed(j)) continue;
+    const glm::quat q = s.session.hand_rotation(j);
+    hand[skeleton->names[static_cast<size_t>(j)]] = {q.x, q.y, q.z, q.w};
+  }
   json report = {
       {"source", loaded ? s.session.rig().source : std::string()},
       {"frames", frames},
@@ -85,6 +91,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
       {"view", render::to_string(s.session.view_mode())},
       {"skinning", rig::to_string(s.session.skinning_method())},
       {"show_help", s.show_help},
+      {"hand_pose", hand},
       {"camera", {{"yaw", s.camera.yaw()}, {"pitch", s.camera.pitch()}, {"distance", s.camera.distance()}}},
       {"hover", skeleton && hover.joint >= 0 ? json{{"joint", skeleton->names[static_cast<size_t>(hover.joint)]}}
                 : hover.mesh >= 0            ? json{{"mesh", hover.mesh}, {"vertex", hover.vertex}}

@@ -26,6 +26,7 @@ namespace app {
 //    "selected_joint": NAME or null, "picked": {"mesh", "vertex"} or null,
 //    "time_s", "playing", "clip", "scheme", "view", "skinning", "show_help",
 //    "camera": {"yaw", "pitch", "distance"},
+//    "hand_pose": {NAME: [x, y, z, w]}   (the joints posed by hand and their rotations),
 //    "hover": {"joint": NAME} or {"mesh", "vertex"} or null   (what the cursor is over)}
 // Needs the ImGui context of the run (after at least one frame).
 std::string editor_report_json(const session::EditorState& state, const session::ViewHit& hover, int frames,

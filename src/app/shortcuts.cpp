@@ -29,6 +29,9 @@ void first_frame(EditorState* s) {
 void last_frame(EditorState* s) {
   if (const rig::Clip* c = s->session.current_clip()) s->playback.set_time(c->duration_s, c->duration_s);
 }
+void toggle_gizmo(EditorState* s) {
+  s->show_gizmo = !s->show_gizmo;
+}
 void frame_selected(EditorState* s) {
   s->frame_selected_requested = true;
 }
@@ -68,6 +71,7 @@ const std::array<Shortcut, kShortcutCount> kShortcuts = {{
     {GLFW_KEY_3, GLFW_KEY_KP_3, 0, false, "3", "side view", side_view},
     {GLFW_KEY_7, GLFW_KEY_KP_7, 0, false, "7", "top view", top_view},
     {GLFW_KEY_ESCAPE, -1, 0, false, "Escape", "clear the joint selection", clear_selection},
+    {GLFW_KEY_R, -1, 0, false, "R", "show or hide the rotation gizmo (drag a ring to pose)", toggle_gizmo},
     {GLFW_KEY_F1, -1, 0, false, "F1", "this help", toggle_help},
 }};
 

@@ -144,6 +144,14 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
     bones_.draw(GL_TRIANGLES, in_front, bone_vertices_.size() - in_front);
     glEnable(GL_DEPTH_TEST);
   }
+  if (o.overlay_lines && !o.overlay_lines->empty()) {
+    overlay_.upload(*o.overlay_lines);
+    glUseProgram(flat_program_.id());
+    glUniformMatrix4fv(u_flat_vp_, 1, GL_FALSE, &vp[0][0]);
+    glDisable(GL_DEPTH_TEST);
+    overlay_.draw(GL_LINES);
+    glEnable(GL_DEPTH_TEST);
+  }
   glUseProgram(0);
 }
 

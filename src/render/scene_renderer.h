@@ -38,6 +38,8 @@ struct DrawOptions {
   rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
   // The meshes hold posed positions skinned on the CPU (set_posed): the shader skins nothing.
   bool cpu_skinned = false;
+  // Lines drawn over everything, last (the rotation gizmo); null or empty: none.
+  const std::vector<FlatVertex>* overlay_lines = nullptr;
 
   // Sets view, projection and a headlight from `camera` for a viewport of `aspect` (width / height).
   void look_through(const OrbitCamera& camera, float aspect) {
@@ -86,7 +88,7 @@ class SceneRenderer {
   std::vector<GpuMesh> meshes_;
   std::vector<GpuTexture> textures_;  // one per rig texture, GpuMesh::texture() indexes it
   JointTexture joints_;
-  FlatBuffer grid_, bones_;
+  FlatBuffer grid_, bones_, overlay_;
   std::vector<FlatVertex> bone_vertices_;  // reused every frame
   Bounds bounds_;
   float joint_size_ = 0.01f;

@@ -50,6 +50,7 @@ struct EditorState {
   bool bind_pose = false;
   bool show_help = false;       // the Help panel (F1)
   bool deforming_only = false;  // bones: only the joints that weight a vertex
+  bool show_gizmo = true;       // the selected joint's rotation gizmo (R)
 
   // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
   // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.

@@ -25,6 +25,9 @@ void draw_view_panel(session::EditorState& s) {
   ImGui::Checkbox("deforming only", &s.deforming_only);
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("bones: hide the joints that weight no vertex (scene roots, helpers)");
   ImGui::SameLine();
+  ImGui::Checkbox("gizmo", &s.show_gizmo);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("the selected joint's rotation rings: drag one to pose the joint (R)");
+  ImGui::SameLine();
   ImGui::Checkbox("bind pose", &s.bind_pose);
   // The right side's toggle at the bar's right end.
   const float after = ImGui::GetItemRectMax().x - ImGui::GetWindowPos().x + ImGui::GetStyle().ItemSpacing.x;

@@ -69,7 +69,7 @@ TEST(EditorAllocation, PlayingFramesAllocateNothing) {
 // plot lies once the panel is scrolled to it; the counted run holds the cursor on its curves.
 TEST(EditorAllocation, HoveringAJointPlotAllocatesNothing) {
   const std::string script = testing::TempDir() + "/rigscope_alloc_hover.txt";
-  const std::string scroll = "1 move 1130 400\n2 scroll -2\n";
+  const std::string scroll = "1 move 1130 400\n2 scroll -5\n";
   std::ofstream(script, std::ios::trunc) << scroll;
   app::EditorArgs find;
   find.source = "demo:mannequin";

@@ -22,6 +22,8 @@
 #include <nlohmann/json.hpp>
 
 #include "render/bounds.h"
+#include "render/picking.h"
+#include "render/rotate_gizmo.h"
 #include "render/view_modes.h"
 #include "rig/deforming.h"
 #include "rig/demo_rig.h"
@@ -605,6 +607,65 @@ TEST(RenderPose, AHandPoseFileBendsTheArm) {
   EXPECT_EQ(same_code, 2);
   EXPECT_NE(same_err.find("refusing to write over the input"), std::string::npos) << same_err;
   std::filesystem::remove_all(dir);
+}
+
+// Dragging a ring of the selected joint's rotation gizmo poses it by hand: the report names the
+// joint with a rotation about that ring's axis, and the press did not pick or orbit. The test
+// places the camera as the editor does on load (framed on the posed rig, the default angles).
+TEST(EditorGizmo, DraggingARingTurnsTheSelectedJointAboutItsAxis) {
+  const nlohmann::json layout = run_script("demo:arm", "", 2, "--joint forearm");
+  ASSERT_TRUE(layout.is_object());
+  const ui::Rect view = rect_of(layout["viewport"]);
+  const glm::vec2 viewport(view.width, view.height);
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  rig::Pose pose;
+  pose.reset(arm.skeleton, &arm.clips[0]);
+  pose.evaluate(arm.skeleton, arm.clips[0], 0.0f, true);
+  std::vector<glm::vec3> scratch;
+  const std::vector<uint8_t> deforming = rig::deforming_joints(arm);
+  render::OrbitCamera camera;
+  camera.frame(session::framing_bounds(arm, pose, deforming.data(), &scratch), viewport.x / viewport.y);
+  const glm::mat4 vp = camera.projection(viewport.x / viewport.y) * camera.view();
+  const int forearm = rig::find_joint(arm.skeleton, "forearm");
+  const render::RotateGizmo g = render::rotate_gizmo(pose.model()[static_cast<size_t>(forearm)],
+                                                     render::gizmo_radius(render::mesh_bounds(arm).radius()));
+  // A point of the Z ring (the joint's own z axis) that no other ring is near, and a second one a
+  // sixth of a turn on.
+  glm::vec2 from(0.0f), to(0.0f);
+  bool found = false;
+  for (int k = 0; k < 48 && !found; ++k) {
+    const float a = 6.2831853f * static_cast<float>(k) / 48.0f;
+    glm::vec3 u =
+        glm::normalize(glm::cross(g.axes[2], std::fabs(g.axes[2].x) < 0.9f ? glm::vec3(1, 0, 0) : glm::vec3(0, 1, 0)));
+    glm::vec3 v = glm::cross(g.axes[2], u);
+    float depth = 0.0f;
+    glm::vec2 p, q;
+    if (!render::project_to_pixels(vp, viewport, g.center + g.radius * (std::cos(a) * u + std::sin(a) * v), &p, &depth))
+      continue;
+    const float b = a + 1.0472f;
+    render::project_to_pixels(vp, viewport, g.center + g.radius * (std::cos(b) * u + std::sin(b) * v), &q, &depth);
+    if (render::pick_gizmo_axis(g, vp, viewport, p, 6.0f) == 2 && glm::length(q - p) > 15.0f) {
+      from = p;
+      to = q;
+      found = true;
+    }
+  }
+  ASSERT_TRUE(found);
+  auto at = [&](const glm::vec2& p) { return std::to_string(view.x + p.x) + " " + std::to_string(view.y + p.y); };
+  const glm::vec2 mid = 0.5f * (from + to);
+  const nlohmann::json r = run_script(
+      "demo:arm",
+      "1 move " + at(from) + "\n2 press left\n3 move " + at(mid) + "\n4 move " + at(to) + "\n5 release left\n", 8,
+      "--joint forearm");
+  ASSERT_TRUE(r.is_object());
+  ASSERT_TRUE(r["hand_pose"].contains("forearm")) << r["hand_pose"].dump();
+  const nlohmann::json q = r["hand_pose"]["forearm"];
+  EXPECT_LT(std::fabs(q[0].get<float>()) + std::fabs(q[1].get<float>()), 1e-4f);  // about z only
+  EXPECT_GT(std::fabs(q[2].get<float>()), 0.2f);                                  // by a real angle
+  EXPECT_EQ(r["hand_pose"].size(), 1u);
+  EXPECT_TRUE(r["picked"].is_null());
+  EXPECT_NEAR(r["camera"]["yaw"].get<double>(), layout["camera"]["yaw"].get<double>(), 1e-6);  // no orbit
 }
 
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
