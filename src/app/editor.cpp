@@ -244,8 +244,11 @@ void handle_input(Editor& e, GLFWwindow* window, const ui::Rect& area) {
     const int64_t key = (static_cast<int64_t>(s.selected_joint()) + 1) * 32 + (s.bind_pose ? 1 : 0) + (s.xray ? 2 : 0) +
                         (s.show_bones ? 4 : 0) + (s.deforming_only ? 8 : 0) +
                         (static_cast<int64_t>(s.session.skinning_method()) << 4);
-    if (pixel != e.hover_pixel || vp != e.hover_vp || s.playback.time_s() != e.hover_time ||
-        s.session.weights_version() != e.hover_weights || key != e.hover_key) {
+    // While playing, the pose changes every frame: the readout follows the cursor, not each frame
+    // of the clip (a full CPU skin and triangle test a frame would cost the playback its speed).
+    const bool time_moved = !s.playback.playing() && s.playback.time_s() != e.hover_time;
+    if (pixel != e.hover_pixel || vp != e.hover_vp || time_moved || s.session.weights_version() != e.hover_weights ||
+        key != e.hover_key) {
       e.hover = session::pick_in_view(s, vp, viewport, pixel, &e.pick_scratch);
       e.hover_pixel = pixel;
       e.hover_vp = vp;
