@@ -12,17 +12,6 @@
 
 namespace rig {
 
-void local_to_model(const int32_t* parents, int count, const glm::mat4* local, glm::mat4* model) {
-  for (int i = 0; i < count; ++i) {
-    const int32_t p = parents[i];
-    if (p < 0) {
-      model[i] = local[i];
-    } else {
-      multiply(model[p], local[i], &model[i]);
-    }
-  }
-}
-
 void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning) {
   for (int i = 0; i < count; ++i) multiply(model[i], inverse_bind[i], &skinning[i]);
 }
@@ -37,9 +26,9 @@ bool all_finite(const glm::mat4* m, int count) {
 
 namespace {
 
-// local_to_model and skinning_matrices in one pass, so each model matrix is used while it is
-// still in registers. The loop is written once for both products; always_inline makes the
-// compiler expand it inside the AVX function, where multiply_avx can be inlined too.
+// model = model[parent] * local and skinning = model * inverse_bind in one pass, so each model matrix is used while it
+// is still in registers. The loop is written once for both products; always_inline makes the compiler expand it inside
+// the AVX function, where multiply_avx can be inlined too.
 template <void (*kMultiply)(const glm::mat4&, const glm::mat4&, glm::mat4*)>
 __attribute__((always_inline)) inline void model_and_skinning_with(const Skeleton& skeleton, const glm::mat4* local,
                                                                    glm::mat4* model, glm::mat4* skinning) {

@@ -18,11 +18,6 @@ namespace detail {
 struct SamplingCursor;  // the sampling cache, private to Pose (rig/detail/sampling_cursor.h)
 }
 
-// model[i] = model[parent[i]] * local[i], roots take local as is; one forward pass, which is
-// valid because parents precede children. All pointers hold `count` matrices; `model` may not
-// alias `local`.
-void local_to_model(const int32_t* parents, int count, const glm::mat4* local, glm::mat4* model);
-
 // skinning[i] = model[i] * inverse_bind[i]: maps a bind-pose model-space vertex to its posed
 // model-space position. All pointers hold `count` matrices.
 void skinning_matrices(int count, const glm::mat4* model, const glm::mat4* inverse_bind, glm::mat4* skinning);

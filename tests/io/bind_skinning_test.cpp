@@ -8,6 +8,7 @@
 #include "io/load.h"
 #include "io/test_models.h"
 #include "rig/pose.h"
+#include "rig/pose_reference.h"
 #include "rig/skinning.h"
 
 namespace {
@@ -31,8 +32,8 @@ TEST_P(BindSkinning, AuthoredWeightsReproduceTheFilesVertices) {
   pose.evaluate_bind(r.skeleton);
   const int n = r.skeleton.joint_count();
   std::vector<glm::mat4> model_m(static_cast<size_t>(n)), skinning(static_cast<size_t>(n));
-  rig::local_to_model(r.skeleton.parents.data(), n, pose.local().data(), model_m.data());
-  rig::skinning_matrices(n, model_m.data(), r.skeleton.inverse_bind.data(), skinning.data());
+  pose_reference::local_to_model(r.skeleton.parents.data(), n, pose.local().data(), model_m.data());
+  pose_reference::skinning_matrices(n, model_m.data(), r.skeleton.inverse_bind.data(), skinning.data());
 
   for (unsigned m = 0; m < scene->mNumMeshes; ++m) {
     const aiMesh* src = scene->mMeshes[m];

@@ -1,4 +1,5 @@
 #include "rig/pose.h"
+#include "rig/pose_reference.h"
 
 #include <cmath>
 #include <limits>
@@ -23,7 +24,7 @@ TEST(LocalToModel, OneForwardPassOverParents) {
   const glm::mat4 r = glm::mat4_cast(glm::angleAxis(glm::half_pi<float>(), kZ));
   const glm::mat4 local[] = {r, t, t, t};
   glm::mat4 model[4];
-  rig::local_to_model(parents, 4, local, model);
+  pose_reference::local_to_model(parents, 4, local, model);
   EXPECT_TRUE(testing_math::near_vec3(glm::vec3(model[3][3]), glm::vec3(0, 2, 0), 1e-6f));
   EXPECT_TRUE(testing_math::near_vec3(glm::vec3(model[2][3]), glm::vec3(0, 1, 0), 1e-6f));
 }
@@ -45,7 +46,7 @@ TEST(Pose, BindPoseLocalsRebuildTheBindModelMatrices) {
   pose.reset(s, nullptr);
   pose.evaluate_bind(s);
   std::vector<glm::mat4> rebuilt(3);
-  rig::local_to_model(s.parents.data(), 3, pose.local().data(), rebuilt.data());
+  pose_reference::local_to_model(s.parents.data(), 3, pose.local().data(), rebuilt.data());
   for (int i = 0; i < 3; ++i) EXPECT_TRUE(testing_math::near_mat4(rebuilt[i], pose.model()[i], 1e-5f));
 }
 
