@@ -128,6 +128,7 @@ add_library(rigscope_ui STATIC
   ui/frame_readout.cpp
   ui/help_panel.cpp
   ui/hover_tooltip.cpp
+  ui/elide_text.cpp
   ui/layout.cpp
   ui/legend_panel.cpp
   ui/joint_inspector_panel.cpp

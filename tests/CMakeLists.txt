@@ -92,6 +92,7 @@ add_dependencies(session_tests rigscope-import)
 
 rigscope_test(ui_tests
   SOURCES
+    ui/elide_text_test.cpp
     ui/joint_plot_test.cpp
     ui/layout_test.cpp
     ui/scene_text_test.cpp
