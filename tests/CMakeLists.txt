@@ -162,6 +162,9 @@ set_tests_properties(render.EditorLayout.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK 
 add_test(NAME render.EditorJoint.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorJoint.*)
 set_tests_properties(render.EditorJoint.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
+add_test(NAME render.EditorFit.*
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorFit.*)
+set_tests_properties(render.EditorFit.* PROPERTIES TIMEOUT 300 RESOURCE_LOCK xvfb)
 rigscope_render_test(EditorFiles.*)
 rigscope_render_test(EditorSkeleton.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)

@@ -58,6 +58,8 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
                                                            {"time_axis", {p.time0_x, p.time1_x}},
                                                            {"marker_y", p.marker_y}};
   }
+  const ui::WeightsPanelGeometry& weights = ui::weights_panel_geometry();
+  auto rect = [](const ui::Rect& r) { return json{r.x, r.y, r.width, r.height}; };
   const ImGuiWindow* tooltip = ImGui::FindWindowByName("##Tooltip_00");
   const ImGuiWindow* tree = skeleton_tree();
   const bool loaded = s.session.loaded();
@@ -75,6 +77,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
                              : json()},
       {"overflow_x", overflow},
       {"joint_plots", plots},
+      {"weights_controls", {{"view_combo", rect(weights.view_combo)}, {"statistics", rect(weights.statistics)}}},
       {"selected_joint",
        skeleton && s.selected_joint() >= 0 ? json(skeleton->names[static_cast<size_t>(s.selected_joint())]) : json()},
       {"picked", s.picked.mesh >= 0 ? json{{"mesh", s.picked.mesh}, {"vertex", s.picked.vertex}} : json()},

@@ -23,6 +23,9 @@ namespace app {
 //    "joint_plots": {CHANNEL: {"rect": [x, y, w, h], "time_axis": [x at 0 s, x at the clip's end],
 //                    "marker_y": y of the key markers}}   (the Joint panel's plots fully in view;
 //                    CHANNEL "translation", "rotation" or "scale"),
+//    "weights_controls": {"view_combo": [x, y, w, h], "statistics": [x, y, w, h]}
+//                        (where the Weights panel drew its view combo and statistics table; zeros
+//                        before it drew them),
 //    "selected_joint": NAME or null, "picked": {"mesh", "vertex"} or null,
 //    "time_s", "playing", "clip", "scheme", "view", "skinning", "show_help",
 //    "camera": {"yaw", "pitch", "distance"},

@@ -10,8 +10,10 @@
 
 #include "rig/demo_rig.h"
 #include "session/editor_state.h"
+#include "ui/elide_text.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
+#include "ui/wrap_text.h"
 
 namespace ui {
 
@@ -77,14 +79,20 @@ void draw_file_panel(session::EditorState& s) {
     std::sort(entries.begin(), entries.end(),
               [](const auto& a, const auto& b) { return a.second != b.second ? a.second : a.first < b.first; });
   }
-  ImGui::TextWrapped("%s", p.dir.c_str());
+  text_wrapped_at_spaces(p.dir.data(), p.dir.data() + p.dir.size());
   ImGui::BeginChild("entries", ImVec2(0, 0), true);
   if (ImGui::Selectable("..")) p.dir = std::filesystem::path(p.dir).parent_path().string();
   for (const auto& [name, dir] : entries) {
-    char label[512];  // not a std::string: a frame allocates nothing
-    std::snprintf(label, sizeof label, "%s%s", name.c_str(), dir ? "/" : "");
-    if (ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick) &&
-        (dir || ImGui::IsMouseDoubleClicked(0))) {
+    // Not std::strings: a frame allocates nothing. A name too long for the list is cut ("...")
+    // and whole in its tooltip.
+    char whole[512], label[512];
+    std::snprintf(whole, sizeof whole, "%s%s", name.c_str(), dir ? "/" : "");
+    const bool cut = elide_to_width(whole, ImGui::GetContentRegionAvail().x, label, sizeof label);
+    ImGui::PushID(whole);
+    const bool chosen = ImGui::Selectable(label, false, ImGuiSelectableFlags_AllowDoubleClick);
+    ImGui::PopID();
+    if (cut && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", whole);
+    if (chosen && (dir || ImGui::IsMouseDoubleClicked(0))) {
       const std::string full = (std::filesystem::path(p.dir) / name).string();
       if (dir) {
         p.dir = full;

@@ -6,6 +6,7 @@
 #include "render/vertex_colors.h"
 #include "render/view_mode_colors.h"
 #include "session/editor_state.h"
+#include "ui/elide_text.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 
@@ -72,8 +73,16 @@ void joint_list(session::EditorState& s) {
     ImGui::GetWindowDrawList()->AddRectFilled(p, ImVec2(p.x + h, p.y + h), IM_COL32(c.r, c.g, c.b, 255));
     ImGui::Dummy(ImVec2(h, h));
     ImGui::SameLine();
-    ImGui::Text("%s (%zu)", sk.names[j].c_str(), dominant[j]);
-    if (ImGui::IsItemHovered()) hovered = static_cast<int>(j);
+    // The name cut to the list's width ("..."), whole in the row's tooltip.
+    char count[24], name[128];
+    std::snprintf(count, sizeof count, " (%zu)", dominant[j]);
+    const bool cut = elide_to_width(sk.names[j].c_str(),
+                                    ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize(count).x, name, sizeof name);
+    ImGui::Text("%s%s", name, count);
+    if (ImGui::IsItemHovered()) {
+      hovered = static_cast<int>(j);
+      if (cut) ImGui::SetTooltip("%s%s", sk.names[j].c_str(), count);
+    }
   }
   ImGui::EndChild();
   if (shown == 0) ImGui::TextDisabled("no vertex is weighted");

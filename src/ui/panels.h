@@ -8,6 +8,7 @@
 
 #include "rig/clip.h"
 #include "ui/joint_plot.h"
+#include "ui/layout.h"
 
 namespace session {
 struct EditorState;
@@ -37,6 +38,14 @@ void draw_joint_inspector_panel(session::EditorState& state);
 // report); not visible when it drew none (no joint, no keys, a closed block) or it was scrolled
 // out of sight.
 const PlotGeometry& joint_panel_plot(rig::Channel channel);
+// Where draw_weights_panel drew its view combo and its statistics table in the last frame, in
+// window pixels (all zero before it drew them): the report gives them so that a test can see that
+// switching the view or the scheme leaves them where they were.
+struct WeightsPanelGeometry {
+  Rect view_combo;
+  Rect statistics;
+};
+const WeightsPanelGeometry& weights_panel_geometry();
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.
 void draw_vertex_inspector_panel(session::EditorState& state);
 // The display toggles (bones, x-ray, wireframe, grid, bind pose), camera views and the help button.

@@ -5,6 +5,7 @@
 
 #include "session/editor_state.h"
 #include "session/missing_parts.h"
+#include "ui/elide_text.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 #include "ui/scene_text.h"
@@ -88,8 +89,21 @@ void draw_scene_panel(session::EditorState& s) {
   std::snprintf(header, sizeof header, "Warnings (%zu)###warnings", r.warnings.size());
   if (ImGui::CollapsingHeader(header, r.warnings.empty() ? 0 : ImGuiTreeNodeFlags_DefaultOpen)) {
     for (const rig::Diagnostic& d : r.warnings) {
-      ImGui::TextColored(ImVec4(1.0f, 0.8f, 0.3f, 1.0f), "[%s]", d.code.c_str());
-      ImGui::SameLine();
+      // The code cut to the column ("...", whole in its tooltip) when it is longer than that.
+      char code[128];
+      std::snprintf(code, sizeof code, "[%s]", d.code.c_str());
+      ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+      text_elided(code);
+      ImGui::PopStyleColor();
+      // The message after the code when its first word still fits there, else below it (not
+      // SameLine and then a new line: the cursor past the code would count as content width).
+      const char* first_end = d.message.data();
+      while (*first_end && *first_end != ' ') ++first_end;
+      const float right = ImGui::GetWindowPos().x + ImGui::GetWindowContentRegionMax().x;
+      if (ImGui::GetItemRectMax().x + ImGui::GetStyle().ItemSpacing.x +
+              ImGui::CalcTextSize(d.message.data(), first_end).x <=
+          right)
+        ImGui::SameLine();
       // At spaces only: ImGui's own wrapping split "6.0%" into "6." and "0%".
       text_wrapped_at_spaces(d.message.data(), d.message.data() + d.message.size());
     }

@@ -1,11 +1,14 @@
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 #include <imgui.h>
 
+#include "rig/plural.h"
 #include "session/editor_state.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
+#include "ui/wrap_text.h"
 
 namespace ui {
 
@@ -13,11 +16,15 @@ namespace {
 
 // The pose held joints whose matrices overflowed (rig::Pose::held_joints): say so.
 void draw_held_joints(const session::EditorState& s) {
-  if (const int held = s.session.pose().held_joints())
-    ImGui::TextColored(ImVec4(1.0f, 0.6f, 0.2f, 1.0f),
-                       "%d joints overflowed the float range in this pose (huge keys or transforms): each is held at "
-                       "its parent",
-                       held);
+  if (const int held = s.session.pose().held_joints()) {
+    char line[160];
+    std::snprintf(line, sizeof line,
+                  "%d %s overflowed the float range in this pose (huge keys or transforms): each is held at its parent",
+                  held, rig::plural(static_cast<size_t>(held), "joint", "joints"));
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.6f, 0.2f, 1.0f));
+    text_wrapped_at_spaces(line);
+    ImGui::PopStyleColor();
+  }
 }
 
 }  // namespace
@@ -56,7 +63,9 @@ void draw_timeline_panel(session::EditorState& s) {
   session::refresh_key_times(&s);
   if (ImGui::Button("< key")) session::jump_to_key(&s, -1);
   ImGui::SameLine();
-  if (ImGui::Button(p.playing() ? "pause" : "play")) p.toggle();
+  // As wide in both states, so that the buttons after it stay put when playback starts or stops.
+  const float toggle_w = ImGui::CalcTextSize("pause").x + 2.0f * ImGui::GetStyle().FramePadding.x;
+  if (ImGui::Button(p.playing() ? "pause###toggle" : "play###toggle", ImVec2(toggle_w, 0.0f))) p.toggle();
   ImGui::SameLine();
   if (ImGui::Button("key >")) session::jump_to_key(&s, 1);
   ImGui::SameLine();
@@ -83,9 +92,12 @@ void draw_timeline_panel(session::EditorState& s) {
   }
   const double ticks = static_cast<double>(p.time_s()) * c->ticks_per_second;
   const double fps = session::clip_fps(*c);
-  ImGui::Text("%.3f / %.3f s   frame %.1f / %.1f at %.4g fps   tick %.1f / %.6g   %zu keys on the selected joint",
-              p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks,
-              s.key_times.size());
+  char line[256];
+  std::snprintf(line, sizeof line,
+                "%.3f / %.3f s   frame %.1f / %.1f at %.4g fps   tick %.1f / %.6g   %zu %s on the selected joint",
+                p.time_s(), duration, p.time_s() * fps, duration * fps, fps, ticks, c->duration_ticks,
+                s.key_times.size(), rig::plural(s.key_times.size(), "key", "keys"));
+  text_wrapped_at_spaces(line);
   draw_held_joints(s);
   ImGui::End();
 }

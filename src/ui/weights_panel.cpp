@@ -1,12 +1,20 @@
 #include <imgui.h>
 
 #include "session/editor_state.h"
+#include "ui/elide_text.h"
 #include "ui/layout.h"
 #include "ui/panels.h"
 
 namespace ui {
 
 namespace {
+
+WeightsPanelGeometry g_geometry;
+
+Rect last_item_rect() {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+}
 
 // Continues on the same line when an item `width` pixels wide still fits, else on the next: the
 // radio rows wrap in a narrow column instead of running past its edge.
@@ -60,9 +68,14 @@ void statistics(const session::EditorState& s) {
     }
   }
   ImGui::EndTable();
+  g_geometry.statistics = last_item_rect();
 }
 
 }  // namespace
+
+const WeightsPanelGeometry& weights_panel_geometry() {
+  return g_geometry;
+}
 
 // Every line is drawn in every mode (disabled where it does not apply), so no control moves
 // when the scheme or the view changes.
@@ -102,7 +115,9 @@ void draw_weights_panel(session::EditorState& s) {
   ImGui::Separator();
   const render::ViewModeInfo& view = render::view_mode_info(s.session.view_mode());
   ImGui::SetNextItemWidth(-ImGui::CalcTextSize("view").x - ImGui::GetStyle().ItemInnerSpacing.x);
-  if (ImGui::BeginCombo("view", view.label)) {
+  const bool choosing = ImGui::BeginCombo("view", view.label);
+  g_geometry.view_combo = last_item_rect();
+  if (choosing) {
     for (const render::ViewModeInfo& row : render::view_modes())
       if (ImGui::Selectable(row.label, row.id == view.id)) s.session.set_view_mode(row.id);
     ImGui::EndCombo();
@@ -114,9 +129,13 @@ void draw_weights_panel(session::EditorState& s) {
   ImGui::SameLine();
   const int painted = s.session.painted_joint();
   if (s.selected_joint() < 0 && painted >= 0) {
-    ImGui::TextDisabled("(%s)", s.session.rig().skeleton.names[static_cast<size_t>(painted)].c_str());
+    // Cut to what is left of the line ("..."); the tooltip has the whole name.
+    const char* name = s.session.rig().skeleton.names[static_cast<size_t>(painted)].c_str();
+    char shown[128];
+    elide_to_width(name, ImGui::GetContentRegionAvail().x - ImGui::CalcTextSize("()").x, shown, sizeof shown);
+    ImGui::TextDisabled("(%s)", shown);
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("the joint with the most weighted vertices; select a joint for another");
+      ImGui::SetTooltip("%s: the joint with the most weighted vertices; select a joint for another", name);
   } else {
     ImGui::TextDisabled(" ");
   }

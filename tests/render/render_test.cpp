@@ -7,6 +7,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
@@ -322,6 +323,11 @@ ui::Rect rect_of(const nlohmann::json& a) {
   return {a[0].get<float>(), a[1].get<float>(), a[2].get<float>(), a[3].get<float>()};
 }
 
+// "X Y" for a script step, in whole window pixels.
+std::string at(float x, float y) {
+  return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y));
+}
+
 // Input that arrives between two frames (a slow frame, a quick tap) is each handled once: three
 // taps of Right within one frame step three frames, and a click whose press and release fall in
 // the same frame still picks. Before, input was polled once per frame and these were lost.
@@ -572,6 +578,114 @@ TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
   EXPECT_GT(std::abs(played["time_s"].get<double>() - key_time_s), 1e-3);
 }
 
+// The models of issue 12.9's check: the demos, CesiumMan and the skinned assimp-testmodels.
+std::vector<std::string> fit_models() {
+  const std::string a = std::string(RIGSCOPE_ASSIMP_MODELS) + "/";
+  return {"demo:arm",
+          "demo:mannequin",
+          "demo:tentacle",
+          std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf",
+          a + "X/Testwuson.X",
+          a + "X/BCN_Epileptic.X",
+          a + "FBX/animation_with_skeleton.fbx",
+          a + "FBX/huesitos.fbx",
+          a + "glTF2/simple_skin/simple_skin.gltf",
+          a + "MD5/SimpleCube.md5mesh",
+          a + "SMD/WusonSMD.smd"};
+}
+
+// The joint with the longest name that the file binds vertices to (the widest rows and titles),
+// skipping names the shell's quotes cannot hold; "" when there is none.
+std::string longest_bone_name(const rig::Rig& rig) {
+  std::string name;
+  for (int j = 0; j < rig.skeleton.joint_count(); ++j) {
+    const std::string& n = rig.skeleton.names[static_cast<size_t>(j)];
+    if (rig.skeleton.is_bone(j) && n.find('\'') == std::string::npos && n.size() > name.size()) name = n;
+  }
+  return name;
+}
+
+// A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frame 3 (after the
+// camera has framed the model): the last click that lands on the mesh picks its vertex.
+std::string click_grid(const ui::Rect& view) {
+  std::string script;
+  for (int i = -4; i <= 4; ++i)
+    for (int k = -4; k <= 4; ++k)
+      script += "3 move " +
+                at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
+                   view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
+                "\n3 click left\n";
+  return script;
+}
+
+// Issue 12.9: every panel fits its column, at 1280 x 720 and 1600 x 1000, on the demos, CesiumMan
+// and the skinned assimp-testmodels, with the joint of the longest name selected and a vertex
+// picked (the Vertex panel's table filled): the report's overflow_x is empty. Two view modes per
+// model and size, rotating through the view table, so that each view is seen on several models.
+TEST(EditorFit, EveryPanelFitsItsColumnOnEveryModelAndView) {
+  const std::vector<std::pair<int, int>> sizes = {{1280, 720}, {1600, 1000}};
+  std::vector<ui::Rect> views;
+  for (const auto& [w, h] : sizes) {
+    const nlohmann::json r =
+        run_script("demo:arm", "", 2, "--window-size " + std::to_string(w) + "," + std::to_string(h));
+    ASSERT_TRUE(r.is_object());
+    views.push_back(rect_of(r["viewport"]));
+  }
+  std::vector<bool> seen(render::kViewModeCount, false);
+  int run = 0, models = 0;
+  for (const std::string& model : fit_models()) {
+    if (model.rfind("demo:", 0) != 0 && !std::filesystem::exists(model)) {
+      std::printf("skipped (absent): %s\n", model.c_str());
+      continue;
+    }
+    io::LoadResult loaded = session::load_source(model);
+    ASSERT_TRUE(loaded.ok()) << model << ": " << loaded.error;
+    const std::string joint = longest_bone_name(*loaded.rig);
+    ASSERT_FALSE(joint.empty()) << model;
+    ++models;
+    for (size_t z = 0; z < sizes.size(); ++z) {
+      const std::string size = std::to_string(sizes[z].first) + "," + std::to_string(sizes[z].second);
+      for (int n = 0; n < 2; ++n, ++run) {
+        const render::ViewModeInfo& view = render::view_modes()[static_cast<size_t>(run) % render::kViewModeCount];
+        seen[static_cast<size_t>(view.id)] = true;
+        SCOPED_TRACE(model + " at " + size + ", view " + view.name);
+        const nlohmann::json r =
+            run_script("'" + model + "'", click_grid(views[z]), 12,
+                       "--no-bones --window-size " + size + " --joint '" + joint + "' --view " + view.name);
+        ASSERT_TRUE(r.is_object());
+        EXPECT_EQ(r["selected_joint"], joint);
+        EXPECT_TRUE(r["picked"].is_object()) << "no vertex picked";
+        EXPECT_TRUE(r["overflow_x"].empty()) << r["overflow_x"].dump();
+      }
+    }
+  }
+  EXPECT_GE(models, 3);  // the demos at least
+  for (size_t v = 0; v < seen.size(); ++v) EXPECT_TRUE(seen[v]) << render::view_modes()[v].name << " never ran";
+}
+
+// Issue 12.8/12.9: the Weights panel's controls stay where they are when the mode changes: its
+// view combo and statistics table have the same rectangles in every view mode and under every
+// scheme, with a joint selected or not (the lines that apply to one mode only are drawn disabled
+// in the others, never left out).
+TEST(EditorFit, TheWeightsPanelsControlsStayPutAcrossModes) {
+  std::vector<std::pair<std::string, nlohmann::json>> runs;
+  for (const render::ViewModeInfo& view : render::view_modes())
+    for (const char* joint : {"", " --joint upper_arm_l"})
+      runs.push_back({std::string(view.name) + joint,
+                      run_script("demo:mannequin", "", 6, std::string("--view ") + view.name + joint)});
+  for (const rig::SchemeInfo& scheme : rig::schemes())
+    runs.push_back({scheme.name, run_script("demo:mannequin", "", 6, std::string("--scheme ") + scheme.name)});
+  ASSERT_TRUE(runs[0].second.is_object());
+  const nlohmann::json& first = runs[0].second["weights_controls"];
+  ASSERT_TRUE(first.is_object());
+  EXPECT_GT(first["view_combo"][2].get<float>(), 0.0f);
+  EXPECT_GT(first["statistics"][1].get<float>(), first["view_combo"][1].get<float>());
+  for (const auto& [what, r] : runs) {
+    ASSERT_TRUE(r.is_object()) << what;
+    EXPECT_EQ(r["weights_controls"], first) << what;
+  }
+}
+
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
@@ -699,21 +813,20 @@ Tree tree_of(const nlohmann::json& r) {
   return t;
 }
 
-std::string at(float x, float y) {
-  return std::to_string(static_cast<int>(x)) + " " + std::to_string(static_cast<int>(y));
-}
-
-// Issue 12.10: in the 200-pixel left column at 1280x720, deep names stay readable. The tentacle's
-// 300-deep chain scrolls sideways (a horizontal scrollbar, rows as wide as 299 indents), and
-// hovering a row of CesiumMan's tree shows a tooltip with the joint's name and path, wider than
-// the column and inside the window; without the hover there is none.
-TEST(EditorSkeleton, DeepNamesScrollSidewaysAndShowTheirPathOnHover) {
+// Issues 12.10 and 12.9: in the 200-pixel left column at 1280x720, deep names stay readable
+// without sideways scrolling. The tentacle's 300-deep chain fits the column (the indentation per
+// level shrinks and stops at half the column; long names are cut with "..."), every row is there,
+// and hovering a row of CesiumMan's tree shows a tooltip with the joint's name and path, wider
+// than the column and inside the window; without the hover there is none.
+TEST(EditorSkeleton, DeepNamesFitTheColumnAndShowTheirPathOnHover) {
   const nlohmann::json tentacle = run_script("demo:tentacle", "", 12, "--window-size 1280,720");
   ASSERT_TRUE(tentacle.is_object());
   const Tree deep = tree_of(tentacle);
   EXPECT_LE(deep.rect.width, 200.0f);
-  EXPECT_GT(deep.scroll_max_x, 0.0f) << "no horizontal scrolling";
-  EXPECT_GT(deep.content_width, 299.0f * 7.0f);  // every level indents by at least a character
+  EXPECT_EQ(deep.scroll_max_x, 0.0f) << "the tree scrolls sideways";
+  EXPECT_LE(deep.content_width, deep.rect.width);
+  EXPECT_GT(deep.content_width, 0.5f * deep.rect.width);  // indented, not a flat list
+  EXPECT_GT(deep.content_height, 299.0f * 13.0f);         // all 300 rows, each a line at least
 
   const std::string cesium = std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf";
   if (!std::filesystem::exists(cesium)) GTEST_SKIP() << cesium << " is absent";
