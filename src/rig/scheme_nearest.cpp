@@ -18,11 +18,18 @@ void nearest_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeights
   w->offsets.resize(n + 1);
   w->influences.resize(n);
   w->offsets[0] = 0;
+  // Raw pointers into the buffers: the fill loop then keeps them in registers instead of reloading
+  // each vector's data through the references a store to it might alias.
+  const glm::vec3* positions = in.positions;
+  NearestPair* pair = pairs.data();
+  const uint32_t* joints = c.joints.data();
+  Influence* influences = w->influences.data();
+  uint32_t* offsets = w->offsets.data();
   parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
-    nearest_one_serial(in.positions + begin, end - begin, c.positions, pairs.data() + begin);
+    nearest_one_serial(positions + begin, end - begin, c.positions, pair + begin);
     for (size_t v = begin; v < end; ++v) {
-      w->influences[v] = {c.joints[pairs[v].first], 1.0f};
-      w->offsets[v + 1] = static_cast<uint32_t>(v + 1);
+      influences[v] = {joints[pair[v].first], 1.0f};
+      offsets[v + 1] = static_cast<uint32_t>(v + 1);
     }
   });
 }

@@ -22,10 +22,14 @@ void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeight
   w->offsets[0] = 0;
   const bool single = c.joints.size() == 1;
   // d1, d2 become the weights w1, w2 (w2 = 0 when the vertex keeps one influence).
+  // Raw pointers: the loops keep them in registers (see scheme_nearest.cpp).
+  const glm::vec3* positions = in.positions;
+  NearestPair* pair = pairs.data();
+  uint32_t* offsets = w->offsets.data();
   parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
-    nearest_two_serial(in.positions + begin, end - begin, c.positions, pairs.data() + begin);
+    nearest_two_serial(positions + begin, end - begin, c.positions, pair + begin);
     for (size_t v = begin; v < end; ++v) {
-      NearestPair& q = pairs[v];
+      NearestPair& q = pair[v];
       if (single || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
         q.d1 = 1.0f;
         q.d2 = 0.0f;
@@ -35,17 +39,19 @@ void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeight
         q.d1 = sum > 0.0f ? b / sum : 0.5f;
         q.d2 = 1.0f - q.d1;
       }
-      w->offsets[v + 1] = q.d2 > 0.0f ? 2u : 1u;
+      offsets[v + 1] = q.d2 > 0.0f ? 2u : 1u;
     }
   });
-  for (size_t v = 0; v < n; ++v) w->offsets[v + 1] += w->offsets[v];
-  w->influences.resize(w->offsets[n]);
+  for (size_t v = 0; v < n; ++v) offsets[v + 1] += offsets[v];
+  w->influences.resize(offsets[n]);
+  Influence* influences = w->influences.data();
+  const uint32_t* joints = c.joints.data();
   parallel_for(n, 8192, [&](size_t begin, size_t end) {
     for (size_t v = begin; v < end; ++v) {
-      const NearestPair& q = pairs[v];
-      Influence* out = w->influences.data() + w->offsets[v];
-      out[0] = {c.joints[q.first], q.d1};
-      if (q.d2 > 0.0f) out[1] = {c.joints[q.second], q.d2};
+      const NearestPair& q = pair[v];
+      Influence* out = influences + offsets[v];
+      out[0] = {joints[q.first], q.d1};
+      if (q.d2 > 0.0f) out[1] = {joints[q.second], q.d2};
     }
   });
 }
