@@ -391,9 +391,7 @@ int initialise(Run& r) {
                  shader_dir.empty() ? "cannot find the shaders folder (set RIGSCOPE_SHADER_DIR)" : error.c_str());
     return 2;
   }
-  e.cpu_skinning =
-      r.args.skinning_path == EditorArgs::SkinningPath::kCpu ||
-      (r.args.skinning_path == EditorArgs::SkinningPath::kAuto && render::SceneRenderer::software_renderer());
+  e.cpu_skinning = r.args.skinning_path == EditorArgs::SkinningPath::kCpu;
   IMGUI_CHECKVERSION();
   ImGui::CreateContext();
   // The layout is read from the settings file once and written back through

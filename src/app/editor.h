@@ -25,11 +25,11 @@ struct EditorArgs {
   render::ViewMode view = render::ViewMode::kShaded;
   rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   bool play = false;
-  // Where the mesh is skinned: on the CPU (the SIMD kernels, positions uploaded every frame), on
-  // the GPU (the vertex shader), or kAuto: the CPU under a software renderer (llvmpipe), where it
-  // measures faster (docs/PERFORMANCE.md), else the GPU.
-  enum class SkinningPath : uint8_t { kAuto, kCpu, kGpu };
-  SkinningPath skinning_path = SkinningPath::kAuto;
+  // Where the mesh is skinned: in the vertex shader (the default: on Mesa's llvmpipe, the one
+  // renderer measured here, the CPU path was no faster, docs/PERFORMANCE.md (g)), or on the CPU
+  // with the SIMD kernels and the posed positions uploaded every frame.
+  enum class SkinningPath : uint8_t { kGpu, kCpu };
+  SkinningPath skinning_path = SkinningPath::kGpu;
   bool bones = true;       // bone gizmos (and their hover names) shown at start
   float fixed_step_s = 0;  // > 0: playback advances this much per frame instead of by wall time
   // With frames: print one line of frame timings at exit (median and worst of the CPU part, up to

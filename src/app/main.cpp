@@ -113,14 +113,13 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   add_view(cli, &editor->view, "Editor, at start: ");
   add_skinning(cli, &editor->skinning, "Editor, at start: ");
   cli->add_flag("--play", editor->play, "Editor: start playing");
-  const std::map<std::string, app::EditorArgs::SkinningPath> paths = {{"auto", app::EditorArgs::SkinningPath::kAuto},
-                                                                      {"cpu", app::EditorArgs::SkinningPath::kCpu},
+  const std::map<std::string, app::EditorArgs::SkinningPath> paths = {{"cpu", app::EditorArgs::SkinningPath::kCpu},
                                                                       {"gpu", app::EditorArgs::SkinningPath::kGpu}};
   cli->add_option("--skinning-path", editor->skinning_path,
-                  "Editor: skin on the cpu (SIMD kernels, positions uploaded each frame), the gpu (vertex shader), "
-                  "or auto (cpu under a software renderer such as llvmpipe)")
+                  "Editor: skin in the vertex shader (gpu) or on the CPU with the SIMD kernels, uploading the posed "
+                  "positions each frame (cpu)")
       ->transform(one_of(paths))
-      ->default_str("auto");
+      ->default_str("gpu");
   cli->add_flag("!--no-bones", editor->bones, "Editor: start with the bone gizmos hidden");
   cli->add_option("--window-size", *window_size, "Editor: window size W,H in pixels")->capture_default_str();
   cli->add_flag("--timing", editor->timing, "Editor, with --frames: print frame timings (CPU part and whole frame)");

@@ -64,14 +64,6 @@ void SceneRenderer::restore_bind(size_t mesh, const rig::Mesh& bind) {
   if (mesh < meshes_.size()) meshes_[mesh].restore_bind(bind);
 }
 
-bool SceneRenderer::software_renderer() {
-  const GLubyte* name = glGetString(GL_RENDERER);
-  if (!name) return false;
-  const std::string r(reinterpret_cast<const char*>(name));
-  return r.find("llvmpipe") != std::string::npos || r.find("softpipe") != std::string::npos ||
-         r.find("SwiftShader") != std::string::npos;
-}
-
 void SceneRenderer::set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors) {
   if (mesh < meshes_.size()) meshes_[mesh].set_colors(colors);
 }

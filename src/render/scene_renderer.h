@@ -61,9 +61,6 @@ class SceneRenderer {
   // DrawOptions::cpu_skinned), or puts its bind pose back. No GPU allocation.
   void set_posed(size_t mesh, const glm::vec3* positions, const glm::vec3* normals);
   void restore_bind(size_t mesh, const rig::Mesh& bind);
-  // Whether the context's renderer rasterises in software (Mesa's llvmpipe or softpipe, SwiftShader),
-  // where the vertex shader runs on the CPU and CPU skinning with SIMD kernels can be faster.
-  static bool software_renderer();
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
