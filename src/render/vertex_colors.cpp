@@ -5,16 +5,6 @@
 
 namespace render {
 
-glm::vec3 heat_color(float w) {
-  if (!(w > 0.0f)) return glm::vec3(0.0f, 0.0f, 1.0f);
-  w = std::min(w, 1.0f);
-  static const glm::vec3 kStops[5] = {{0, 0, 1}, {0, 1, 1}, {0, 1, 0}, {1, 1, 0}, {1, 0, 0}};
-  const float x = w * 4.0f;
-  const int i = std::min(static_cast<int>(x), 3);
-  const float f = x - static_cast<float>(i);
-  return kStops[i] + (kStops[i + 1] - kStops[i]) * f;
-}
-
 glm::vec3 joint_color(uint32_t joint) {
   const float h = std::fmod(0.13f + 0.618034f * static_cast<float>(joint), 1.0f) * 6.0f;
   const float s = 0.65f, v = 0.95f;
@@ -35,11 +25,6 @@ glm::vec3 joint_color(uint32_t joint) {
     default:
       return {v, p, q};
   }
-}
-
-glm::u8vec4 rgba8(const glm::vec3& c) {
-  const glm::vec3 k = glm::clamp(c, 0.0f, 1.0f) * 255.0f + 0.5f;
-  return glm::u8vec4(static_cast<uint8_t>(k.r), static_cast<uint8_t>(k.g), static_cast<uint8_t>(k.b), 255);
 }
 
 void vertex_colors(const rig::VertexWeights& w, const ColorOptions& o, std::vector<glm::u8vec4>* out) {

@@ -8,11 +8,7 @@ namespace rig {
 void nearest_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeights* w) {
   const size_t n = in.count;
   const CandidateSet& c = *in.candidates;
-  if (c.joints.empty()) {
-    w->offsets.assign(n + 1, 0);
-    w->influences.clear();
-    return;
-  }
+  if (no_candidates(in, w)) return;
   std::vector<NearestPair>& pairs = scratch->pairs;
   pairs.resize(n);
   w->offsets.resize(n + 1);

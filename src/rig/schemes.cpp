@@ -29,6 +29,13 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
 
 }  // namespace
 
+bool no_candidates(const SchemeInput& in, VertexWeights* out) {
+  if (!in.candidates->joints.empty()) return false;
+  out->offsets.assign(in.count + 1, 0);
+  out->influences.clear();
+  return true;
+}
+
 const char* to_string(SchemeWork work) {
   switch (work) {
     case SchemeWork::kFile:

@@ -49,6 +49,10 @@ struct SchemeScratch {
   std::vector<NearestPair> pairs;
 };
 
+// For a row function: when `input` has no candidate joint, gives every vertex no influence and
+// returns true (the row then has nothing to compute); else returns false and changes nothing.
+bool no_candidates(const SchemeInput& input, VertexWeights* out);
+
 // Computes the weights of every input vertex into `out` (storage reused): weights in [0, 1]
 // summing to 1 per vertex, or no influence where the scheme has nothing to bind to (no
 // candidate). Never throws except std::bad_alloc.
