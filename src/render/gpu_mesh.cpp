@@ -123,8 +123,4 @@ void GpuMesh::set_posed(const glm::vec3* positions, const glm::vec3* normals) {
   glBufferSubData(GL_ARRAY_BUFFER, 0, bytes, normals);
 }
 
-void GpuMesh::restore_bind(const rig::Mesh& mesh) {
-  if (mesh.vertex_count() == vertex_count_) set_posed(mesh.positions.data(), mesh.normals.data());
-}
-
 }  // namespace render

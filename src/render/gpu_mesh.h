@@ -30,10 +30,8 @@ class GpuMesh {
   // Replaces the colours (one RGBA8 per vertex). No GPU allocation.
   void set_colors(const std::vector<glm::u8vec4>& colors);
   // Replaces the positions and normals (one per vertex, model space) with posed ones skinned on
-  // the CPU, for drawing without the shader's skinning; restore_bind puts the bind pose back.
-  // No GPU allocation.
+  // the CPU, for drawing without the shader's skinning. No GPU allocation.
   void set_posed(const glm::vec3* positions, const glm::vec3* normals);
-  void restore_bind(const rig::Mesh& mesh);
   // Draws the triangles with whatever program is bound.
   void draw() const;
   // The mesh's texture (an index into the rig's textures), or -1 for none.

@@ -60,10 +60,6 @@ void SceneRenderer::set_posed(size_t mesh, const glm::vec3* positions, const glm
   if (mesh < meshes_.size()) meshes_[mesh].set_posed(positions, normals);
 }
 
-void SceneRenderer::restore_bind(size_t mesh, const rig::Mesh& bind) {
-  if (mesh < meshes_.size()) meshes_[mesh].restore_bind(bind);
-}
-
 void SceneRenderer::set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors) {
   if (mesh < meshes_.size()) meshes_[mesh].set_colors(colors);
 }

@@ -58,9 +58,8 @@ class SceneRenderer {
   // uploaded until set_weights replaces them). Allocates; call per load.
   void load(const rig::Rig& rig);
   // Replaces one mesh's positions and normals by posed ones (CPU skinning; draw with
-  // DrawOptions::cpu_skinned), or puts its bind pose back. No GPU allocation.
+  // DrawOptions::cpu_skinned). No GPU allocation.
   void set_posed(size_t mesh, const glm::vec3* positions, const glm::vec3* normals);
-  void restore_bind(size_t mesh, const rig::Mesh& bind);
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
