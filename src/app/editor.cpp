@@ -22,6 +22,7 @@
 #include "app/input_queue.h"
 #include "app/input_script.h"
 #include "app/output_file.h"
+#include "app/pose_file.h"
 #include "app/shortcuts.h"
 #include "render/offscreen.h"
 #include "render/picking.h"
@@ -298,15 +299,47 @@ void save_settings(const std::string& path, const std::vector<std::string>& inpu
   }
 }
 
-// The command line's initial selection, scheme, view and skinning method, applied once the first
-// model is in.
-void apply_initial_state(const EditorArgs& args, EditorState* s) {
+// The command line's initial selection, scheme, view, skinning method and hand pose, applied once
+// the first model is in. Returns "" or what is wrong with the pose file (the rest is applied).
+std::string apply_initial_state(const EditorArgs& args, EditorState* s) {
   if (args.scheme != s->session.scheme()) switch_scheme(s, args.scheme);
   s->session.set_view_mode(args.view);
   s->session.set_skinning_method(args.skinning);
   if (!args.joint.empty()) select_joint(s, rig::find_joint(s->session.rig().skeleton, args.joint));
   s->playback.set_playing(args.play);
   s->show_bones = args.bones;
+  return args.pose.empty() ? std::string() : apply_pose_file(args.pose, &s->session);
+}
+
+// The Pose controls' save or load, asked for in this frame's panels: the outcome is the Scene
+// panel's status or error line.
+std::string joint_count_text(int n) {
+  return std::to_string(n) + (n == 1 ? " joint" : " joints");
+}
+
+void do_pose_file_action(EditorState* s) {
+  using Action = EditorState::PoseFileAction;
+  const Action action = s->pose_file_action;
+  s->pose_file_action = Action::kNone;
+  if (action == Action::kNone || !s->session.loaded()) return;
+  if (action == Action::kSave) {
+    const std::string error = write_output(s->pose_path, pose_file_json(s->session), s->session.rig().source_files);
+    if (error.empty()) {
+      s->status =
+          "saved the hand pose (" + joint_count_text(s->session.hand_posed_count()) + ") to '" + s->pose_path + "'";
+      s->error.clear();
+    } else {
+      s->error = "cannot save the hand pose: " + error;
+    }
+    return;
+  }
+  if (const std::string error = apply_pose_file(s->pose_path, &s->session); !error.empty()) {
+    s->error = "cannot load the hand pose: " + error + "; the pose is as it was";
+  } else {
+    s->status =
+        "loaded the hand pose from '" + s->pose_path + "' (" + joint_count_text(s->session.hand_posed_count()) + ")";
+    s->error.clear();
+  }
 }
 
 // Median and worst of the recorded frames after the first 10 (warm-up).
@@ -447,7 +480,13 @@ void take_loads(Run& r) {
   if (!r.initial_applied) {
     r.initial_applied = true;
     r.start_s = glfwGetTime();
-    apply_initial_state(r.args, &s);
+    if (const std::string error = apply_initial_state(r.args, &s); !error.empty()) {
+      s.error = error;
+      if (r.args.frames > 0 || r.args.seconds > 0.0f) {
+        std::fprintf(stderr, "rigscope: %s\n", error.c_str());
+        r.first_load_failed = true;
+      }
+    }
   }
 }
 
@@ -595,6 +634,7 @@ void gui(Run& r) {
   ui::draw_frame_readout(r.waited ? 0.0f : mean_ms, r.editor->cpu_skinning ? "CPU skinning" : "GPU skinning");
   ui::draw_splitters();
   ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
+  do_pose_file_action(&s);
   ImGui::Render();
   r.ui_done = glfwGetTime();
 }

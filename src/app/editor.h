@@ -21,6 +21,7 @@ struct EditorArgs {
   std::string report;      // with frames: write the editor's state at exit as JSON here (app/editor_report.h)
   // Initial state, as the panels would set it.
   std::string joint;  // selected joint by name ("" none)
+  std::string pose;   // a hand pose file (app/pose_file.h) applied to the first model ("" none)
   rig::Scheme scheme = rig::Scheme::kAuthored;
   render::ViewMode view = render::ViewMode::kShaded;
   rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
@@ -42,8 +43,9 @@ struct EditorArgs {
 // Runs the editor until the window closes (or `frames` frames have been drawn). Returns 0, or 2
 // with one line on stderr when the script cannot be read or parsed, no window or GL 3.3 context
 // can be had, the shaders are broken, or the screenshot or report cannot be written.
-// A model that fails to load is reported in the Scene panel; with --frames the exit code is 2
-// when the first model failed, so smoke tests see it.
+// A model that fails to load, and a pose file that does not fit it, are reported in the Scene
+// panel; with --frames the exit code is then 2 (after one line on stderr for the pose file), so
+// smoke tests see it.
 int run_editor(const EditorArgs& args);
 
 }  // namespace app

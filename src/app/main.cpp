@@ -109,6 +109,7 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   cli->add_option("--script", editor->script, "Editor: replay this input script (docs/EDITOR.md), frame by frame");
   cli->add_option("--report", editor->report, "Editor, with --frames: write the editor's state at exit as JSON");
   cli->add_option("--joint", editor->joint, "Editor: select this joint at start");
+  cli->add_option("--pose", editor->pose, "Editor: apply this hand pose JSON (docs/EDITOR.md) at start");
   add_scheme(cli, &editor->scheme, "Editor, at start: ");
   add_view(cli, &editor->view, "Editor, at start: ");
   add_skinning(cli, &editor->skinning, "Editor, at start: ");

@@ -54,6 +54,7 @@ std::string apply_pose_file(const std::string& path, session::RigSession* sessio
       return where + "'" + name + "' needs \"quaternion\" or \"euler_xyz_deg\"";
     }
   }
+  session->clear_hand_pose();
   for (const auto& [joint, rotation] : rotations) session->set_hand_rotation(joint, rotation);
   return "";
 }

@@ -13,9 +13,9 @@
 
 namespace app {
 
-// Reads `path` and sets each joint's hand rotation in `session` (the loaded rig's joints, by
-// name). Returns "" or one line saying what is wrong (the file cannot be read, is not JSON of
-// this form, names a joint the rig lacks, or holds a rotation that is not finite or not of 3 /
+// Reads `path` and replaces the hand pose of `session` by the file's rotations (the loaded rig's
+// joints, by name; joints the file leaves out have none). Returns "" or one line saying what is wrong (the file cannot
+// be read, is not JSON of this form, names a joint the rig lacks, or holds a rotation that is not finite or not of 3 /
 // 4 numbers); on failure the session's hand pose is left as it was.
 std::string apply_pose_file(const std::string& path, session::RigSession* session);
 

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 
 #include "rig/euler.h"
 #include "rig/sampler.h"
@@ -27,8 +28,15 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   s->frame_requested = true;
   all_joint_rows(s->session.rig().skeleton, &s->joint_rows);
   refresh_weighted_vertices(s);
+  s->pose_path = pose_file_name(source);
   s->error.clear();
   s->status = "loaded '" + source + "'";
+}
+
+std::string pose_file_name(const std::string& source) {
+  std::string stem = std::filesystem::path(source).stem().string();
+  std::replace(stem.begin(), stem.end(), ':', '_');
+  return (stem.empty() ? std::string("pose") : stem) + ".pose.json";
 }
 
 void request_load(EditorState* s, const std::string& source) {

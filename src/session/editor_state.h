@@ -52,6 +52,13 @@ struct EditorState {
   bool deforming_only = false;  // bones: only the joints that weight a vertex
   bool show_gizmo = true;       // the selected joint's rotation gizmo (R)
 
+  // The hand pose's file (app/pose_file.h): the path in the Pose controls' field (set on load to
+  // MODEL_STEM.pose.json in the current folder) and what its buttons asked for, done by the
+  // editor loop after the panels (it writes through app::write_output, never over the model).
+  enum class PoseFileAction : uint8_t { kNone, kSave, kLoad };
+  std::string pose_path;
+  PoseFileAction pose_file_action = PoseFileAction::kNone;
+
   // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
   // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.
   PickedVertex picked;
@@ -89,6 +96,10 @@ struct EditorState {
 // empty when there is none (the Scene panel then says that no model is loaded). Allocates;
 // called once per load.
 void apply_load_result(EditorState* state, io::LoadResult result, const std::string& source);
+
+// The default name of `source`'s hand pose file: the model's file name without its extension (a
+// demo's or synthetic rig's name with ':' as '_') and ".pose.json", e.g. "cesium_man.pose.json".
+std::string pose_file_name(const std::string& source);
 
 // Starts loading `source` in the background (a drop or the File panel): while another load is
 // running nothing starts and `status` says so; the current rig stays either way.

@@ -22,6 +22,12 @@ struct Rect {
   bool contains(float px, float py) const { return px >= x && py >= y && px < x + width && py < y + height; }
 };
 
+// The last ImGui item's rectangle in window pixels (for the geometry the editor report gives).
+inline Rect last_item_rect() {
+  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
+  return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
+}
+
 // What the user sets: column widths and the timeline's height in pixels (0: the default for the
 // window), where the panels of each column meet (fractions of its height), and whether each side
 // is open. Sizes that do not fit the window are narrowed when the layout is computed, never stored

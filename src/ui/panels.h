@@ -67,8 +67,15 @@ void draw_frame_readout(float frame_ms, const char* note);
 
 // Posing the selected joint by hand, at the top of the Joint panel: its rotation on top of the
 // clip as Euler XYZ degrees and as a quaternion, reset for the joint or for all, the count of
-// posed joints. Changes go to session::RigSession's hand pose.
+// posed joints, and the pose file's path with "save" and "load" (state.pose_file_action, done by
+// the editor loop). Changes go to session::RigSession's hand pose.
 void draw_pose_controls(session::EditorState& state);
+// Where draw_pose_controls drew its save and load buttons in the last frame, in window pixels
+// (all zero before it drew them), for the editor report and the tests that click them.
+struct PoseControlsGeometry {
+  Rect save, load;
+};
+const PoseControlsGeometry& pose_controls_geometry();
 
 // One line of the Help panel: the keys and what they do.
 struct HelpLine {

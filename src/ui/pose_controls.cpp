@@ -1,10 +1,21 @@
 #include <imgui.h>
+#include <imgui_stdlib.h>
 
 #include "rig/euler.h"
 #include "session/editor_state.h"
 #include "ui/panels.h"
 
 namespace ui {
+
+namespace {
+
+PoseControlsGeometry g_geometry;
+
+}  // namespace
+
+const PoseControlsGeometry& pose_controls_geometry() {
+  return g_geometry;
+}
 
 void draw_pose_controls(session::EditorState& s) {
   const int j = s.selected_joint();
@@ -36,6 +47,30 @@ void draw_pose_controls(session::EditorState& s) {
   ImGui::SameLine();
   ImGui::TextDisabled("%d posed", session.hand_posed_count());
   if (s.bind_pose) ImGui::TextDisabled("the bind pose shows no hand pose");
+
+  // The pose file: every hand-posed joint by name, to stress the same joints on another run, in
+  // `rigscope render --pose`, or on another model with the same joint names.
+  const ImGuiStyle& style = ImGui::GetStyle();
+  const float buttons = ImGui::CalcTextSize("save").x + ImGui::CalcTextSize("load").x + 4.0f * style.FramePadding.x +
+                        2.0f * style.ItemSpacing.x;
+  ImGui::SetNextItemWidth(-buttons);
+  ImGui::InputText("##pose_file", &s.pose_path);
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("the hand pose file (JSON, joints by name; docs/EDITOR.md), relative to the current folder");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(s.pose_path.empty() || session.hand_posed_count() == 0);
+  if (ImGui::Button("save")) s.pose_file_action = session::EditorState::PoseFileAction::kSave;
+  g_geometry.save = last_item_rect();
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("write the posed joints' rotations to the file (never over the model)");
+  ImGui::SameLine();
+  ImGui::BeginDisabled(s.pose_path.empty());
+  if (ImGui::Button("load")) s.pose_file_action = session::EditorState::PoseFileAction::kLoad;
+  g_geometry.load = last_item_rect();
+  ImGui::EndDisabled();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("replace the hand pose by the file's");
 }
 
 }  // namespace ui

@@ -11,11 +11,6 @@ namespace {
 
 WeightsPanelGeometry g_geometry;
 
-Rect last_item_rect() {
-  const ImVec2 lo = ImGui::GetItemRectMin(), hi = ImGui::GetItemRectMax();
-  return {lo.x, lo.y, hi.x - lo.x, hi.y - lo.y};
-}
-
 // Continues on the same line when an item `width` pixels wide still fits, else on the next: the
 // radio rows wrap in a narrow column instead of running past its edge.
 void same_line_if_fits(float width) {

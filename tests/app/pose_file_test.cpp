@@ -43,6 +43,18 @@ TEST(PoseFile, EulerAnglesAndQuaternionsSetTheNamedJointsAndSaveBack) {
     EXPECT_NEAR(glm::abs(glm::dot(back.hand_rotation(j), s.hand_rotation(j))), 1.0f, 1e-6f);
 }
 
+// A file replaces the hand pose: joints it leaves out lose their rotation (the editor's "load").
+TEST(PoseFile, AFileReplacesTheWholeHandPose) {
+  const std::string dir = scratch::fresh_dir("pose_file_replace");
+  session::RigSession s = arm_session();
+  const int elbow = rig::find_joint(s.rig().skeleton, "elbow"), wrist = rig::find_joint(s.rig().skeleton, "wrist");
+  s.set_hand_rotation(wrist, rig::quat_from_euler_xyz_degrees(glm::vec3(30, 0, 0)));
+  ASSERT_EQ(app::apply_pose_file(write_file(dir, R"({"joints": {"elbow": {"euler_xyz_deg": [0, 0, 45]}}})"), &s), "");
+  EXPECT_EQ(s.hand_posed_count(), 1);
+  EXPECT_TRUE(s.hand_posed(elbow));
+  EXPECT_FALSE(s.hand_posed(wrist));
+}
+
 TEST(PoseFile, AnythingElseIsOneLineAndLeavesThePoseAsItWas) {
   const std::string dir = scratch::fresh_dir("pose_file_bad");
   for (const auto& [text, error] : std::vector<std::pair<std::string, std::string>>{

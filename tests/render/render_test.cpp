@@ -615,6 +615,68 @@ TEST(RenderPose, AHandPoseFileBendsTheArm) {
   std::filesystem::remove_all(dir);
 }
 
+// The editor's hand pose file: --pose poses the first model at start; "save" writes the posed
+// joints to the field's file (by default MODEL.pose.json in the current folder) and "load"
+// replaces the hand pose by a file's; a pose file that names a joint the model lacks is one
+// line on stderr and exit 2 with --frames.
+TEST(EditorPose, StartsFromAPoseFileSavesItAndLoadsItBack) {
+  const std::string dir = testing::TempDir() + "/rigscope_editor_pose_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/bend.json") << R"({"joints": {"forearm": {"euler_xyz_deg": [0, 0, 60]}}})";
+  std::ofstream(dir + "/twist.json") << R"({"joints": {"wrist": {"quaternion": [0.5, 0, 0, 0.8660254]}}})";
+  // Runs the editor in `dir` on the arm with the forearm selected; returns its report.
+  auto run = [&](const std::string& script, int frames, const std::string& pose) {
+    std::ofstream(dir + "/script.txt", std::ios::trunc) << script;
+    std::filesystem::remove(dir + "/report.json");
+    const auto [code, err] =
+        run_with_stderr("cd '" + dir + "' && '" + std::string(RIGSCOPE_EXE) +
+                        "' demo:arm --window-size 1400,900 --joint forearm --script script.txt --report report.json "
+                        "--frames=" +
+                        std::to_string(frames) + " --pose " + pose);
+    EXPECT_EQ(code, 0) << err;
+    std::ifstream in(dir + "/report.json");
+    return in ? nlohmann::json::parse(in) : nlohmann::json();
+  };
+  const nlohmann::json start = run("", 3, "bend.json");
+  ASSERT_TRUE(start.is_object());
+  ASSERT_EQ(start["hand_pose"].size(), 1u) << start["hand_pose"].dump();
+  EXPECT_NEAR(start["hand_pose"]["forearm"][2].get<double>(), 0.5, 1e-5);  // 60 degrees about z
+  EXPECT_EQ(start["pose_path"], "demo_arm.pose.json");
+  const ui::Rect save = rect_of(start["pose_controls"]["save"]), load = rect_of(start["pose_controls"]["load"]);
+  ASSERT_GT(save.width, 0.0f);
+  ASSERT_GT(load.width, 0.0f);
+
+  const nlohmann::json saved =
+      run("1 move " + at(save.x + save.width / 2, save.y + save.height / 2) + "\n2 click left\n", 5, "bend.json");
+  ASSERT_TRUE(saved.is_object());
+  EXPECT_NE(saved["status"].get<std::string>().find("saved the hand pose (1 joint)"), std::string::npos)
+      << saved["status"];
+  std::ifstream file(dir + "/demo_arm.pose.json");
+  ASSERT_TRUE(file) << "no pose file written";
+  const nlohmann::json written = nlohmann::json::parse(file);
+  ASSERT_EQ(written["joints"].size(), 1u) << written.dump();
+  for (int c = 0; c < 4; ++c)
+    EXPECT_NEAR(written["joints"]["forearm"]["quaternion"][c].get<double>(),
+                start["hand_pose"]["forearm"][c].get<double>(), 1e-6);
+
+  // Started with another pose (the wrist twisted), "load" brings back the saved one in its place.
+  const nlohmann::json loaded =
+      run("1 move " + at(load.x + load.width / 2, load.y + load.height / 2) + "\n2 click left\n", 5, "twist.json");
+  ASSERT_TRUE(loaded.is_object());
+  EXPECT_EQ(loaded["hand_pose"].size(), 1u) << loaded["hand_pose"].dump();
+  EXPECT_TRUE(loaded["hand_pose"].contains("forearm")) << loaded["hand_pose"].dump();
+  EXPECT_NE(loaded["status"].get<std::string>().find("loaded the hand pose"), std::string::npos) << loaded["status"];
+
+  std::ofstream(dir + "/bad.json") << R"({"joints": {"nope": {"euler_xyz_deg": [0, 0, 60]}}})";
+  const auto [code, err] = run_with_stderr("cd '" + dir + "' && '" + std::string(RIGSCOPE_EXE) +
+                                           "' demo:arm --window-size 1400,900 --frames=2 --pose bad.json");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("no joint named 'nope'"), std::string::npos) << err;
+  EXPECT_EQ(std::count(err.begin(), err.end(), '\n'), 1) << err;
+  std::filesystem::remove_all(dir);
+}
+
 // Dragging a ring of the selected joint's rotation gizmo poses it by hand: the report names the
 // joint with a rotation about that ring's axis, and the press did not pick or orbit. The test
 // places the camera as the editor does on load (framed on the posed rig, the default angles).

@@ -39,6 +39,19 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   EXPECT_TRUE(s.error.empty());
 }
 
+// The pose file's default name follows the model (set on each load); a demo's ':' becomes '_'.
+TEST(EditorState, ThePoseFileIsNamedAfterTheModel) {
+  EXPECT_EQ(session::pose_file_name("/usr/share/models/cesium_man.gltf"), "cesium_man.pose.json");
+  EXPECT_EQ(session::pose_file_name("demo:arm"), "demo_arm.pose.json");
+  EXPECT_EQ(session::pose_file_name("synthetic:50000x65"), "synthetic_50000x65.pose.json");
+  EXPECT_EQ(session::pose_file_name(""), "pose.pose.json");
+  session::EditorState s;
+  load(&s, "demo:arm");
+  EXPECT_EQ(s.pose_path, "demo_arm.pose.json");
+  load(&s, "demo:mannequin");
+  EXPECT_EQ(s.pose_path, "demo_mannequin.pose.json");
+}
+
 // The messages of a failed load: the reason whole, and "kept" only when a model is there to keep
 // (the Scene panel says "No model loaded." itself when there is none).
 TEST(EditorState, AFailedLoadSaysItKeptTheModelOnlyWhenThereIsOne) {
