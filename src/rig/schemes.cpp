@@ -71,12 +71,6 @@ bool parse_scheme(const std::string& name, Scheme* out) {
   return false;
 }
 
-std::string scheme_names(const char* separator) {
-  std::string out;
-  for (const SchemeInfo& row : kSchemes) out += (out.empty() ? "" : separator) + std::string(row.name);
-  return out;
-}
-
 void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
                      VertexWeights* out) {
   SchemeInput in;

@@ -83,10 +83,6 @@ const char* to_string(Scheme scheme);
 // Parses a row's name (exact, lower case); returns false and leaves `out` alone otherwise.
 bool parse_scheme(const std::string& name, Scheme* out);
 
-// The names of every row joined by `separator` in table order ("authored, nearest, two-bone"):
-// what --help and error messages list.
-std::string scheme_names(const char* separator);
-
 // Returns the weights of `mesh` under `scheme`: a copy of the authored weights, or the computed
 // ones over `candidates`. Allocates.
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates);

@@ -187,7 +187,6 @@ std::vector<rig::Rig> table_rigs() {
 
 TEST(SchemeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
   ASSERT_EQ(rig::schemes().size(), rig::kSchemeCount);
-  std::string names;
   for (size_t i = 0; i < rig::kSchemeCount; ++i) {
     const rig::SchemeInfo& row = rig::schemes()[i];
     EXPECT_EQ(static_cast<size_t>(row.id), i);
@@ -201,9 +200,7 @@ TEST(SchemeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
     EXPECT_GT(std::string(row.summary).size(), 0u);
     EXPECT_NE(row.compute, nullptr);
     for (size_t k = 0; k < i; ++k) EXPECT_STRNE(rig::schemes()[k].name, row.name);
-    names += (i ? ", " : "") + std::string(row.name);
   }
-  EXPECT_EQ(rig::scheme_names(", "), names);
   rig::Scheme untouched = rig::Scheme::kNearest;
   EXPECT_FALSE(rig::parse_scheme("no-such-scheme", &untouched));
   EXPECT_EQ(untouched, rig::Scheme::kNearest);
