@@ -6,6 +6,7 @@ add_library(rigscope_rig STATIC
   rig/demo_rig.cpp
   rig/diagnostics.cpp
   rig/euler.cpp
+  rig/facing.cpp
   rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp
@@ -28,7 +29,8 @@ add_library(rigscope_rig STATIC
   rig/texture.cpp
   rig/transform.cpp
   rig/weight_stats.cpp
-  rig/weights.cpp)
+  rig/weights.cpp
+  rig/weld.cpp)
 target_include_directories(rigscope_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigscope_warnings)
 

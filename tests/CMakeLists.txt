@@ -30,6 +30,7 @@ rigscope_test(rig_tests
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
     rig/euler_test.cpp
+    rig/facing_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/packed_weights_test.cpp
@@ -50,6 +51,7 @@ rigscope_test(rig_tests
     rig/transform_test.cpp
     rig/weight_stats_test.cpp
     rig/weights_test.cpp
+    rig/weld_test.cpp
   LIBS rigscope_rig)
 
 rigscope_test(io_tests

@@ -1,5 +1,6 @@
 #include "render/scene_renderer.h"
 
+#include <algorithm>
 #include <cmath>
 
 #include <glad/gl.h>
@@ -30,6 +31,7 @@ bool SceneRenderer::init(const std::string& shader_dir, std::string* error) {
 void SceneRenderer::load(const rig::Rig& rig) {
   meshes_.clear();
   meshes_.resize(rig.meshes.size());
+  facings_.resize(rig.meshes.size());
   bounds_ = mesh_bounds(rig);
   textures_.clear();
   textures_.resize(rig.textures.size());
@@ -37,6 +39,7 @@ void SceneRenderer::load(const rig::Rig& rig) {
   rig::PackedWeights packed;
   for (size_t m = 0; m < rig.meshes.size(); ++m) {
     meshes_[m].create(rig.meshes[m]);
+    facings_[m] = rig::mesh_facing(rig.meshes[m]);
     rig::pack_weights(rig.meshes[m].authored, &packed);
     meshes_[m].set_weights(packed);
   }
@@ -94,12 +97,27 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
   glUniform3fv(p.u_light, 1, &o.light_dir[0]);
   glUniform1i(p.u_flat, 0);
   glUniform1i(p.u_base_color, 1);  // texture unit 1; the skinning matrices take unit 0
-  for (const GpuMesh& m : meshes_) {
+  // A joint that mirrors (negative scale) turns its triangles' winding over: then no side is culled.
+  const bool mirrored = !skinning.empty() && std::any_of(skinning.begin(), skinning.end(), [](const glm::mat4& m) {
+    return glm::determinant(glm::mat3(m)) < 0.0f;
+  });
+  for (size_t i = 0; i < meshes_.size(); ++i) {
+    const GpuMesh& m = meshes_[i];
     const bool textured = o.textured && m.texture() >= 0 && static_cast<size_t>(m.texture()) < textures_.size();
     if (textured) textures_[static_cast<size_t>(m.texture())].bind(1);
     glUniform1i(p.u_textured, textured ? 1 : 0);
+    const rig::Facing facing = mirrored ? rig::Facing::kTwoSided : facings_[i];
+    if (facing == rig::Facing::kTwoSided) {
+      glDisable(GL_CULL_FACE);
+    } else {
+      glEnable(GL_CULL_FACE);
+      glCullFace(GL_BACK);
+      glFrontFace(facing == rig::Facing::kCounterClockwise ? GL_CCW : GL_CW);
+    }
     m.draw();
   }
+  glDisable(GL_CULL_FACE);
+  glFrontFace(GL_CCW);
   glUniform1i(p.u_textured, 0);
   glActiveTexture(GL_TEXTURE0);
   if (o.wireframe) {

@@ -17,6 +17,7 @@
 #include "render/gpu_mesh.h"
 #include "render/gpu_texture.h"
 #include "render/orbit_camera.h"
+#include "rig/facing.h"
 #include "rig/rig.h"
 #include "rig/skinning_methods.h"
 
@@ -82,6 +83,9 @@ class SceneRenderer {
   Program flat_program_;
   int u_flat_vp_ = -1;
   std::vector<GpuMesh> meshes_;
+  // Per mesh, the side its triangles show (rig/facing.h): closed meshes are drawn with their back
+  // faces culled (on llvmpipe 1-2 ms of a CesiumMan frame at 1600x1000), open ones two-sided.
+  std::vector<rig::Facing> facings_;
   std::vector<GpuTexture> textures_;  // one per rig texture, GpuMesh::texture() indexes it
   JointTexture joints_;
   FlatBuffer grid_, bones_, overlay_;

@@ -16,6 +16,7 @@
 #include "io/load.h"
 #include "io/scene_convert.h"
 #include "io/test_models.h"
+#include "rig/facing.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
 #include "rig/weight_stats.h"
@@ -102,6 +103,26 @@ TEST(LoadReal, TraitsTheFactsSheetPointsOut) {
   EXPECT_EQ(rig::count_code(wuson.rig->warnings, "clip.zero_duration"), 1);
   EXPECT_EQ(wuson.rig->clips[2].duration_s, 0.0f);
   EXPECT_EQ(wuson.rig->clips[0].ticks_per_second, 4800.0);
+}
+
+// Which of the real meshes are closed (their back faces culled when drawn, rig/facing.h):
+// CesiumMan's body and huesitos' cylinder are closed counter-clockwise, animation_with_skeleton's
+// cube is closed but wound clockwise; the Wuson and BCN_Epileptic meshes are open.
+TEST(LoadReal, ClosedMeshesAndTheirWindingAreFound) {
+  const std::string a = std::string(RIGSCOPE_ASSIMP_MODELS) + "/";
+  const std::vector<std::pair<std::string, rig::Facing>> facts = {
+      {std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf", rig::Facing::kCounterClockwise},
+      {a + "FBX/huesitos.fbx", rig::Facing::kCounterClockwise},
+      {a + "MD5/SimpleCube.md5mesh", rig::Facing::kCounterClockwise},
+      {a + "FBX/animation_with_skeleton.fbx", rig::Facing::kClockwise},
+      {a + "X/Testwuson.X", rig::Facing::kTwoSided},
+      {a + "X/BCN_Epileptic.X", rig::Facing::kTwoSided}};
+  for (const auto& [path, facing] : facts) {
+    if (!test_models::available(path)) continue;
+    const io::LoadResult r = io::load_rig(path);
+    ASSERT_TRUE(r.ok()) << path << ": " << r.error;
+    for (const rig::Mesh& m : r.rig->meshes) EXPECT_EQ(rig::mesh_facing(m), facing) << path << " " << m.name;
+  }
 }
 
 TEST(Load, FailsWithAReasonOnMissingAndUnreadableFiles) {

@@ -580,6 +580,58 @@ TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
   EXPECT_GT(std::abs(played["time_s"].get<double>() - key_time_s), 1e-3);
 }
 
+// A cube's OBJ, its faces' normals outward, the triangles counter-clockwise seen from outside, or
+// clockwise with `clockwise`.
+std::string cube_obj(bool clockwise) {
+  std::string obj;
+  for (int x : {-1, 1})
+    for (int y : {-1, 1})
+      for (int z : {-1, 1}) obj += "v " + std::to_string(x) + " " + std::to_string(y) + " " + std::to_string(z) + "\n";
+  auto corner = [](const glm::ivec3& p) { return 1 + (p.x > 0 ? 4 : 0) + (p.y > 0 ? 2 : 0) + (p.z > 0 ? 1 : 0); };
+  for (int axis = 0; axis < 3; ++axis)
+    for (int side : {1, -1}) {
+      glm::ivec3 n(0), u(0), v(0);
+      n[axis] = side;
+      u[(axis + 1) % 3] = 1;
+      v[(axis + 2) % 3] = 1;
+      if (side < 0) std::swap(u, v);  // u x v = n: the corners below run counter-clockwise
+      obj += "vn " + std::to_string(n.x) + " " + std::to_string(n.y) + " " + std::to_string(n.z) + "\n";
+      const int vn = 1 + 2 * axis + (side > 0 ? 0 : 1);
+      const int c[4] = {corner(n - u - v), corner(n + u - v), corner(n + u + v), corner(n - u + v)};
+      for (const glm::ivec3& t : {glm::ivec3(c[0], c[1], c[2]), glm::ivec3(c[0], c[2], c[3])}) {
+        const glm::ivec3 w = clockwise ? glm::ivec3(t.x, t.z, t.y) : t;
+        obj += "f " + std::to_string(w.x) + "//" + std::to_string(vn) + " " + std::to_string(w.y) + "//" +
+               std::to_string(vn) + " " + std::to_string(w.z) + "//" + std::to_string(vn) + "\n";
+      }
+    }
+  return obj;
+}
+
+// Closed meshes are drawn with their back faces culled, on whichever winding is the file's: the
+// cube wound clockwise draws exactly as the counter-clockwise one (culling the wrong side would
+// show the inside's far faces, shaded away from the light), and both show lit faces.
+TEST(RenderFacing, AClosedMeshWoundEitherWayDrawsTheSame) {
+  const std::string dir = testing::TempDir() + "/rigscope_facing_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  std::ofstream(dir + "/ccw.obj", std::ios::trunc) << cube_obj(false);
+  std::ofstream(dir + "/cw.obj", std::ios::trunc) << cube_obj(true);
+  for (const char* view : {"", "--camera front", "--camera top"}) {
+    const Image ccw = render_source("'" + dir + "/ccw.obj'", std::string("--no-grid ") + view, 160, 120);
+    const Image cw = render_source("'" + dir + "/cw.obj'", std::string("--no-grid ") + view, 160, 120);
+    ASSERT_EQ(ccw.rgba.size(), cw.rgba.size());
+    ASSERT_FALSE(ccw.rgba.empty());
+    int differing = 0, bright = 0;
+    for (int y = 0; y < ccw.height; ++y)
+      for (int x = 0; x < ccw.width; ++x) {
+        differing += glm::length(glm::vec3(ccw.at(x, y) - cw.at(x, y))) > 3.0f ? 1 : 0;
+        bright += ccw.at(x, y).r > 120 ? 1 : 0;
+      }
+    EXPECT_EQ(differing, 0) << view;
+    EXPECT_GT(bright, 500) << view;  // the cube's lit faces are in the picture
+  }
+  std::filesystem::remove_all(dir);
+}
+
 // `render --pose` bends the arm by hand: the forearm's half of the image changes, the upper arm's
 // does not; a bad pose file is one line and exit 2, and the output never replaces the pose file.
 TEST(RenderPose, AHandPoseFileBendsTheArm) {
