@@ -645,7 +645,8 @@ void display(Run& r) {
   const EditorState& s = e.state;
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, r.fb_w, r.fb_h);
-  glClearColor(0.1f, 0.1f, 0.11f, 1.0f);
+  const ImVec4 panels = ui::panel_background();
+  glClearColor(panels.x, panels.y, panels.z, 1.0f);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   const int vx = static_cast<int>(r.area.x * r.sx), vw = static_cast<int>(r.area.width * r.sx);
   const int vh = static_cast<int>(r.area.height * r.sy), vy = r.fb_h - static_cast<int>(r.area.y * r.sy) - vh;
@@ -675,6 +676,11 @@ void display(Run& r) {
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   }
   glDisable(GL_SCISSOR_TEST);
+  // A software renderer (llvmpipe) rasterises on its threads only from a flush: let it start on
+  // the 3D view while this thread still processes the panels' vertices. Without the flush the
+  // bones' upload happened to be one; with the bones hidden the frame of the 50,000-vertex rig
+  // took 52 ms instead of 35.
+  glFlush();
   glViewport(0, 0, r.fb_w, r.fb_h);
   ImGui_ImplOpenGL3_RenderDrawData(ImGui::GetDrawData());
 }

@@ -76,6 +76,9 @@ bool GlContext::create(int width, int height, const char* title, bool visible, s
   glfwWindowHint(GLFW_OPENGL_PROFILE, GLFW_OPENGL_CORE_PROFILE);
   glfwWindowHint(GLFW_OPENGL_FORWARD_COMPAT, GLFW_TRUE);
   glfwWindowHint(GLFW_VISIBLE, visible ? GLFW_TRUE : GLFW_FALSE);
+  // Nothing draws with a stencil: without one, a depth clear is a plain fill instead of a masked
+  // write that keeps the stencil bits (0.5-1.7 ms a frame at 1600x1000 on llvmpipe, measured).
+  glfwWindowHint(GLFW_STENCIL_BITS, 0);
   window_ = glfwCreateWindow(width, height, title, nullptr, nullptr);
   if (!window_) {
     *error = "no OpenGL 3.3 core context: " + g_glfw_error;

@@ -143,7 +143,16 @@ bool place_next(Slot slot) {
   if (r.width <= 0.0f || r.height <= 0.0f) return false;
   ImGui::SetNextWindowPos(ImVec2(r.x, r.y), ImGuiCond_Always);
   ImGui::SetNextWindowSize(ImVec2(r.width, r.height), ImGuiCond_Always);
+  // The editor clears the window to the panels' colour (panel_background), which is cheaper on
+  // a software renderer than a blended quad per panel; the panels themselves draw no background.
+  ImGui::SetNextWindowBgAlpha(0.0f);
   return true;
+}
+
+ImVec4 panel_background() {
+  ImVec4 c = ImGui::GetStyle().Colors[ImGuiCol_WindowBg];
+  c.w = 1.0f;
+  return c;
 }
 
 void reset_layout() {

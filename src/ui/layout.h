@@ -69,9 +69,13 @@ void register_layout_settings();
 void begin_layout(float width, float height);
 // This frame's 3D view rectangle (after begin_layout).
 Rect viewport_rect();
-// Places the next ImGui window in `slot` for this frame; returns false when its side is
-// collapsed, and the panel then draws nothing.
+// Places the next ImGui window in `slot` for this frame, without a background of its own;
+// returns false when its side is collapsed, and the panel then draws nothing.
 bool place_next(Slot slot);
+// The colour the editor clears its window to before drawing, the panels' background (the style's
+// window background, opaque): one full-window clear is a fast fill on a software renderer, where
+// a blended quad per panel cost about 2 ms a frame at 1600x1000 (docs/PERFORMANCE.md (g)).
+ImVec4 panel_background();
 // The splitters and the collapse buttons, drawn over the panels' edges; a drag moves a splitter,
 // and the new sizes are saved with the layout.
 void draw_splitters();
