@@ -99,6 +99,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
       {"view", render::to_string(s.session.view_mode())},
       {"skinning", rig::to_string(s.session.skinning_method())},
       {"show_help", s.show_help},
+      {"bind_pose", s.bind_pose},
       {"hand_pose", hand},
       {"camera", {{"yaw", s.camera.yaw()}, {"pitch", s.camera.pitch()}, {"distance", s.camera.distance()}}},
       {"hover", skeleton && hover.joint >= 0 ? json{{"joint", skeleton->names[static_cast<size_t>(hover.joint)]}}

@@ -220,18 +220,21 @@ void draw_joint_inspector_panel(session::EditorState& s) {
   const rig::Clip* c = s.session.current_clip();
   if (!c) {
     ImGui::TextWrapped("No clip: the joint keeps its rest transform.");
-  } else if (s.bind_pose) {
-    ImGui::TextWrapped("Bind pose shown: the clip is not sampled.");
   } else {
     const float t = rig::clip_time(*c, s.playback.time_s(), s.playback.loop());
     const rig::JointProbe probe = rig::probe_joint(*c, r.skeleton, j, t);
-    // The same words as the blocks' titles: what each channel's sample did at this time.
+    // The same words as the blocks' titles: what each channel's sample did at this time. In the
+    // bind pose the clip's blocks stay where they are, greyed: what the clip would give now.
     ImGui::TextWrapped("T %s, R %s, S %s", rig::to_string(probe.translation.method),
                        rig::to_string(probe.rotation.method), rig::to_string(probe.scale.method));
+    if (s.bind_pose && ImGui::IsItemHovered())
+      ImGui::SetTooltip("the bind pose is shown: these are the clip's values at this time, not applied");
     if (!probe.animated) ImGui::TextWrapped("Not animated in this clip: its rest transform is used.");
     session::refresh_curves(&s);
+    ImGui::BeginDisabled(s.bind_pose);
     for (int channel = 0; channel < rig::kChannelCount; ++channel)
       channel_block(s, *c, channel, probe.channel(static_cast<rig::Channel>(channel)), t);
+    ImGui::EndDisabled();
   }
   if (ImGui::CollapsingHeader("Matrices")) {
     matrix("local", s.session.pose().local()[static_cast<size_t>(j)]);

@@ -45,8 +45,9 @@ void draw_pose_controls(session::EditorState& s) {
   if (ImGui::Button("reset all")) session.clear_hand_pose();
   ImGui::EndDisabled();
   ImGui::SameLine();
-  ImGui::TextDisabled("%d posed", session.hand_posed_count());
-  if (s.bind_pose) ImGui::TextDisabled("the bind pose shows no hand pose");
+  // On the same line in both modes, so that nothing below moves when the bind pose is toggled.
+  ImGui::TextDisabled(s.bind_pose ? "%d posed, hidden" : "%d posed", session.hand_posed_count());
+  if (s.bind_pose && ImGui::IsItemHovered()) ImGui::SetTooltip("the bind pose shows no hand pose");
 
   // The pose file: every hand-posed joint by name, to stress the same joints on another run, in
   // `rigscope render --pose`, or on another model with the same joint names.

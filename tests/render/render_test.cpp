@@ -896,6 +896,24 @@ TEST(EditorFit, TheWeightsPanelsControlsStayPutAcrossModes) {
   }
 }
 
+// Issue 12.9: switching to the bind pose (B) leaves the Joint panel's controls where they were:
+// the pose file's buttons and the channel plots keep their rectangles (the clip's blocks stay,
+// greyed), where before the blocks gave way to one line of text.
+TEST(EditorFit, TheJointPanelKeepsItsControlsInTheBindPose) {
+  // At 1280x720 the Joint panel, scrolled down over its blocks, shows the rotation plot.
+  const std::string args = "--joint thigh_l --window-size 1280,720";
+  const std::string scroll = "1 move 1130 400\n2 scroll -5\n";
+  const nlohmann::json clip = run_script("demo:mannequin", scroll, 6, args);
+  const nlohmann::json bind = run_script("demo:mannequin", scroll + "3 key b\n", 6, args);
+  ASSERT_TRUE(clip.is_object());
+  ASSERT_TRUE(bind.is_object());
+  EXPECT_FALSE(clip["bind_pose"].get<bool>());
+  EXPECT_TRUE(bind["bind_pose"].get<bool>());
+  EXPECT_EQ(bind["pose_controls"], clip["pose_controls"]);
+  ASSERT_FALSE(clip["joint_plots"].empty()) << "no plot in view";
+  EXPECT_EQ(bind["joint_plots"], clip["joint_plots"]);
+}
+
 TEST(EditorErrors, AContextWithoutOpenGL33IsNamed) {
   // Mesa can be told to offer an older version: the 3.3 core context then cannot be made.
   for (const char* mode : {"demo:arm --frames=3", "render demo:arm --output /dev/null"}) {
