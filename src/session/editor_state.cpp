@@ -175,7 +175,12 @@ void refresh_curves(EditorState* s) {
   for (int i = 0; i < n; ++i) {
     const float t = c->duration_s * static_cast<float>(i) / static_cast<float>(n - 1);
     const rig::JointProbe p = rig::probe_joint(*c, s->session.rig().skeleton, joint, t);
-    const glm::vec3 euler = rig::euler_xyz_degrees(p.local.rotation);
+    glm::vec3 euler = rig::euler_xyz_degrees(p.local.rotation);
+    // Unwrapped: an angle that passes +-180 continues past it instead of jumping by 360.
+    for (int k = 0; i > 0 && k < 3; ++k) {
+      const float previous = s->curves[static_cast<size_t>((3 + k) * n + i - 1)];
+      euler[k] += 360.0f * std::round((previous - euler[k]) / 360.0f);
+    }
     const glm::vec3 values[3] = {p.local.translation, euler, p.local.scale};
     for (int ch = 0; ch < 3; ++ch)
       for (int k = 0; k < 3; ++k) s->curves[static_cast<size_t>((ch * 3 + k) * n + i)] = values[ch][k];

@@ -147,7 +147,9 @@ void jump_to_key(EditorState* state, int direction);
 // session's weights when it is the current scheme (else not known). Allocates; called per click.
 void pick_vertex(EditorState* state, int mesh, int vertex);
 
-// Refreshes `curves` for the selected joint and current clip if either changed.
+// Refreshes `curves` for the selected joint and current clip if either changed: translation in
+// model units, rotation as Euler XYZ degrees unwrapped along the clip (continuous across +-180,
+// so a value may lie outside [-180, 180]), scale.
 void refresh_curves(EditorState* state);
 
 // Refreshes `key_times` for the selected joint and current clip if either changed.

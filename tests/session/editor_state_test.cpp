@@ -308,6 +308,29 @@ TEST(EditorState, KeyTimesAndCurvesFollowTheSelection) {
   EXPECT_NEAR(*xmax - *xmin, 0.0f, 1e-6f);
 }
 
+// A joint turning from 170 to 190 degrees about Z: its Euler Z curve runs on through 180
+// instead of jumping from +180 to -180 (which drew a vertical line across the plot).
+TEST(EditorState, TheRotationCurveIsContinuousAcrossHalfATurn) {
+  io::LoadResult arm = session::load_source("demo:arm");
+  ASSERT_TRUE(arm.ok());
+  rig::Clip& clip = arm.rig->clips[0];
+  const rig::Track& track = clip.joints[1].rotation;
+  ASSERT_GT(track.count, 1u);
+  for (uint32_t k = 0; k < track.count; ++k) {
+    const float degrees = 170.0f + 20.0f * static_cast<float>(k) / static_cast<float>(track.count - 1);
+    clip.rotation_values[track.first + k] = glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1));
+  }
+  session::EditorState s;
+  session::apply_load_result(&s, std::move(arm), "demo:arm");
+  session::select_joint(&s, 1);
+  session::refresh_curves(&s);
+  const int n = session::EditorState::kCurveSamples;
+  const float* z = s.curves.data() + 5 * n;
+  EXPECT_NEAR(z[0], 170.0f, 0.01f);
+  EXPECT_NEAR(z[n - 1], 190.0f, 0.01f);
+  for (int i = 1; i < n; ++i) EXPECT_LT(std::fabs(z[i] - z[i - 1]), 1.0f) << i;
+}
+
 }  // namespace
 
 namespace clips {
