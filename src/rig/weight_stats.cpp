@@ -10,7 +10,6 @@ namespace rig {
 void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
   const size_t jn = static_cast<size_t>(joint_count > 0 ? joint_count : 0);
   if (s->dominant.size() < jn) s->dominant.resize(jn, 0);
-  if (s->influenced.size() < jn) s->influenced.resize(jn, 0);
   const size_t n = w.vertex_count();
   s->vertices += n;
   s->influences += w.influences.size();
@@ -38,12 +37,9 @@ void accumulate(const VertexWeights& w, int joint_count, WeightStats* s) {
       if (!finite || i->weight < 0.0f || i->weight > 1.0f) ++s->out_of_range;
       if (!finite) continue;
       sum += i->weight;
-      if (i->weight > 0.0f && i->joint < jn) {
-        ++s->influenced[i->joint];
-        if (best_joint < 0 || i->weight > best) {
-          best = i->weight;
-          best_joint = static_cast<int>(i->joint);
-        }
+      if (i->weight > 0.0f && i->joint < jn && (best_joint < 0 || i->weight > best)) {
+        best = i->weight;
+        best_joint = static_cast<int>(i->joint);
       }
     }
     if (best_joint < 0) {

@@ -15,13 +15,12 @@ struct WeightStats {
   size_t vertices = 0;
   size_t influences = 0;
   uint32_t max_influences = 0;
-  size_t over_four = 0;            // vertices with more than 4 influences
-  float max_dropped = 0.0f;        // largest share of a vertex's weight beyond its 4 largest
-  size_t sum_off = 0;              // vertices whose weights do not sum to 1
-  size_t out_of_range = 0;         // influences with a weight outside [0,1] or not finite
-  size_t unweighted = 0;           // vertices with no influence of positive weight
-  std::vector<size_t> dominant;    // per joint: vertices for which it has the largest weight
-  std::vector<size_t> influenced;  // per joint: vertices on which it has a positive weight
+  size_t over_four = 0;          // vertices with more than 4 influences
+  float max_dropped = 0.0f;      // largest share of a vertex's weight beyond its 4 largest
+  size_t sum_off = 0;            // vertices whose weights do not sum to 1
+  size_t out_of_range = 0;       // influences with a weight outside [0,1] or not finite
+  size_t unweighted = 0;         // vertices with no influence of positive weight
+  std::vector<size_t> dominant;  // per joint: vertices for which it has the largest weight
 };
 
 // Adds the weights of one mesh to `stats`; `joint_count` sizes the per-joint arrays.
