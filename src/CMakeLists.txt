@@ -29,6 +29,7 @@ add_library(rigscope_rig STATIC
   rig/texture.cpp
   rig/transform.cpp
   rig/weight_stats.cpp
+  rig/weight_compare.cpp
   rig/weights.cpp
   rig/weld.cpp)
 target_include_directories(rigscope_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
@@ -163,7 +164,8 @@ add_library(rigscope_app STATIC
   app/rig_json.cpp
   app/shortcuts.cpp
   app/temp_files.cpp
-  app/weights_command.cpp)
+  app/weights_command.cpp
+  app/compare_command.cpp)
 target_link_libraries(rigscope_app PUBLIC rigscope_ui nlohmann_json::nlohmann_json glfw Threads::Threads
   PRIVATE rigscope_warnings)
 

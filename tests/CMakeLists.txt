@@ -50,6 +50,7 @@ rigscope_test(rig_tests
     rig/texture_test.cpp
     rig/transform_test.cpp
     rig/weight_stats_test.cpp
+    rig/weight_compare_test.cpp
     rig/weights_test.cpp
     rig/weld_test.cpp
   LIBS rigscope_rig)

@@ -33,6 +33,19 @@ struct WeightsArgs {
 // `rigscope weights`: writes every vertex's weights under one scheme as JSON.
 int run_weights(const WeightsArgs& args);
 
+struct CompareArgs {
+  std::string source;
+  std::string scheme = "all";  // a row name of rig/schemes.h, or "all": every computed scheme
+  rig::Candidates candidates = rig::Candidates::kBones;
+  bool json = false;
+};
+
+// `rigscope compare`: each scheme's weights measured against the file's authored weights (the
+// figures of rig/weight_compare.h, over distinct bind positions) and the authored weights'
+// 4 largest against all of them, as text or JSON (schema in docs/WEIGHTS.md) on stdout. A file
+// without authored weights says so and gives each scheme's own statistics.
+int run_compare(const CompareArgs& args);
+
 struct RenderArgs {
   std::string source;
   std::string output;  // PNG file, "-" or a stream (see app/output_file.h); never one of the inputs

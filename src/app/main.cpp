@@ -175,6 +175,23 @@ CLI::App* add_render_command(CLI::App* cli, app::RenderArgs* render, std::string
   return cmd;
 }
 
+CLI::App* add_compare_command(CLI::App* cli, app::CompareArgs* compare) {
+  compare->source = session::kDefaultSource;
+  CLI::App* cmd = cli->add_subcommand(
+      "compare", "Measure each computed scheme against the file's authored weights, and their 4 largest against all");
+  add_source(cmd, &compare->source);
+  std::map<std::string, std::string> names = {{"all", "all"}};
+  for (const rig::SchemeInfo& row : rig::schemes()) names[row.name] = row.name;
+  cmd->add_option("--scheme", compare->scheme,
+                  described("Scheme to compare, or all (every computed one)", rig::schemes(),
+                            [](const rig::SchemeInfo& r) { return r.summary; }))
+      ->transform(one_of(names))
+      ->default_str("all");
+  add_candidates(cmd, &compare->candidates);
+  cmd->add_flag("--json", compare->json, "Print JSON (docs/WEIGHTS.md) instead of text");
+  return cmd;
+}
+
 CLI::App* add_export_command(CLI::App* cli, app::ExportArgs* exporting) {
   exporting->source = session::kDefaultSource;
   CLI::App* cmd =
@@ -212,6 +229,8 @@ int main(int argc, char** argv) {
   CLI::App* render_cmd = add_render_command(&cli, &render, &resolution);
   app::ExportArgs exporting;
   CLI::App* export_cmd = add_export_command(&cli, &exporting);
+  app::CompareArgs compare;
+  CLI::App* compare_cmd = add_compare_command(&cli, &compare);
 
   try {
     cli.parse(argc, argv);
@@ -229,6 +248,7 @@ int main(int argc, char** argv) {
   try {
     if (*weights_cmd) return app::run_weights(weights);
     if (*export_cmd) return app::run_export(exporting);
+    if (*compare_cmd) return app::run_compare(compare);
     if (*render_cmd) {
       if (!image_size("--resolution", resolution, &render.width, &render.height)) return app::kExitBadInput;
       render.animation_index_set = render_cmd->count("--animation-index") > 0;

@@ -163,6 +163,51 @@ TEST(Cli, InspectCountsAgreeWithTheirNouns) {
   EXPECT_EQ(one_with_a_plural(skin.out), "") << skin.out;
 }
 
+// `compare`: every computed scheme against the authored weights, as JSON with the documented
+// fields (docs/WEIGHTS.md); the authored scheme against itself is 0 apart and fully agreeing; a
+// file without authored weights says so and keeps each scheme's own statistics; a bad scheme is
+// one line and exit 2.
+TEST(Cli, CompareMeasuresEverySchemeAgainstTheAuthoredWeights) {
+  const Outcome r = rigscope("compare demo:mannequin --json");
+  ASSERT_EQ(r.exit_code, 0) << r.err;
+  const nlohmann::json j = nlohmann::json::parse(r.out);
+  EXPECT_TRUE(j["authored"].get<bool>());
+  EXPECT_GT(j["positions"].get<size_t>(), 0u);
+  EXPECT_GT(j["frames"].get<size_t>(), 1u);
+  size_t computed = 0;
+  for (const rig::SchemeInfo& row : rig::schemes()) computed += row.work == rig::SchemeWork::kFile ? 0 : 1;
+  ASSERT_EQ(j["schemes"].size(), computed);
+  for (const nlohmann::json& s : j["schemes"]) {
+    for (const char* key : {"scheme", "label", "ms", "weights", "mean_l1", "dominant_agreement", "share_l1_above_half",
+                            "joints", "deformation"})
+      EXPECT_TRUE(s.contains(key)) << key;
+    EXPECT_GT(s["mean_l1"].get<double>(), 0.0);
+    EXPECT_LE(s["mean_l1"].get<double>(), 2.0);
+    EXPECT_GE(s["deformation"]["max_percent"].get<double>(), s["deformation"]["mean_percent"].get<double>());
+  }
+  EXPECT_TRUE(j["four_influences"].contains("deformation"));
+  const nlohmann::json self = nlohmann::json::parse(rigscope("compare demo:mannequin --scheme authored --json").out);
+  ASSERT_EQ(self["schemes"].size(), 1u);
+  EXPECT_EQ(self["schemes"][0]["mean_l1"].get<double>(), 0.0);
+  EXPECT_EQ(self["schemes"][0]["dominant_agreement"].get<double>(), 1.0);
+  EXPECT_EQ(self["schemes"][0]["deformation"]["max_percent"].get<double>(), 0.0);
+  const std::string box = std::string(RIGSCOPE_ASSIMP_MODELS) + "/OBJ/box.obj";
+  if (test_models::available(box)) {
+    const Outcome none = rigscope("compare " + quote(box));
+    ASSERT_EQ(none.exit_code, 0) << none.err;
+    EXPECT_NE(none.out.find("no authored weights (no mesh is skinned to a bone): nothing to compare against"),
+              std::string::npos)
+        << none.out;
+    const nlohmann::json nj = nlohmann::json::parse(rigscope("compare " + quote(box) + " --json").out);
+    EXPECT_FALSE(nj["authored"].get<bool>());
+    EXPECT_FALSE(nj["schemes"][0].contains("mean_l1"));
+    EXPECT_TRUE(nj["schemes"][0]["weights"].contains("max_influences"));
+  }
+  const Outcome bad = rigscope("compare demo:arm --scheme linear");
+  EXPECT_EQ(bad.exit_code, 2);
+  EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
+}
+
 TEST(Cli, HelpListsTheSubcommands) {
   for (const char* args : {"--help", "inspect --help", "weights --help"}) {
     const Outcome r = rigscope(args);

@@ -1,0 +1,162 @@
+#include <chrono>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include <nlohmann/json.hpp>
+
+#include "app/commands.h"
+#include "rig/weight_compare.h"
+#include "rig/weight_stats.h"
+#include "session/rig_source.h"
+
+namespace app {
+
+namespace {
+
+using nlohmann::json;
+
+// The joints that differ most, at most this many per scheme.
+constexpr size_t kJointsShown = 5;
+
+// True when the file skins a mesh: some joint is a bone. A mesh without bones is bound rigidly
+// to its node on load (warning mesh.rigid); those weights are rigscope's, not the artist's.
+bool has_authored_weights(const rig::Rig& r) {
+  for (int j = 0; j < r.skeleton.joint_count(); ++j)
+    if (r.skeleton.is_bone(j)) return true;
+  return false;
+}
+
+// One scheme's row: its own statistics, and with authored weights its difference to them.
+struct SchemeResult {
+  const rig::SchemeInfo* row = nullptr;
+  double ms = 0.0;  // computing the weights of every mesh
+  rig::WeightStats stats;
+  rig::WeightDifference weights;
+  rig::DeformationDifference deformation;
+};
+
+json deformation_json(const rig::DeformationDifference& d) {
+  return {{"mean_percent", d.mean_percent},
+          {"max_percent", d.max_percent},
+          {"moved_over_1_percent", d.moved_over_1_percent}};
+}
+
+std::string report_json(const rig::Rig& r, const CompareArgs& args, bool authored, size_t positions,
+                        const std::vector<SchemeResult>& results, const rig::WeightStats& authored_stats,
+                        const rig::DeformationDifference& four) {
+  json schemes = json::array();
+  for (const SchemeResult& s : results) {
+    json row = {{"scheme", s.row->name},
+                {"label", s.row->label},
+                {"ms", s.ms},
+                {"weights",
+                 {{"max_influences", s.stats.max_influences},
+                  {"unweighted", s.stats.unweighted},
+                  {"sum_off", s.stats.sum_off}}}};
+    if (authored) {
+      json joints = json::array();
+      for (size_t k = 0; k < s.weights.joints.size() && k < kJointsShown; ++k) {
+        const rig::JointDifference& j = s.weights.joints[k];
+        joints.push_back({{"joint", r.skeleton.names[j.joint]}, {"index", j.joint}, {"l1", j.l1}});
+      }
+      row["mean_l1"] = s.weights.mean_l1;
+      row["dominant_agreement"] = s.weights.dominant_agreement;
+      row["share_l1_above_half"] = s.weights.share_above_half;
+      row["joints"] = joints;
+      row["deformation"] = deformation_json(s.deformation);
+    }
+    schemes.push_back(row);
+  }
+  json out = {{"source", r.source},     {"candidates", rig::to_string(args.candidates)},
+              {"authored", authored},   {"vertices", r.vertex_count()},
+              {"positions", positions}, {"height", four.height},
+              {"frames", four.frames},  {"clips", r.clips.size()},
+              {"schemes", schemes}};
+  if (authored)
+    out["four_influences"] = {{"vertices_over_four", authored_stats.over_four},
+                              {"max_dropped", authored_stats.max_dropped},
+                              {"deformation", deformation_json(four)}};
+  return out.dump(1, ' ', false, json::error_handler_t::replace) + "\n";
+}
+
+void print_text(const rig::Rig& r, bool authored, size_t positions, const std::vector<SchemeResult>& results,
+                const rig::WeightStats& authored_stats, const rig::DeformationDifference& four) {
+  std::printf("%s: %zu vertices at %zu distinct positions, height %.4g, %zu poses of %zu clip%s\n", r.source.c_str(),
+              r.vertex_count(), positions, four.height, four.frames, r.clips.size(), r.clips.size() == 1 ? "" : "s");
+  if (!authored) {
+    std::printf(
+        "no authored weights (no mesh is skinned to a bone): nothing to compare against; each scheme's own weights:\n");
+    std::printf("%-12s %8s %14s %10s\n", "scheme", "ms", "max influences", "unweighted");
+    for (const SchemeResult& s : results)
+      std::printf("%-12s %8.2f %14u %10zu\n", s.row->name, s.ms, s.stats.max_influences, s.stats.unweighted);
+    return;
+  }
+  std::printf("against the authored weights (L1 0 identical, 2 disjoint; deformation in %% of the height):\n");
+  std::printf("%-12s %8s %8s %9s %9s %15s %11s\n", "scheme", "ms", "mean L1", "dominant", "L1 > 0.5", "deform mean/max",
+              "moved > 1%");
+  for (const SchemeResult& s : results)
+    std::printf("%-12s %8.2f %8.3f %8.1f%% %8.1f%% %7.2f / %-6.2f %11zu\n", s.row->name, s.ms, s.weights.mean_l1,
+                100.0 * s.weights.dominant_agreement, 100.0 * s.weights.share_above_half, s.deformation.mean_percent,
+                s.deformation.max_percent, s.deformation.moved_over_1_percent);
+  for (const SchemeResult& s : results) {
+    if (s.weights.joints.empty()) continue;
+    std::printf("  %s differs most on:", s.row->name);
+    for (size_t k = 0; k < s.weights.joints.size() && k < kJointsShown; ++k)
+      std::printf("%s %s (%.1f)", k ? "," : "", r.skeleton.names[s.weights.joints[k].joint].c_str(),
+                  s.weights.joints[k].l1);
+    std::printf("\n");
+  }
+  std::printf(
+      "4 influences (the authored weights' 4 largest, renormalised, as the GPU keeps them): %zu vertices "
+      "have more; deformation %.3f / %.3f %% of the height, %zu positions move more than 1%%\n",
+      authored_stats.over_four, four.mean_percent, four.max_percent, four.moved_over_1_percent);
+}
+
+}  // namespace
+
+int run_compare(const CompareArgs& args) {
+  rig::Scheme only = rig::Scheme::kAuthored;
+  const bool all = args.scheme == "all";
+  if (!all && !rig::parse_scheme(args.scheme, &only)) return fail("--scheme: '" + args.scheme + "' is not a scheme");
+  const io::LoadResult loaded = session::load_source(args.source);
+  if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
+  const rig::Rig& r = *loaded.rig;
+  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
+  const bool authored = has_authored_weights(r);
+  std::vector<rig::VertexWeights> file;
+  rig::WeightStats authored_stats;
+  for (const rig::Mesh& m : r.meshes) {
+    file.push_back(m.authored);
+    rig::accumulate(m.authored, r.skeleton.joint_count(), &authored_stats);
+  }
+  std::vector<SchemeResult> results;
+  for (const rig::SchemeInfo& row : rig::schemes()) {
+    if (all ? row.work == rig::SchemeWork::kFile : row.id != only) continue;
+    SchemeResult s;
+    s.row = &row;
+    std::vector<rig::VertexWeights> weights;
+    const auto start = std::chrono::steady_clock::now();
+    for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(row.id, m, candidates));
+    s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
+    for (const rig::VertexWeights& w : weights) rig::accumulate(w, r.skeleton.joint_count(), &s.stats);
+    if (authored) {
+      s.weights = rig::compare_weights(r, weights, file);
+      s.deformation = rig::compare_deformation(r, weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
+    }
+    results.push_back(std::move(s));
+  }
+  // The authored weights' own 4 largest against every influence; also gives the pose count and
+  // the height for a file without authored weights.
+  const rig::DeformationDifference four =
+      rig::compare_deformation(r, file, rig::Skinner::kEveryInfluence, file, rig::Skinner::kTopFour);
+  const size_t positions = rig::compare_weights(r, file, file).positions;
+  if (args.json) {
+    std::fputs(report_json(r, args, authored, positions, results, authored_stats, four).c_str(), stdout);
+  } else {
+    print_text(r, authored, positions, results, authored_stats, four);
+  }
+  return kExitOk;
+}
+
+}  // namespace app
