@@ -53,6 +53,13 @@ void BM_Nearest(benchmark::State& s) {
 void BM_TwoBone(benchmark::State& s) {
   run_scheme(s, rig::Scheme::kTwoBone);
 }
+// Issue 13: the segment schemes, measured against BM_Nearest and BM_TwoBone in the same run.
+void BM_NearestSegment(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kNearestSegment);
+}
+void BM_TwoSegment(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kTwoSegment);
+}
 void BM_SeedNearest(benchmark::State& s) {
   run_seed(s, false);
 }
@@ -63,6 +70,8 @@ void BM_SeedTwoBone(benchmark::State& s) {
 BENCHMARK(BM_SearchTwo)->Apply(args);
 BENCHMARK(BM_Nearest)->Apply(args);
 BENCHMARK(BM_TwoBone)->Apply(args);
+BENCHMARK(BM_NearestSegment)->Apply(args);
+BENCHMARK(BM_TwoSegment)->Apply(args);
 BENCHMARK(BM_SeedNearest)->Apply(args);
 BENCHMARK(BM_SeedTwoBone)->Apply(args);
 

@@ -10,6 +10,7 @@ add_library(rigscope_rig STATIC
   rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp
+  rig/nearest_segments.cpp
   rig/packed_weights.cpp
   rig/parallel_for.cpp
   rig/plural.cpp
@@ -21,6 +22,7 @@ add_library(rigscope_rig STATIC
   rig/sampling_lanes.cpp
   rig/synthetic_rig.cpp
   rig/scheme_nearest.cpp
+  rig/scheme_segment.cpp
   rig/scheme_two_bone.cpp
   rig/schemes.cpp
   rig/skeleton.cpp
@@ -64,7 +66,7 @@ target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlo
 
 # The SIMD scheme search must round exactly like its scalar reference: GCC would otherwise fuse
 # the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
-set_source_files_properties(rig/nearest_joints.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
+set_source_files_properties(rig/nearest_joints.cpp rig/nearest_segments.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
 set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
 

@@ -33,6 +33,7 @@ rigscope_test(rig_tests
     rig/facing_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
+    rig/nearest_segments_test.cpp
     rig/packed_weights_test.cpp
     rig/parallel_for_test.cpp
     rig/pose_alloc_test.cpp

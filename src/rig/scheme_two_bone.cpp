@@ -6,9 +6,21 @@
 
 namespace rig {
 
-// Finds each vertex's two nearest candidates and turns them into inverse-distance shares: search,
-// shares and counts in one pass per thread, a prefix sum, then the fill on every core.
+namespace {
+
+void joint_pairs(const glm::vec3* positions, size_t count, const CandidateSet& c, NearestPair* out) {
+  nearest_two_serial(positions, count, c.positions, out);
+}
+
+}  // namespace
+
 void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeights* w) {
+  inverse_distance_pairs(in, joint_pairs, search_min_chunk(in.candidates->positions.size()), scratch, w);
+}
+
+// Search, shares and counts in one pass per thread, a prefix sum, then the fill on every core.
+void inverse_distance_pairs(const SchemeInput& in, PairSearch search, size_t min_chunk, SchemeScratch* scratch,
+                            VertexWeights* w) {
   const size_t n = in.count;
   const CandidateSet& c = *in.candidates;
   if (no_candidates(in, w)) return;
@@ -22,8 +34,8 @@ void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeight
   const glm::vec3* positions = in.positions;
   NearestPair* pair = pairs.data();
   uint32_t* offsets = w->offsets.data();
-  parallel_for(n, search_min_chunk(c.positions.size()), [&](size_t begin, size_t end) {
-    nearest_two_serial(positions + begin, end - begin, c.positions, pair + begin);
+  parallel_for(n, min_chunk, [&](size_t begin, size_t end) {
+    search(positions + begin, end - begin, c, pair + begin);
     for (size_t v = begin; v < end; ++v) {
       NearestPair& q = pair[v];
       if (single || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {
@@ -54,11 +66,15 @@ void two_bone_scheme(const SchemeInput& in, SchemeScratch* scratch, VertexWeight
 
 // The reference builds the weights in the plainest way, independently of the fast path's passes.
 VertexWeights reference_two_bone(const std::vector<glm::vec3>& positions, const CandidateSet& c) {
-  VertexWeights w;
-  w.offsets.assign(positions.size() + 1, 0);
-  if (c.joints.empty()) return w;
   std::vector<NearestPair> pairs(positions.size());
-  nearest_two_reference(positions.data(), positions.size(), c.positions, pairs.data());
+  if (!c.joints.empty()) nearest_two_reference(positions.data(), positions.size(), c.positions, pairs.data());
+  return reference_inverse_distance(pairs, c);
+}
+
+VertexWeights reference_inverse_distance(const std::vector<NearestPair>& pairs, const CandidateSet& c) {
+  VertexWeights w;
+  w.offsets.assign(pairs.size() + 1, 0);
+  if (c.joints.empty()) return w;
   for (size_t v = 0; v < pairs.size(); ++v) {
     const NearestPair& q = pairs[v];
     if (c.joints.size() == 1 || !std::isfinite(q.d1) || !std::isfinite(q.d2)) {

@@ -1,6 +1,7 @@
 #include "rig/schemes.h"
 
 #include "rig/scheme_nearest.h"
+#include "rig/scheme_segment.h"
 #include "rig/scheme_two_bone.h"
 
 namespace rig {
@@ -25,6 +26,12 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
     {Scheme::kTwoBone, "two-bone", "two nearest joints",
      "each vertex bound to its two nearest candidate joints, weighted by inverse distance", SchemeWork::kPerVertex,
      false, two_bone_scheme},
+    {Scheme::kNearestSegment, "nearest-segment", "nearest bone",
+     "each vertex bound with weight 1 to the candidate whose bone segment (joint to child) is nearest",
+     SchemeWork::kPerVertex, false, nearest_segment_scheme},
+    {Scheme::kTwoSegment, "two-segment", "two nearest bones",
+     "each vertex bound to the candidates of its two nearest bone segments, weighted by inverse distance",
+     SchemeWork::kPerVertex, false, two_segment_scheme},
 }};
 
 }  // namespace

@@ -20,8 +20,8 @@
 namespace rig {
 
 // A scheme's id: its row in schemes(), in table order.
-enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone };
-inline constexpr size_t kSchemeCount = 3;
+enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone, kNearestSegment, kTwoSegment };
+inline constexpr size_t kSchemeCount = 5;
 
 // What a scheme needs to compute a vertex's weights.
 enum class SchemeWork : uint8_t {
