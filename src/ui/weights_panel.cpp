@@ -1,3 +1,5 @@
+#include <algorithm>
+
 #include <imgui.h>
 
 #include "session/editor_state.h"
@@ -28,14 +30,18 @@ float radio_width(const char* label) {
 void statistics(const session::EditorState& s) {
   const ImGuiTableFlags flags = ImGuiTableFlags_Borders | ImGuiTableFlags_RowBg | ImGuiTableFlags_SizingStretchProp;
   if (!ImGui::BeginTable("stats", 6, flags)) return;
-  static const char* const kHeads[6] = {"scheme", "max", ">4", "off 1", "none", "ms"};
+  static const char* const kHeads[6] = {"scheme", "max", ">4", "sum", "none", "ms"};
   static const char* const kTips[6] = {"weighting scheme",
                                        "most influences on one vertex",
                                        "vertices with more than 4 influences (the GPU keeps 4)",
                                        "vertices whose weights do not sum to 1 (off by more than 1e-3)",
                                        "vertices without any influence",
                                        "time to compute every mesh's weights, milliseconds"};
-  ImGui::TableSetupColumn(kHeads[0], ImGuiTableColumnFlags_WidthStretch, 2.2f);
+  // The names whole (the longest, "two-segment", would be cut in a stretched column at
+  // 1280x720); the counts share what is left.
+  float names = 0.0f;
+  for (const rig::SchemeInfo& row : rig::schemes()) names = std::max(names, ImGui::CalcTextSize(row.name).x);
+  ImGui::TableSetupColumn(kHeads[0], ImGuiTableColumnFlags_WidthFixed, names);
   for (int c = 1; c < 6; ++c) ImGui::TableSetupColumn(kHeads[c], ImGuiTableColumnFlags_WidthStretch, 1.0f);
   ImGui::TableNextRow(ImGuiTableRowFlags_Headers);
   for (int c = 0; c < 6; ++c) {

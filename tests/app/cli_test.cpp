@@ -232,14 +232,14 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
 // Named options list their names, in --help and when given another word, and take any case.
 TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   const Outcome help = rigscope("render --help");
-  EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, nearest-segment, two-bone, two-segment}=authored"),
+  EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, segment, two-bone, two-segment}=authored"),
             std::string::npos)
       << help.out;
   EXPECT_NE(help.out.find("{dominant, heatmap, influences, shaded, weight-sum}"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;
   const Outcome bad = rigscope("weights demo:arm --scheme linear --output /tmp/x.json");
   EXPECT_EQ(bad.err,
-            "rigscope: --scheme: 'linear' is not one of {authored, nearest, nearest-segment, two-bone, two-segment} "
+            "rigscope: --scheme: 'linear' is not one of {authored, nearest, segment, two-bone, two-segment} "
             "(see --help)\n");
   const std::string lower = testing::TempDir() + "/rigscope_lower.json",
                     upper = testing::TempDir() + "/rigscope_upper.json";

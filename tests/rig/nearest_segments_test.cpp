@@ -51,7 +51,7 @@ TEST(BoneSegments, JointsToTheirChildrenAndLeavesAlongTheirParentsBone) {
   EXPECT_EQ(one.segment_axis[0], glm::vec3(0.0f));
 }
 
-// A tube of radius 0.2 around the chain: under nearest-segment every vertex along a bone has
+// A tube of radius 0.2 around the chain: under segment every vertex along a bone has
 // weight 1 on that bone's joint, also in the middle of the bone, where the nearest joint point
 // is the next joint; two-segment gives weight 1 on the segment it lies on within the bone's
 // span and shares only near the joints.
