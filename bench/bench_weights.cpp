@@ -55,7 +55,7 @@ void BM_TwoBone(benchmark::State& s) {
 }
 // Issue 13: the segment schemes, measured against BM_Nearest and BM_TwoBone in the same run.
 void BM_NearestSegment(benchmark::State& s) {
-  run_scheme(s, rig::Scheme::kNearestSegment);
+  run_scheme(s, rig::Scheme::kSegment);
 }
 void BM_TwoSegment(benchmark::State& s) {
   run_scheme(s, rig::Scheme::kTwoSegment);

@@ -52,6 +52,7 @@ rigscope_test(rig_tests
     rig/transform_test.cpp
     rig/weight_stats_test.cpp
     rig/weight_compare_test.cpp
+    rig/weight_distance_test.cpp
     rig/weights_test.cpp
     rig/weld_test.cpp
   LIBS rigscope_rig)
@@ -141,6 +142,7 @@ target_compile_definitions(render_tests PRIVATE RIGSCOPE_EXE="$<TARGET_FILE:rigs
 add_dependencies(render_tests rigscope)
 
 function(rigscope_render_test name)
+  set_property(GLOBAL APPEND PROPERTY RIGSCOPE_RENDER_FILTERS ${name})
   string(REPLACE "/" "." test_name "render.${name}")
   add_test(NAME ${test_name}
     COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1280x1024x24" $<TARGET_FILE:render_tests> --gtest_filter=${name})
@@ -177,6 +179,18 @@ rigscope_render_test(EditorFiles.*)
 rigscope_render_test(EditorSkeleton.*)
 rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo)
 rigscope_render_test(CesiumTexture.*)
+rigscope_render_test(RenderFacing.*)
+rigscope_render_test(RenderDifference.*)
+# The pose controls' buttons lie right of x = 1280 in a 1400-pixel window: a screen wider than it.
+add_test(NAME render.EditorPose.*
+  COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorPose.*)
+set_tests_properties(render.EditorPose.* PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb)
+# Every test of render_tests runs under one of the entries above: a new suite that is not
+# registered fails here instead of never running.
+set_property(GLOBAL APPEND PROPERTY RIGSCOPE_RENDER_FILTERS EditorLayout.* EditorJoint.* EditorFit.* EditorPose.*)
+get_property(render_filters GLOBAL PROPERTY RIGSCOPE_RENDER_FILTERS)
+add_test(NAME render.every_test_registered
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/render/check_registered.sh $<TARGET_FILE:render_tests> ${render_filters})
 
 # The editor opens every real model for a few frames and exits 0 (one line per model).
 function(rigscope_editor_smoke name file)

@@ -19,14 +19,6 @@ using nlohmann::json;
 // The joints that differ most, at most this many per scheme.
 constexpr size_t kJointsShown = 5;
 
-// True when the file skins a mesh: some joint is a bone. A mesh without bones is bound rigidly
-// to its node on load (warning mesh.rigid); those weights are rigscope's, not the artist's.
-bool has_authored_weights(const rig::Rig& r) {
-  for (int j = 0; j < r.skeleton.joint_count(); ++j)
-    if (r.skeleton.is_bone(j)) return true;
-  return false;
-}
-
 // One scheme's row: its own statistics, and with authored weights its difference to them.
 struct SchemeResult {
   const rig::SchemeInfo* row = nullptr;
@@ -123,13 +115,14 @@ int run_compare(const CompareArgs& args) {
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
   const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
-  const bool authored = has_authored_weights(r);
+  const bool authored = rig::has_authored_weights(r);
   std::vector<rig::VertexWeights> file;
   rig::WeightStats authored_stats;
   for (const rig::Mesh& m : r.meshes) {
     file.push_back(m.authored);
     rig::accumulate(m.authored, r.skeleton.joint_count(), &authored_stats);
   }
+  const std::vector<std::vector<uint32_t>> distinct = rig::distinct_positions(r);
   std::vector<SchemeResult> results;
   for (const rig::SchemeInfo& row : rig::schemes()) {
     if (all ? row.work == rig::SchemeWork::kFile : row.id != only) continue;
@@ -141,7 +134,7 @@ int run_compare(const CompareArgs& args) {
     s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
     for (const rig::VertexWeights& w : weights) rig::accumulate(w, r.skeleton.joint_count(), &s.stats);
     if (authored) {
-      s.weights = rig::compare_weights(r, weights, file);
+      s.weights = rig::compare_weights(r, distinct, weights, file);
       s.deformation = rig::compare_deformation(r, weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
     }
     results.push_back(std::move(s));
@@ -150,7 +143,8 @@ int run_compare(const CompareArgs& args) {
   // the height for a file without authored weights.
   const rig::DeformationDifference four =
       rig::compare_deformation(r, file, rig::Skinner::kEveryInfluence, file, rig::Skinner::kTopFour);
-  const size_t positions = rig::compare_weights(r, file, file).positions;
+  size_t positions = 0;
+  for (const std::vector<uint32_t>& p : distinct) positions += p.size();
   if (args.json) {
     std::fputs(report_json(r, args, authored, positions, results, authored_stats, four).c_str(), stdout);
   } else {

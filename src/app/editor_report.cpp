@@ -70,6 +70,12 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
     const glm::quat q = s.session.hand_rotation(j);
     hand[skeleton->names[static_cast<size_t>(j)]] = {q.x, q.y, q.z, q.w};
   }
+  // The Weights panel's line: the current scheme against the authored weights, when known.
+  json vs_authored;
+  const size_t current = static_cast<size_t>(s.session.scheme());
+  if (current < s.report.schemes.size() && s.report.schemes[current].vs_authored_known)
+    vs_authored = {{"mean_l1", s.report.schemes[current].vs_authored.mean_l1},
+                   {"dominant_agreement", s.report.schemes[current].vs_authored.dominant_agreement}};
   json report = {
       {"source", loaded ? s.session.rig().source : std::string()},
       {"frames", frames},
@@ -96,6 +102,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
       {"playing", s.playback.playing()},
       {"clip", s.session.clip()},
       {"scheme", rig::to_string(s.session.scheme())},
+      {"vs_authored", vs_authored},
       {"view", render::to_string(s.session.view_mode())},
       {"skinning", rig::to_string(s.session.skinning_method())},
       {"show_help", s.show_help},

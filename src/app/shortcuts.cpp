@@ -47,6 +47,9 @@ void side_view(EditorState* s) {
 void top_view(EditorState* s) {
   s->camera.view_top();
 }
+void toggle_authored(EditorState* s) {
+  session::toggle_authored(s);
+}
 void toggle_bind_pose(EditorState* s) {
   s->bind_pose = !s->bind_pose;
 }
@@ -76,6 +79,8 @@ const std::array<Shortcut, kShortcutCount> kShortcuts = {{
     {GLFW_KEY_ESCAPE, -1, 0, false, "Escape", "clear the joint selection", clear_selection},
     {GLFW_KEY_R, -1, 0, false, "R", "show or hide the rotation gizmo (drag a ring to pose)", toggle_gizmo},
     {GLFW_KEY_B, -1, 0, false, "B", "show the bind pose or the clip's pose", toggle_bind_pose},
+    {GLFW_KEY_A, -1, 0, false, "A", "switch between the authored weights and the last computed scheme",
+     toggle_authored},
     {GLFW_KEY_F1, -1, 0, false, "F1", "this help", toggle_help},
 }};
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "render/vertex_colors.h"
+#include "rig/weight_distance.h"
 
 namespace render {
 
@@ -75,6 +76,23 @@ void weight_sum_colors(const rig::VertexWeights& w, const ColorOptions&, glm::u8
       ++k;
     }
     out[v] = rgba8(k == 0 ? kGrey : weight_sum_color(std::fabs(sum - 1.0f)));
+  }
+}
+
+glm::vec3 distance_color(float l1) {
+  return heat_color(std::clamp(0.5f * l1, 0.0f, 1.0f));
+}
+
+void difference_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) {
+    double l1 = 0.0;
+    if (o.reference && v < o.reference->vertex_count()) {
+      l1 = rig::weight_l1(w, v, *o.reference, v);
+    } else {  // against no weights: 1 for a weighted vertex, 0 for one without
+      l1 =
+          std::any_of(w.begin(v), w.end(v), [](const rig::Influence& i) { return rig::detail::usable(i); }) ? 1.0 : 0.0;
+    }
+    out[v] = rgba8(distance_color(static_cast<float>(l1)));
   }
 }
 

@@ -20,5 +20,9 @@ void influence_colors(const rig::VertexWeights& weights, const ColorOptions& opt
 // |sum - 1| of the finite weights: white at 0, red at 0.1 or more, grey without influences.
 glm::vec3 weight_sum_color(float error);
 void weight_sum_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// The L1 distance of each vertex's weights to options.reference's (rig/weight_distance.h), on the
+// heatmap's ramp over [0, 2]: blue the same, red disjoint.
+glm::vec3 distance_color(float l1);
+void difference_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 
 }  // namespace render

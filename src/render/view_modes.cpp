@@ -14,6 +14,8 @@ const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
     {ViewMode::kInfluences, "influences", "influence count", LegendKind::kCountSwatches, false, false,
      influence_colors},
     {ViewMode::kWeightSum, "weight-sum", "weight-sum error", LegendKind::kErrorRamp, false, false, weight_sum_colors},
+    {ViewMode::kDifference, "difference", "difference to authored", LegendKind::kDistanceRamp, false, false,
+     difference_colors},
 }};
 
 }  // namespace

@@ -16,8 +16,8 @@
 namespace render {
 
 // A view's id: its row in view_modes(), in table order.
-enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum };
-inline constexpr size_t kViewModeCount = 5;
+enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum, kDifference };
+inline constexpr size_t kViewModeCount = 6;
 
 // What the viewport's legend shows for a view (ui/legend_panel.cpp draws it).
 enum class LegendKind : uint8_t {
@@ -26,6 +26,7 @@ enum class LegendKind : uint8_t {
   kJointList,      // each dominant joint's colour and name
   kCountSwatches,  // one swatch per influence count
   kErrorRamp,      // the weight-sum error's bar, 0 to 0.1 and more
+  kDistanceRamp,   // the difference view's bar: L1 distance 0 (the same) to 2 (disjoint)
 };
 
 // Options of the colour pass.
@@ -36,6 +37,9 @@ struct ColorOptions {
   glm::vec3 material{0.8f};       // shaded: the mesh's colour, linear RGB in [0, 1]
   int highlight_joint = -1;       // dominant: the joint whose region stays bright, the rest dimmed; -1 none
   const std::vector<glm::u8vec4>* joint_colors = nullptr;  // dominant: one per joint (region_colors); null: joint_color
+  // difference: the weights compared with (the mesh's authored weights), one row per vertex of
+  // the weights coloured; null compares with no weights (every weighted vertex at distance 1).
+  const rig::VertexWeights* reference = nullptr;
 };
 
 // Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,

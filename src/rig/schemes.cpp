@@ -26,7 +26,7 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
     {Scheme::kTwoBone, "two-bone", "two nearest joints",
      "each vertex bound to its two nearest candidate joints, weighted by inverse distance", SchemeWork::kPerVertex,
      false, two_bone_scheme},
-    {Scheme::kNearestSegment, "segment", "nearest bone",
+    {Scheme::kSegment, "segment", "nearest bone",
      "each vertex bound with weight 1 to the candidate whose bone segment (joint to child) is nearest",
      SchemeWork::kPerVertex, false, nearest_segment_scheme},
     {Scheme::kTwoSegment, "two-segment", "two nearest bones",

@@ -20,7 +20,7 @@
 namespace rig {
 
 // A scheme's id: its row in schemes(), in table order.
-enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone, kNearestSegment, kTwoSegment };
+enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone, kSegment, kTwoSegment };
 inline constexpr size_t kSchemeCount = 5;
 
 // What a scheme needs to compute a vertex's weights.

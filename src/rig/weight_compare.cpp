@@ -6,6 +6,7 @@
 #include "rig/packed_weights.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "rig/weight_distance.h"
 #include "rig/weld.h"
 
 namespace rig {
@@ -13,7 +14,7 @@ namespace rig {
 namespace {
 
 // The first vertex of each distinct bind position of `mesh`, in vertex order.
-std::vector<uint32_t> distinct_positions(const Mesh& mesh) {
+std::vector<uint32_t> mesh_positions(const Mesh& mesh) {
   std::vector<uint32_t> ids;
   const uint32_t count = weld_positions(mesh.positions, &ids);
   std::vector<uint32_t> first(count, UINT32_MAX), out;
@@ -24,43 +25,6 @@ std::vector<uint32_t> distinct_positions(const Mesh& mesh) {
       out.push_back(v);
     }
   return out;
-}
-
-// Vertex v's weights as a distribution, ordered by joint (see WeightDifference).
-void distribution(const VertexWeights& w, size_t v, std::vector<Influence>* out) {
-  out->clear();
-  if (v >= w.vertex_count()) return;
-  for (const Influence* i = w.begin(v); i != w.end(v); ++i)
-    if (i->weight > 0.0f && std::isfinite(i->weight)) out->push_back(*i);
-  std::sort(out->begin(), out->end(), [](const Influence& x, const Influence& y) { return x.joint < y.joint; });
-  size_t kept = 0;
-  double sum = 0.0;
-  for (size_t k = 0; k < out->size(); ++k) {
-    if (kept > 0 && (*out)[kept - 1].joint == (*out)[k].joint) {
-      (*out)[kept - 1].weight += (*out)[k].weight;
-    } else {
-      (*out)[kept++] = (*out)[k];
-    }
-    sum += (*out)[k].weight;
-  }
-  out->resize(kept);
-  if (!(sum > 0.0) || !std::isfinite(sum)) {
-    out->clear();
-    return;
-  }
-  for (Influence& i : *out) i.weight = static_cast<float>(i.weight / sum);
-}
-
-// The joint with the largest weight of a distribution (the lower joint on ties), or -1.
-int64_t dominant(const std::vector<Influence>& d) {
-  int64_t best = -1;
-  float weight = 0.0f;
-  for (const Influence& i : d)
-    if (best < 0 || i.weight > weight) {
-      best = i.joint;
-      weight = i.weight;
-    }
-  return best;
 }
 
 double model_height(const Rig& rig) {
@@ -85,37 +49,50 @@ void skin(const Rig& rig, const Mesh& m, const glm::mat4* skinning, const Vertex
 
 }  // namespace
 
+bool has_authored_weights(const Rig& rig) {
+  for (int j = 0; j < rig.skeleton.joint_count(); ++j)
+    if (rig.skeleton.is_bone(j)) return true;
+  return false;
+}
+
+std::vector<std::vector<uint32_t>> distinct_positions(const Rig& rig) {
+  std::vector<std::vector<uint32_t>> out;
+  out.reserve(rig.meshes.size());
+  for (const Mesh& m : rig.meshes) out.push_back(mesh_positions(m));
+  return out;
+}
+
 WeightDifference compare_weights(const Rig& rig, const std::vector<VertexWeights>& a,
                                  const std::vector<VertexWeights>& b) {
+  return compare_weights(rig, distinct_positions(rig), a, b);
+}
+
+WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                 const std::vector<VertexWeights>& a, const std::vector<VertexWeights>& b) {
   WeightDifference out;
   std::vector<double> joint_l1(static_cast<size_t>(std::max(rig.skeleton.joint_count(), 0)), 0.0);
-  std::vector<Influence> da, db;
   double l1_total = 0.0;
   size_t agree = 0, above = 0;
-  for (size_t m = 0; m < rig.meshes.size() && m < a.size() && m < b.size(); ++m) {
-    for (uint32_t v : distinct_positions(rig.meshes[m])) {
-      distribution(a[m], v, &da);
-      distribution(b[m], v, &db);
+  for (size_t m = 0; m < positions.size() && m < a.size() && m < b.size(); ++m) {
+    for (uint32_t v : positions[m]) {
+      if (v >= a[m].vertex_count() || v >= b[m].vertex_count()) continue;
       double l1 = 0.0;
-      auto add = [&](uint32_t joint, double difference) {
-        l1 += difference;
+      // The dominant joint of each: the largest share, the lower joint on ties; -1 for none.
+      int64_t dominant_a = -1, dominant_b = -1;
+      double best_a = 0.0, best_b = 0.0;
+      visit_shares(a[m], v, b[m], v, [&](uint32_t joint, double x, double y) {
+        const double d = std::fabs(x - y);
+        l1 += d;
         if (joint >= joint_l1.size()) joint_l1.resize(joint + 1, 0.0);
-        joint_l1[joint] += difference;
-      };
-      // Both ordered by joint: one merge.
-      size_t i = 0, k = 0;
-      while (i < da.size() || k < db.size()) {
-        if (k == db.size() || (i < da.size() && da[i].joint < db[k].joint)) {
-          add(da[i].joint, da[i].weight), ++i;
-        } else if (i == da.size() || db[k].joint < da[i].joint) {
-          add(db[k].joint, db[k].weight), ++k;
-        } else {
-          add(da[i].joint, std::fabs(static_cast<double>(da[i].weight) - db[k].weight)), ++i, ++k;
-        }
-      }
+        joint_l1[joint] += d;
+        if (x > 0.0 && (dominant_a < 0 || x > best_a || (x == best_a && joint < dominant_a)))
+          dominant_a = joint, best_a = x;
+        if (y > 0.0 && (dominant_b < 0 || y > best_b || (y == best_b && joint < dominant_b)))
+          dominant_b = joint, best_b = y;
+      });
       l1_total += l1;
       above += l1 > 0.5 ? 1 : 0;
-      agree += dominant(da) == dominant(db) ? 1 : 0;
+      agree += dominant_a == dominant_b ? 1 : 0;
       ++out.positions;
     }
   }
@@ -139,7 +116,7 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<Vert
   std::vector<std::vector<uint8_t>> moved(meshes);
   std::vector<PackedWeights> packed_a(meshes), packed_b(meshes);
   for (size_t m = 0; m < meshes; ++m) {
-    positions[m] = distinct_positions(rig.meshes[m]);
+    positions[m] = mesh_positions(rig.meshes[m]);
     moved[m].assign(positions[m].size(), 0);
     if (skin_a == Skinner::kTopFour) pack_weights(a[m], &packed_a[m]);
     if (skin_b == Skinner::kTopFour) pack_weights(b[m], &packed_b[m]);

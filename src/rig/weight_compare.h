@@ -32,8 +32,21 @@ struct WeightDifference {
   std::vector<JointDifference> joints;  // every joint with a nonzero sum, the largest first
 };
 
-// Compares `a` with `b`, one VertexWeights per mesh of `rig` (each sized to its mesh). Allocates;
-// O(influences + vertices log vertices). An empty rig gives positions 0 and agreement 1.
+// True when the file skins a mesh to a bone (some joint is one). A mesh without bones is bound
+// rigidly to its node on load (warning mesh.rigid): those weights are rigscope's, not the artist's,
+// and there is nothing to compare a scheme with.
+bool has_authored_weights(const Rig& rig);
+
+// Per mesh of `rig`, the first vertex of each distinct bind position, in vertex order (what the
+// comparisons count). Allocates; O(vertices log vertices).
+std::vector<std::vector<uint32_t>> distinct_positions(const Rig& rig);
+
+// Compares `a` with `b`, one VertexWeights per mesh of `rig` (each sized to its mesh), over
+// `positions` (distinct_positions(rig), computed once for several comparisons). Allocates;
+// O(influences). An empty rig gives positions 0 and agreement 1.
+WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                 const std::vector<VertexWeights>& a, const std::vector<VertexWeights>& b);
+// The same, finding the distinct positions itself.
 WeightDifference compare_weights(const Rig& rig, const std::vector<VertexWeights>& a,
                                  const std::vector<VertexWeights>& b);
 

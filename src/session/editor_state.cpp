@@ -53,7 +53,17 @@ void select_joint(EditorState* s, int joint) {
   s->selected_joint_ = s->session.heatmap_joint();
 }
 
+void toggle_authored(EditorState* s) {
+  const rig::Scheme now = s->session.scheme();
+  if (rig::scheme_info(now).work == rig::SchemeWork::kFile) {
+    switch_scheme(s, s->last_computed);
+  } else {
+    switch_scheme(s, rig::Scheme::kAuthored);
+  }
+}
+
 void switch_scheme(EditorState* s, rig::Scheme scheme) {
+  if (rig::scheme_info(scheme).work != rig::SchemeWork::kFile) s->last_computed = scheme;
   const double ms = s->session.set_scheme(scheme);
   char buf[96];
   if (rig::scheme_info(scheme).work == rig::SchemeWork::kFile)

@@ -52,6 +52,9 @@ struct EditorState {
   bool deforming_only = false;  // bones: only the joints that weight a vertex
   bool show_gizmo = true;       // the selected joint's rotation gizmo (R)
 
+  // The computed scheme the A key returns to from the authored weights (the last one shown).
+  rig::Scheme last_computed = rig::Scheme::kSegment;
+
   // The hand pose's file (app/pose_file.h): the path in the Pose controls' field (set on load to
   // MODEL_STEM.pose.json in the current folder) and what its buttons asked for, done by the
   // editor loop after the panels (it writes through app::write_output, never over the model).
@@ -104,6 +107,10 @@ std::string pose_file_name(const std::string& source);
 // Starts loading `source` in the background (a drop or the File panel): while another load is
 // running nothing starts and `status` says so; the current rig stays either way.
 void request_load(EditorState* state, const std::string& source);
+
+// Switches between the file's authored weights and the last computed scheme (the A key: compare a
+// scheme with what the artist painted, on any view); the status line says which is shown.
+void toggle_authored(EditorState* state);
 
 // Selects joint index `joint` everywhere at once: the selection the panels read, the session's
 // heatmap joint, and through them the gizmos, inspector and skeleton tree. -1 clears the

@@ -16,6 +16,13 @@ InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates)
   const rig::CandidateSet set = rig::make_candidates(r.skeleton, candidates);
   report.candidate_count = r.skeleton.joint_count() > 0 ? set.joints.size() : 0;
   const int joints = r.skeleton.joint_count();
+  const bool authored = rig::has_authored_weights(r);
+  std::vector<std::vector<uint32_t>> positions;
+  std::vector<rig::VertexWeights> file;
+  if (authored) {
+    positions = rig::distinct_positions(r);
+    for (const rig::Mesh& m : r.meshes) file.push_back(m.authored);
+  }
   for (const rig::SchemeInfo& scheme : rig::schemes()) {
     SchemeReport s;
     s.scheme = scheme.id;
@@ -28,6 +35,10 @@ InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates)
       for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(scheme.id, m, set));
       s.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
       for (const rig::VertexWeights& w : weights) rig::accumulate(w, joints, &s.stats);
+      if (authored) {
+        s.vs_authored = rig::compare_weights(r, positions, weights, file);
+        s.vs_authored_known = true;
+      }
     }
     report.schemes.push_back(std::move(s));
   }

@@ -7,6 +7,7 @@
 
 #include "rig/rig.h"
 #include "rig/schemes.h"
+#include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
 
 namespace session {
@@ -16,6 +17,9 @@ struct SchemeReport {
   rig::Scheme scheme;
   rig::WeightStats stats;
   double compute_ms = 0.0;  // wall time to compute the weights of every mesh (0 for the file's)
+  // Against the file's authored weights (rig/weight_compare.h), when it has any (vs_authored_known).
+  bool vs_authored_known = false;
+  rig::WeightDifference vs_authored;
 };
 
 struct InspectReport {

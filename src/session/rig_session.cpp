@@ -75,6 +75,7 @@ void RigSession::recolor() {
   color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
   for (size_t m = 0; m < rig_.meshes.size(); ++m) {
     color_options_.material = glm::vec3(rig_.meshes[m].color);
+    color_options_.reference = &rig_.meshes[m].authored;
     render::vertex_colors(weights_[m], color_options_, &colors_[m]);
   }
   ++colors_version_;

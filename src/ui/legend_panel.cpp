@@ -130,6 +130,13 @@ void draw_legend_panel(session::EditorState& s) {
       swatch(render::influence_count_color(0), "no influence");
       break;
     }
+    case render::LegendKind::kDistanceRamp: {
+      ImGui::TextUnformatted("L1 to the authored weights");
+      static const float kTicks[3] = {0.0f, 0.5f, 1.0f};
+      static const char* const kLabels[3] = {"0 same", "1", "2 disjoint"};
+      vertical_bar([](float t) { return render::distance_color(2.0f * t); }, kTicks, kLabels, 3);
+      break;
+    }
     case render::LegendKind::kNone:
       break;
   }

@@ -2,6 +2,7 @@
 
 #include <imgui.h>
 
+#include "rig/weight_compare.h"
 #include "session/editor_state.h"
 #include "ui/elide_text.h"
 #include "ui/layout.h"
@@ -112,6 +113,21 @@ void draw_weights_panel(session::EditorState& s) {
   } else {
     ImGui::Text("computed in %.2f ms, %zu vertices", s.session.last_compute_ms(), s.session.rig().vertex_count());
   }
+  // The current scheme against the file's weights (rigscope compare's first figures), on a line
+  // that is there for every scheme.
+  const size_t current = static_cast<size_t>(s.session.scheme());
+  if (current < s.report.schemes.size() && s.report.schemes[current].vs_authored_known) {
+    const rig::WeightDifference& d = s.report.schemes[current].vs_authored;
+    ImGui::Text("vs authored: L1 %.3f, dominant %.0f%%", d.mean_l1, 100.0 * d.dominant_agreement);
+  } else {
+    ImGui::TextDisabled(rig::has_authored_weights(s.session.rig()) ? "vs authored: (the authored weights)"
+                                                                   : "vs authored: none in the file");
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip(
+        "mean L1 distance to the file's weights over distinct positions (0 the same, 2 disjoint) and the share of "
+        "positions with the same dominant joint; the 'difference to authored' view paints it, A switches to the "
+        "authored weights and back, rigscope compare gives the rest (docs/WEIGHTS.md)");
 
   ImGui::Separator();
   const render::ViewModeInfo& view = render::view_mode_info(s.session.view_mode());

@@ -580,6 +580,61 @@ TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
   EXPECT_GT(std::abs(played["time_s"].get<double>() - key_time_s), 1e-3);
 }
 
+// The difference view (issue 13.2): the authored weights against themselves are blue over the
+// whole mesh; the nearest scheme against them is red in bands where it binds the other joint of
+// a bend (the authored weights blend there), and blue between.
+TEST(RenderDifference, TheAuthoredWeightsMatchThemselvesAndNearestDiffersAtTheBends) {
+  const std::string args = std::string(kFront) + "--bind-pose --view difference ";
+  const Image same = render_arm(args + "--scheme authored");
+  const Image nearest = render_arm(args + "--scheme nearest");
+  const glm::ivec3 bg = same.at(2, 2);
+  int mesh = 0, blue = 0, red = 0, red_nearest = 0, blue_nearest = 0;
+  for (int y = 0; y < same.height; ++y)
+    for (int x = 0; x < same.width; ++x) {
+      const glm::ivec3 c = same.at(x, y), n = nearest.at(x, y);
+      if (glm::length(glm::vec3(c - bg)) < 20.0f) continue;
+      ++mesh;
+      blue += c.b > 2 * std::max(c.r, c.g) ? 1 : 0;
+      red += c.r > 2 * std::max(c.g, c.b) ? 1 : 0;
+      red_nearest += n.r > 2 * std::max(n.g, n.b) ? 1 : 0;
+      blue_nearest += n.b > 2 * std::max(n.r, n.g) ? 1 : 0;
+    }
+  ASSERT_GT(mesh, 500);
+  EXPECT_GT(blue, mesh * 9 / 10) << blue << " of " << mesh;
+  EXPECT_EQ(red, 0);
+  EXPECT_GT(red_nearest, mesh / 10) << red_nearest << " of " << mesh;
+  EXPECT_GT(blue_nearest, mesh / 10) << blue_nearest << " of " << mesh;
+}
+
+// The Weights panel's "vs authored" line gives rigscope compare's figures for the current scheme,
+// and nothing for the authored weights themselves.
+TEST(EditorInput, TheWeightsPanelComparesTheSchemeWithTheAuthoredWeightsAsCompareDoes) {
+  const nlohmann::json r = run_script("demo:mannequin", "", 3, "--scheme segment");
+  ASSERT_TRUE(r.is_object());
+  ASSERT_TRUE(r["vs_authored"].is_object()) << r.dump();
+  const std::string json = testing::TempDir() + "/rigscope_compare_" + std::to_string(getpid()) + ".json";
+  ASSERT_EQ(std::system(
+                ("'" + std::string(RIGSCOPE_EXE) + "' compare demo:mannequin --scheme segment --json > '" + json + "'")
+                    .c_str()),
+            0);
+  std::ifstream in(json);
+  const nlohmann::json c = nlohmann::json::parse(in);
+  EXPECT_NEAR(r["vs_authored"]["mean_l1"].get<double>(), c["schemes"][0]["mean_l1"].get<double>(), 1e-9);
+  EXPECT_NEAR(r["vs_authored"]["dominant_agreement"].get<double>(), c["schemes"][0]["dominant_agreement"].get<double>(),
+              1e-9);
+  EXPECT_TRUE(run_script("demo:mannequin", "", 3, "--scheme authored")["vs_authored"].is_null());
+}
+
+// A switches between the authored weights and the last computed scheme.
+TEST(EditorInput, ATogglesBetweenTheAuthoredWeightsAndTheLastComputedScheme) {
+  const nlohmann::json once = run_script("demo:arm", "2 key a\n", 4, "--scheme two-bone");
+  const nlohmann::json twice = run_script("demo:arm", "2 key a\n3 key a\n", 5, "--scheme two-bone");
+  ASSERT_TRUE(once.is_object());
+  ASSERT_TRUE(twice.is_object());
+  EXPECT_EQ(once["scheme"], "authored");
+  EXPECT_EQ(twice["scheme"], "two-bone");
+}
+
 // A cube's OBJ, its faces' normals outward, the triangles counter-clockwise seen from outside, or
 // clockwise with `clockwise`.
 std::string cube_obj(bool clockwise) {

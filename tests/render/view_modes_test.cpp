@@ -9,6 +9,7 @@
 #include <gtest/gtest.h>
 
 #include "render/vertex_colors.h"
+#include "render/view_mode_colors.h"
 #include "rig/demo_rig.h"
 
 namespace {
@@ -26,7 +27,7 @@ TEST(ViewModeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
     EXPECT_STREQ(render::to_string(row.id), row.name);
     EXPECT_EQ(std::string(row.name).find(' '), std::string::npos) << row.name;
     EXPECT_GT(std::string(row.label).size(), 0u);
-    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kErrorRamp));
+    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kDistanceRamp));
     EXPECT_NE(row.color, nullptr);
     EXPECT_TRUE(names.insert(row.name).second) << row.name;
   }
@@ -56,6 +57,37 @@ TEST(ViewModeTable, EveryRowColoursEveryVertexAndFollowsTheJointOnlyIfItSaysSo) 
     render::vertex_colors(m.authored, o, &other);
     EXPECT_EQ(first != other, row.uses_joint) << row.name;
   }
+}
+
+// The difference view: blue where the weights equal the reference (after normalising: a vertex
+// whose weights are doubled is the same), red where they are disjoint, the ramp's middle for a
+// weighted vertex against none.
+TEST(DifferenceView, DistanceToTheReferenceOnTheRamp) {
+  rig::WeightsBuilder a, b;
+  a.add(0, 0, 1.0f);
+  b.add(0, 0, 2.0f);  // the same distribution
+  a.add(1, 0, 1.0f);
+  b.add(1, 1, 1.0f);  // disjoint
+  a.add(2, 0, 0.5f);
+  a.add(2, 1, 0.5f);
+  b.add(2, 1, 1.0f);  // half apart: L1 1
+  a.add(3, 2, 1.0f);  // against no weight: L1 1
+  const rig::VertexWeights wa = a.build(4), wb = b.build(4);
+  render::ColorOptions o;
+  o.mode = render::ViewMode::kDifference;
+  o.reference = &wb;
+  std::vector<glm::u8vec4> c;
+  render::vertex_colors(wa, o, &c);
+  ASSERT_EQ(c.size(), 4u);
+  EXPECT_EQ(c[0], render::rgba8(render::distance_color(0.0f)));
+  EXPECT_EQ(c[1], render::rgba8(render::distance_color(2.0f)));
+  EXPECT_EQ(c[2], render::rgba8(render::distance_color(1.0f)));
+  EXPECT_EQ(c[3], render::rgba8(render::distance_color(1.0f)));
+  EXPECT_GT(c[1].r, 200);  // red
+  EXPECT_GT(c[0].b, 200);  // blue
+  o.reference = nullptr;   // nothing to compare with: every weighted vertex at 1
+  render::vertex_colors(wa, o, &c);
+  for (const glm::u8vec4& x : c) EXPECT_EQ(x, render::rgba8(render::distance_color(1.0f)));
 }
 
 }  // namespace

@@ -117,7 +117,7 @@ TEST(SegmentSchemes, FastPathsEqualTheirReferences) {
       }
     }
   const std::pair<rig::Scheme, rig::VertexWeights> cases[] = {
-      {rig::Scheme::kNearestSegment, rig::reference_nearest_segment(p, c)},
+      {rig::Scheme::kSegment, rig::reference_nearest_segment(p, c)},
       {rig::Scheme::kTwoSegment, rig::reference_two_segment(p, c)}};
   for (const auto& [scheme, ref] : cases) {
     const rig::VertexWeights fast = rig::compute_weights(scheme, r.meshes[0], c);

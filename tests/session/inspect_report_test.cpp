@@ -18,7 +18,7 @@ TEST(InspectReport, DemoArmReportsEveryScheme) {
   ASSERT_EQ(report.schemes.size(), rig::kSchemeCount);
   EXPECT_EQ(report.schemes[1].stats.max_influences, 1u);  // nearest
   EXPECT_EQ(report.schemes[2].stats.max_influences, 2u);  // two-bone
-  EXPECT_EQ(report.schemes[static_cast<size_t>(rig::Scheme::kNearestSegment)].stats.max_influences, 1u);
+  EXPECT_EQ(report.schemes[static_cast<size_t>(rig::Scheme::kSegment)].stats.max_influences, 1u);
   EXPECT_EQ(report.schemes[static_cast<size_t>(rig::Scheme::kTwoSegment)].stats.max_influences, 2u);
   const std::string text = session::format_text(report);
   EXPECT_NE(text.find("bend_twist"), std::string::npos);
