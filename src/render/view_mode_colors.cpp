@@ -96,4 +96,12 @@ void difference_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::
   }
 }
 
+glm::vec3 motion_color(float percent) {
+  return heat_color(std::clamp(percent, 0.0f, 1.0f));
+}
+
+void four_influence_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) out[v] = rgba8(motion_color(o.motion ? o.motion[v] : 0.0f));
+}
+
 }  // namespace render

@@ -24,5 +24,9 @@ void weight_sum_colors(const rig::VertexWeights& weights, const ColorOptions& op
 // heatmap's ramp over [0, 2]: blue the same, red disjoint.
 glm::vec3 distance_color(float l1);
 void difference_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
+// options.motion on the heatmap's ramp over [0, 1] percent of the height: blue where keeping 4
+// influences changes nothing, red where it moves the vertex by 1% of the height or more.
+glm::vec3 motion_color(float percent);
+void four_influence_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 
 }  // namespace render

@@ -16,6 +16,8 @@ const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
     {ViewMode::kWeightSum, "weight-sum", "weight-sum error", LegendKind::kErrorRamp, false, false, weight_sum_colors},
     {ViewMode::kDifference, "difference", "difference to authored", LegendKind::kDistanceRamp, false, false,
      difference_colors},
+    {ViewMode::kFourInfluences, "four-influences", "motion lost to 4 influences", LegendKind::kMotionRamp, false, false,
+     four_influence_colors},
 }};
 
 }  // namespace

@@ -16,8 +16,8 @@
 namespace render {
 
 // A view's id: its row in view_modes(), in table order.
-enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum, kDifference };
-inline constexpr size_t kViewModeCount = 6;
+enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum, kDifference, kFourInfluences };
+inline constexpr size_t kViewModeCount = 7;
 
 // What the viewport's legend shows for a view (ui/legend_panel.cpp draws it).
 enum class LegendKind : uint8_t {
@@ -27,6 +27,7 @@ enum class LegendKind : uint8_t {
   kCountSwatches,  // one swatch per influence count
   kErrorRamp,      // the weight-sum error's bar, 0 to 0.1 and more
   kDistanceRamp,   // the difference view's bar: L1 distance 0 (the same) to 2 (disjoint)
+  kMotionRamp,     // the 4-influences view's bar: 0 to 1% of the model's height and more
 };
 
 // Options of the colour pass.
@@ -40,6 +41,10 @@ struct ColorOptions {
   // difference: the weights compared with (the mesh's authored weights), one row per vertex of
   // the weights coloured; null compares with no weights (every weighted vertex at distance 1).
   const rig::VertexWeights* reference = nullptr;
+  // four-influences: per vertex of the weights coloured, how far keeping only the 4 largest
+  // authored influences moves it over the clips, in percent of the model's height
+  // (rig::four_influence_motion); null paints every vertex as 0.
+  const float* motion = nullptr;
 };
 
 // Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,

@@ -108,7 +108,8 @@ WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<u
 }
 
 DeformationDifference compare_deformation(const Rig& rig, const std::vector<VertexWeights>& a, Skinner skin_a,
-                                          const std::vector<VertexWeights>& b, Skinner skin_b) {
+                                          const std::vector<VertexWeights>& b, Skinner skin_b,
+                                          std::vector<std::vector<float>>* per_vertex) {
   DeformationDifference out;
   out.height = model_height(rig);
   const size_t meshes = std::min({rig.meshes.size(), a.size(), b.size()});
@@ -121,6 +122,11 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<Vert
     if (skin_a == Skinner::kTopFour) pack_weights(a[m], &packed_a[m]);
     if (skin_b == Skinner::kTopFour) pack_weights(b[m], &packed_b[m]);
   }
+  if (per_vertex) {
+    per_vertex->assign(meshes, {});
+    for (size_t m = 0; m < meshes; ++m) (*per_vertex)[m].assign(rig.meshes[m].vertex_count(), 0.0f);
+  }
+  const double to_percent = 100.0 / out.height;
   std::vector<glm::vec3> posed_a, posed_b;
   double sum = 0.0, max = 0.0;
   size_t counted = 0;
@@ -131,6 +137,13 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<Vert
       const Mesh& mesh = rig.meshes[m];
       skin(rig, mesh, pose.skinning().data(), a[m], packed_a[m], skin_a, &posed_a);
       skin(rig, mesh, pose.skinning().data(), b[m], packed_b[m], skin_b, &posed_b);
+      if (per_vertex) {
+        float* largest = (*per_vertex)[m].data();
+        for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+          const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v])) * to_percent;
+          if (std::isfinite(d)) largest[v] = std::max(largest[v], static_cast<float>(d));
+        }
+      }
       for (size_t k = 0; k < positions[m].size(); ++k) {
         const uint32_t v = positions[m][k];
         const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v]));
@@ -164,6 +177,22 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<Vert
   out.max_percent = 100.0 * max / out.height;
   for (const std::vector<uint8_t>& flags : moved)
     for (uint8_t f : flags) out.moved_over_1_percent += f;
+  return out;
+}
+
+std::vector<std::vector<float>> four_influence_motion(const Rig& rig) {
+  std::vector<VertexWeights> file;
+  bool over_four = false;
+  for (const Mesh& m : rig.meshes) {
+    file.push_back(m.authored);
+    for (size_t v = 0; v < m.authored.vertex_count() && !over_four; ++v) over_four = m.authored.count(v) > 4;
+  }
+  std::vector<std::vector<float>> out;
+  if (!over_four) {  // nothing is dropped: nothing moves
+    for (const Mesh& m : rig.meshes) out.emplace_back(m.vertex_count(), 0.0f);
+    return out;
+  }
+  compare_deformation(rig, file, Skinner::kEveryInfluence, file, Skinner::kTopFour, &out);
   return out;
 }
 

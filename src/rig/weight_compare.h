@@ -71,7 +71,15 @@ struct DeformationDifference {
 // measures the distances between the two. Every joint of `a` and `b` must be below the skeleton's
 // joint count. Allocates; O(frames x vertices x influences). A position that is not finite in
 // either pose is left out of that frame.
+// With `per_vertex`, also writes per mesh, for every vertex (not only one per position), its
+// largest distance over the poses in percent of the height.
 DeformationDifference compare_deformation(const Rig& rig, const std::vector<VertexWeights>& a, Skinner skin_a,
-                                          const std::vector<VertexWeights>& b, Skinner skin_b);
+                                          const std::vector<VertexWeights>& b, Skinner skin_b,
+                                          std::vector<std::vector<float>>* per_vertex = nullptr);
+
+// The "4 influences" preview: per mesh and vertex, how far (in percent of the height, the
+// largest over every clip's frames) the file's weights skinned with every influence and with
+// their 4 largest renormalised put it apart; 0 for a vertex with 4 influences or fewer.
+std::vector<std::vector<float>> four_influence_motion(const Rig& rig);
 
 }  // namespace rig

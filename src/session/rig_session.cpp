@@ -6,6 +6,7 @@
 
 #include "render/region_colors.h"
 #include "rig/deforming.h"
+#include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
 
 namespace session {
@@ -25,6 +26,8 @@ void RigSession::reset(rig::Rig r) {
   weights_.assign(rig_.meshes.size(), rig::VertexWeights{});
   packed_.assign(rig_.meshes.size(), rig::PackedWeights{});
   colors_.assign(rig_.meshes.size(), {});
+  four_motion_.clear();
+  if (color_options_.mode == render::ViewMode::kFourInfluences) four_motion_ = rig::four_influence_motion(rig_);
   recompute_weights();
 }
 
@@ -76,6 +79,7 @@ void RigSession::recolor() {
   for (size_t m = 0; m < rig_.meshes.size(); ++m) {
     color_options_.material = glm::vec3(rig_.meshes[m].color);
     color_options_.reference = &rig_.meshes[m].authored;
+    color_options_.motion = m < four_motion_.size() ? four_motion_[m].data() : nullptr;
     render::vertex_colors(weights_[m], color_options_, &colors_[m]);
   }
   ++colors_version_;
@@ -83,6 +87,8 @@ void RigSession::recolor() {
 
 void RigSession::set_view_mode(render::ViewMode mode) {
   color_options_.mode = mode;
+  if (loaded_ && mode == render::ViewMode::kFourInfluences && four_motion_.empty())
+    four_motion_ = rig::four_influence_motion(rig_);
   if (loaded_) recolor();
 }
 

@@ -43,6 +43,8 @@ class RigSession {
   // (painted_joint()); an index outside the rig (or any index before a rig is loaded) is taken as
   // -1. reset() keeps it when the new rig has that joint and clears it otherwise; the editor sets
   // it from its selection (session::select_joint), `rigscope render` from --joint.
+  // Also computes the 4-influences view's values the first time that view is shown for a rig
+  // (rig::four_influence_motion: every clip frame skinned twice; allocates).
   void set_view_mode(render::ViewMode mode);
   void set_heatmap_joint(int joint);
   void set_dark_zero_weight(bool dark);
@@ -130,6 +132,9 @@ class RigSession {
   int hand_count_ = 0;
   std::vector<uint32_t> weighted_counts_;
   std::vector<glm::u8vec4> joint_colors_;
+  // The 4-influences view's values (rig::four_influence_motion), computed when the view is first
+  // shown after a load (it skins every clip frame twice); empty until then.
+  std::vector<std::vector<float>> four_motion_;
   int heatmap_joint_ = -1;
   std::vector<rig::VertexWeights> weights_;
   std::vector<rig::PackedWeights> packed_;

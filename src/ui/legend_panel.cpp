@@ -137,6 +137,13 @@ void draw_legend_panel(session::EditorState& s) {
       vertical_bar([](float t) { return render::distance_color(2.0f * t); }, kTicks, kLabels, 3);
       break;
     }
+    case render::LegendKind::kMotionRamp: {
+      ImGui::TextUnformatted("moved by keeping 4 influences");
+      static const float kTicks[3] = {0.0f, 0.5f, 1.0f};
+      static const char* const kLabels[3] = {"0", "0.5%", "1%+ of height"};
+      vertical_bar([](float t) { return render::motion_color(t); }, kTicks, kLabels, 3);
+      break;
+    }
     case render::LegendKind::kNone:
       break;
   }

@@ -235,7 +235,9 @@ TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, segment, two-bone, two-segment}=authored"),
             std::string::npos)
       << help.out;
-  EXPECT_NE(help.out.find("{dominant, heatmap, influences, shaded, weight-sum}"), std::string::npos) << help.out;
+  EXPECT_NE(help.out.find("{difference, dominant, four-influences, heatmap, influences, shaded, weight-sum}"),
+            std::string::npos)
+      << help.out;
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;
   const Outcome bad = rigscope("weights demo:arm --scheme linear --output /tmp/x.json");
   EXPECT_EQ(bad.err,

@@ -625,6 +625,26 @@ TEST(EditorInput, TheWeightsPanelComparesTheSchemeWithTheAuthoredWeightsAsCompar
   EXPECT_TRUE(run_script("demo:mannequin", "", 3, "--scheme authored")["vs_authored"].is_null());
 }
 
+// The 4-influences view (issue 13.3): blue over the arm, whose vertices have at most 2
+// influences; on Blender's FBX export, whose vertices have up to 6, warmer colours where keeping
+// 4 of them moves the mesh.
+TEST(RenderDifference, TheFourInfluencesViewShowsMotionOnlyWhereAVertexHasMore) {
+  auto warm = [](const Image& img) {
+    int n = 0;
+    for (int y = 0; y < img.height; ++y)
+      for (int x = 0; x < img.width; ++x) {
+        const glm::ivec3 c = img.at(x, y);
+        n += (c.r > 120 || c.g > 150) && c.b < 100 ? 1 : 0;  // green to red on the ramp
+      }
+    return n;
+  };
+  EXPECT_EQ(warm(render_arm(std::string(kFront) + "--no-grid --animation-time 0.5 --view four-influences")), 0);
+  const std::string fbx = std::string(RIGSCOPE_ASSIMP_MODELS) + "/FBX/animation_with_skeleton.fbx";
+  if (!std::filesystem::exists(fbx)) GTEST_SKIP() << fbx << " is absent";
+  EXPECT_GT(warm(render_source("'" + fbx + "'", "--no-grid --animation-time 0.4 --view four-influences", 480, 360)),
+            20);
+}
+
 // A switches between the authored weights and the last computed scheme.
 TEST(EditorInput, ATogglesBetweenTheAuthoredWeightsAndTheLastComputedScheme) {
   const nlohmann::json once = run_script("demo:arm", "2 key a\n", 4, "--scheme two-bone");

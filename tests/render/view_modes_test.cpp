@@ -27,7 +27,7 @@ TEST(ViewModeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
     EXPECT_STREQ(render::to_string(row.id), row.name);
     EXPECT_EQ(std::string(row.name).find(' '), std::string::npos) << row.name;
     EXPECT_GT(std::string(row.label).size(), 0u);
-    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kDistanceRamp));
+    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kMotionRamp));
     EXPECT_NE(row.color, nullptr);
     EXPECT_TRUE(names.insert(row.name).second) << row.name;
   }
@@ -88,6 +88,24 @@ TEST(DifferenceView, DistanceToTheReferenceOnTheRamp) {
   o.reference = nullptr;   // nothing to compare with: every weighted vertex at 1
   render::vertex_colors(wa, o, &c);
   for (const glm::u8vec4& x : c) EXPECT_EQ(x, render::rgba8(render::distance_color(1.0f)));
+}
+
+// The 4-influences view paints the values it is given on the ramp, 1% of the height and more red.
+TEST(FourInfluencesView, MotionOnTheRamp) {
+  rig::WeightsBuilder b;
+  const rig::VertexWeights w = b.build(3);
+  const float motion[3] = {0.0f, 0.5f, 3.0f};
+  render::ColorOptions o;
+  o.mode = render::ViewMode::kFourInfluences;
+  o.motion = motion;
+  std::vector<glm::u8vec4> c;
+  render::vertex_colors(w, o, &c);
+  ASSERT_EQ(c.size(), 3u);
+  EXPECT_EQ(c[0], render::rgba8(render::motion_color(0.0f)));
+  EXPECT_EQ(c[1], render::rgba8(render::motion_color(0.5f)));
+  EXPECT_EQ(c[2], render::rgba8(render::motion_color(1.0f)));
+  EXPECT_GT(c[2].r, 200);
+  EXPECT_GT(c[0].b, 200);
 }
 
 }  // namespace

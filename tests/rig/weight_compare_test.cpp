@@ -1,5 +1,7 @@
 #include "rig/weight_compare.h"
 
+#include <algorithm>
+
 #include <gtest/gtest.h>
 
 #include "rig/demo_rig.h"
@@ -115,6 +117,25 @@ TEST(WeightCompare, TheFourLargestMoveAVertexOnlyWhenItHasMore) {
       rig::compare_deformation(arm, five, rig::Skinner::kEveryInfluence, five, rig::Skinner::kTopFour);
   EXPECT_GT(d.max_percent, 0.1);
   EXPECT_GT(d.moved_over_1_percent, 0u);
+}
+
+// The editor's 4-influences view values: zero everywhere on a rig with 4 influences or fewer,
+// positive where a vertex has more and its joints move.
+TEST(WeightCompare, FourInfluenceMotionIsZeroUnlessAVertexHasMore) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  std::vector<std::vector<float>> motion = rig::four_influence_motion(arm);
+  ASSERT_EQ(motion.size(), 1u);
+  ASSERT_EQ(motion[0].size(), arm.meshes[0].vertex_count());
+  for (float f : motion[0]) ASSERT_EQ(f, 0.0f);
+  rig::VertexWeights five;
+  for (size_t v = 0; v < arm.meshes[0].vertex_count(); ++v) {
+    for (uint32_t j = 0; j < 5; ++j) five.influences.push_back({j, 0.2f});
+    five.offsets.push_back(static_cast<uint32_t>(five.influences.size()));
+  }
+  arm.meshes[0].authored = five;
+  motion = rig::four_influence_motion(arm);
+  EXPECT_GT(*std::max_element(motion[0].begin(), motion[0].end()), 0.1f);
 }
 
 }  // namespace
