@@ -63,6 +63,11 @@ json to_json(const InspectReport& report) {
     js["label"] = row.label;
     js["work"] = rig::to_string(row.work);
     js["slow"] = row.slow;
+    // Against the file's authored weights (rigscope compare's first figures), when it has any.
+    if (sr.vs_authored_known)
+      js["vs_authored"] = {{"mean_l1", sr.vs_authored.mean_l1},
+                           {"dominant_agreement", sr.vs_authored.dominant_agreement},
+                           {"share_l1_above_half", sr.vs_authored.share_above_half}};
     schemes[row.name] = js;
   }
   json warnings = json::array();

@@ -18,7 +18,9 @@ namespace app {
 // index, bone flag),
 // "clips" (duration_s, duration_ticks, ticks_per_second, ticks_per_second_raw, channels),
 // "schemes" (keyed by each row's name of rig::schemes(): its statistics, "dominant" {joint name:
-// vertices}, "compute_ms", the row's "label", "work" and "slow"), "missing", "warnings".
+// vertices}, "compute_ms", the row's "label", "work" and "slow", and for a computed scheme of a
+// file with authored weights "vs_authored": mean_l1, dominant_agreement, share_l1_above_half),
+// "missing", "warnings".
 nlohmann::json to_json(const session::InspectReport& report);
 
 // Every mesh's vertices with their bind position (model space) and influences as

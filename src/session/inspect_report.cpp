@@ -107,6 +107,9 @@ std::string format_text(const InspectReport& report) {
       << ", sum off 1: " << st.sum_off << ", outside [0,1]: " << st.out_of_range << ", unweighted: " << st.unweighted;
     if (rig::scheme_info(sr.scheme).work != rig::SchemeWork::kFile)
       o << ", computed in " << fmt("%.3f", sr.compute_ms) << " ms";
+    if (sr.vs_authored_known)
+      o << "; vs authored: L1 " << fmt("%.3f", sr.vs_authored.mean_l1) << ", dominant "
+        << fmt("%.0f", 100.0 * sr.vs_authored.dominant_agreement) << "%";
     o << "\n    vertices per dominant joint:";
     bool any = false;
     for (size_t j = 0; j < st.dominant.size(); ++j) {
