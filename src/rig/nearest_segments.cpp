@@ -153,8 +153,10 @@ __attribute__((target("avx2,fma"))) void avx2_range(const glm::vec3* p, size_t c
 
 // The same sixteen lanes wide with mask registers, as two groups of sixteen. GCC 12 warns that
 // the undefined pass-through operand of its own _mm512_min_ps / _mm512_max_ps is uninitialised.
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic push
 #pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
 struct Lanes16 {
   __m512 x, y, z, d1, d2, i1, i2, d;
 };
@@ -236,7 +238,9 @@ __attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, siz
   avx2_range(p + v, count - v, c, u, two, out + v);
 }
 
+#if defined(__GNUC__) && !defined(__clang__)
 #pragma GCC diagnostic pop
+#endif
 
 bool has_avx512() {
   static const bool yes = __builtin_cpu_supports("avx512f");
