@@ -17,7 +17,6 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 #include <stb/stb_image_write.h>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
@@ -25,6 +24,7 @@
 #include "render/bounds.h"
 #include "render/picking.h"
 #include "render/rotate_gizmo.h"
+#include "render/test_image.h"
 #include "render/view_modes.h"
 #include "rig/deforming.h"
 #include "rig/demo_rig.h"
@@ -39,14 +39,8 @@
 
 namespace {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-  glm::ivec3 at(int x, int y) const {
-    const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
-    return {rgba[i], rgba[i + 1], rgba[i + 2]};
-  }
-};
+using test_image::Image;
+using test_image::load_png;
 
 constexpr int kWidth = 320, kHeight = 160;
 
@@ -59,15 +53,9 @@ Image render_source(const std::string& source, const std::string& args, int widt
                           "' --resolution " + std::to_string(width) + "," + std::to_string(height) + " " + args +
                           " >/dev/null";
   const int status = std::system(cmd.c_str());
-  Image img;
   EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << cmd;
-  int channels = 0;
-  uint8_t* data = stbi_load(out.c_str(), &img.width, &img.height, &channels, 4);
-  EXPECT_NE(data, nullptr) << "no PNG from: " << cmd;
-  if (data) {
-    img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
-    stbi_image_free(data);
-  }
+  Image img = load_png(out);
+  EXPECT_FALSE(img.rgba.empty()) << "no PNG from: " << cmd;
   std::filesystem::remove(out);
   return img;
 }
@@ -376,17 +364,6 @@ TEST(EditorInput, ABadScriptIsNamedWithItsLineAndExitsTwo) {
       run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' demo:arm --frames=3 --script /nonexistent/s.txt");
   EXPECT_EQ(missing_code, 2);
   EXPECT_NE(missing_err.find("cannot read the input script"), std::string::npos) << missing_err;
-}
-
-// Loads a PNG written by the editor.
-Image load_png(const std::string& path) {
-  Image img;
-  int channels = 0;
-  uint8_t* data = stbi_load(path.c_str(), &img.width, &img.height, &channels, 4);
-  if (!data) return img;
-  img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
-  stbi_image_free(data);
-  return img;
 }
 
 // The share of the pixels of `r` (inset by 4) that show the 3D view's background colour.
@@ -1298,12 +1275,8 @@ TEST_P(RenderBaseline, MatchesTheCheckedInImage) {
     ASSERT_TRUE(stbi_write_png(path.c_str(), img.width, img.height, 4, img.rgba.data(), img.width * 4));
     GTEST_SKIP() << "wrote " << path;
   }
-  Image base;
-  int channels = 0;
-  uint8_t* data = stbi_load(path.c_str(), &base.width, &base.height, &channels, 4);
-  ASSERT_NE(data, nullptr) << "missing baseline " << path << " (RIGSCOPE_UPDATE_BASELINES=1 writes it)";
-  base.rgba.assign(data, data + static_cast<size_t>(base.width) * static_cast<size_t>(base.height) * 4);
-  stbi_image_free(data);
+  const Image base = load_png(path);
+  ASSERT_FALSE(base.rgba.empty()) << "missing baseline " << path << " (RIGSCOPE_UPDATE_BASELINES=1 writes it)";
   ASSERT_EQ(base.width, img.width);
   ASSERT_EQ(base.height, img.height);
   double total = 0.0;

@@ -14,38 +14,17 @@
 #include <vector>
 
 #include <gtest/gtest.h>
-#include <stb/stb_image.h>
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "render/test_image.h"
 #include "render/view_modes.h"
 
 namespace {
 
-struct Image {
-  int width = 0, height = 0;
-  std::vector<uint8_t> rgba;
-  glm::ivec3 at(int x, int y) const {
-    const size_t i = (static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)) * 4;
-    return {rgba[i], rgba[i + 1], rgba[i + 2]};
-  }
-};
-
-Image decode(const uint8_t* bytes, size_t size) {
-  Image img;
-  int channels = 0;
-  uint8_t* data = stbi_load_from_memory(bytes, static_cast<int>(size), &img.width, &img.height, &channels, 4);
-  if (!data) return img;
-  img.rgba.assign(data, data + static_cast<size_t>(img.width) * static_cast<size_t>(img.height) * 4);
-  stbi_image_free(data);
-  return img;
-}
-
-Image load_png(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  const std::string bytes((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
-  return decode(reinterpret_cast<const uint8_t*>(bytes.data()), bytes.size());
-}
+using test_image::decode;
+using test_image::Image;
+using test_image::load_png;
 
 // Runs `command` (stdout and stderr discarded); returns its exit code, -1 when killed.
 int run(const std::string& command) {
