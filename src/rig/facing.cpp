@@ -7,6 +7,7 @@
 
 #include <glm/geometric.hpp>
 
+#include "rig/point_bounds.h"
 #include "rig/weld.h"
 
 namespace rig {
@@ -28,8 +29,8 @@ Facing mesh_facing(const Mesh& mesh) {
   edges.reserve(mesh.indices.size());
   std::vector<uint32_t> parent(count);
   std::iota(parent.begin(), parent.end(), 0u);
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
-  for (const glm::vec3& p : mesh.positions) lo = glm::min(lo, p), hi = glm::max(hi, p);
+  PointBounds box;
+  for (const glm::vec3& p : mesh.positions) box.add(p);
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
     const uint32_t a = id[mesh.indices[t]], b = id[mesh.indices[t + 1]], c = id[mesh.indices[t + 2]];
     if (a == b || b == c || c == a) continue;
@@ -46,7 +47,7 @@ Facing mesh_facing(const Mesh& mesh) {
     if (!std::binary_search(edges.begin(), edges.end(), reverse)) return Facing::kTwoSided;  // a border
   }
   // Six times each shell's signed volume, about the bounds' centre (for precision).
-  const glm::dvec3 centre = 0.5 * (glm::dvec3(lo) + glm::dvec3(hi));
+  const glm::dvec3 centre(box.center());
   std::vector<double> volume(count, 0.0);
   std::vector<uint8_t> has_triangles(count, 0);
   for (size_t t = 0; t + 2 < mesh.indices.size(); t += 3) {
@@ -60,8 +61,7 @@ Facing mesh_facing(const Mesh& mesh) {
     has_triangles[shell] = 1;
   }
   // A shell thinner than this (a closed pair of coincident sheets) has no outside to face.
-  const glm::dvec3 extent = glm::dvec3(hi) - glm::dvec3(lo);
-  const double size = std::max({extent.x, extent.y, extent.z});
+  const double size = box.longest_side();
   const double flat = 1e-9 * size * size * size;
   int positive = 0, negative = 0;
   for (uint32_t v = 0; v < count; ++v) {

@@ -6,6 +6,7 @@
 #include <string>
 
 #include "rig/nearest_joints.h"
+#include "rig/point_bounds.h"
 
 namespace rig {
 
@@ -21,16 +22,11 @@ std::string quoted(const Skeleton& s, int j) {
 }
 
 float tolerance_of(const std::vector<glm::vec3>& joints_at, const std::vector<Mesh>& meshes) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
-  auto grow = [&](const glm::vec3& p) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
-    lo = glm::min(lo, p);
-    hi = glm::max(hi, p);
-  };
-  for (const glm::vec3& p : joints_at) grow(p);
+  PointBounds box;
+  for (const glm::vec3& p : joints_at) box.add(p);
   for (const Mesh& m : meshes)
-    for (const glm::vec3& p : m.positions) grow(p);
-  const float size = lo.x <= hi.x ? glm::length(hi - lo) : 0.0f;
+    for (const glm::vec3& p : m.positions) box.add(p);
+  const float size = box.diagonal();
   return std::isfinite(size) && size > 0.0f ? size * 1e-5f : 1e-9f;
 }
 

@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rig/packed_weights.h"
+#include "rig/point_bounds.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
 #include "rig/weight_distance.h"
@@ -28,11 +29,10 @@ std::vector<uint32_t> mesh_positions(const Mesh& mesh) {
 }
 
 double model_height(const Rig& rig) {
-  glm::vec3 lo(INFINITY), hi(-INFINITY);
+  PointBounds box;
   for (const Mesh& m : rig.meshes)
-    for (const glm::vec3& p : m.positions)
-      if (std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z)) lo = glm::min(lo, p), hi = glm::max(hi, p);
-  const double side = lo.x <= hi.x ? std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}) : 0.0f;
+    for (const glm::vec3& p : m.positions) box.add(p);
+  const double side = box.longest_side();
   return side > 0.0 && std::isfinite(side) ? side : 1.0;
 }
 

@@ -1,0 +1,28 @@
+#pragma once
+// The axis-aligned box around a set of points, skipping points that are not finite: the model
+// sizes the load checks, the facing test and the weight comparison scale their tolerances by.
+
+#include <algorithm>
+#include <cmath>
+
+#include <glm/glm.hpp>
+
+namespace rig {
+
+struct PointBounds {
+  glm::vec3 lo{INFINITY}, hi{-INFINITY};
+
+  // Grows the box to hold `p`; a point with a coordinate that is not finite is left out.
+  void add(const glm::vec3& p) {
+    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+    lo = glm::min(lo, p);
+    hi = glm::max(hi, p);
+  }
+  bool empty() const { return !(lo.x <= hi.x); }
+  // The box's longest side and its diagonal, in the points' units; 0 when it is empty.
+  float longest_side() const { return empty() ? 0.0f : std::max({hi.x - lo.x, hi.y - lo.y, hi.z - lo.z}); }
+  float diagonal() const { return empty() ? 0.0f : glm::length(hi - lo); }
+  glm::vec3 center() const { return empty() ? glm::vec3(0.0f) : 0.5f * (lo + hi); }
+};
+
+}  // namespace rig
