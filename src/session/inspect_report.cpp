@@ -16,7 +16,7 @@ InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates)
   const rig::CandidateSet set = rig::make_candidates(r.skeleton, candidates);
   report.candidate_count = r.skeleton.joint_count() > 0 ? set.joints.size() : 0;
   const int joints = r.skeleton.joint_count();
-  const bool authored = rig::has_authored_weights(r);
+  const bool authored = report.has_authored_weights = rig::has_authored_weights(r);
   std::vector<std::vector<uint32_t>> positions;
   std::vector<rig::VertexWeights> file;
   if (authored) {

@@ -26,6 +26,7 @@ struct InspectReport {
   const rig::Rig* rig = nullptr;
   rig::Candidates candidates = rig::Candidates::kBones;
   size_t candidate_count = 0;
+  bool has_authored_weights = false;  // rig::has_authored_weights, found once with the report
   std::vector<SchemeReport> schemes;  // one per row of rig::schemes(), in table order
 };
 

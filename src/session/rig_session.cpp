@@ -27,7 +27,7 @@ void RigSession::reset(rig::Rig r) {
   packed_.assign(rig_.meshes.size(), rig::PackedWeights{});
   colors_.assign(rig_.meshes.size(), {});
   four_motion_.clear();
-  if (color_options_.mode == render::ViewMode::kFourInfluences) four_motion_ = rig::four_influence_motion(rig_);
+  need_four_motion();
   recompute_weights();
 }
 
@@ -56,6 +56,11 @@ void RigSession::recompute_weights() {
   render::region_colors(rig_, weights_, &joint_colors_);
   ++weights_version_;
   recolor();
+}
+
+void RigSession::need_four_motion() {
+  if (color_options_.mode == render::ViewMode::kFourInfluences && four_motion_.empty())
+    four_motion_ = rig::four_influence_motion(rig_);
 }
 
 void RigSession::count_weighted_vertices() {
@@ -87,8 +92,7 @@ void RigSession::recolor() {
 
 void RigSession::set_view_mode(render::ViewMode mode) {
   color_options_.mode = mode;
-  if (loaded_ && mode == render::ViewMode::kFourInfluences && four_motion_.empty())
-    four_motion_ = rig::four_influence_motion(rig_);
+  if (loaded_) need_four_motion();
   if (loaded_) recolor();
 }
 

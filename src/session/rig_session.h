@@ -135,6 +135,8 @@ class RigSession {
   // The 4-influences view's values (rig::four_influence_motion), computed when the view is first
   // shown after a load (it skins every clip frame twice); empty until then.
   std::vector<std::vector<float>> four_motion_;
+  // Computes four_motion_ when the 4-influences view is the mode and it has not been yet.
+  void need_four_motion();
   int heatmap_joint_ = -1;
   std::vector<rig::VertexWeights> weights_;
   std::vector<rig::PackedWeights> packed_;

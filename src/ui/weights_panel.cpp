@@ -2,7 +2,6 @@
 
 #include <imgui.h>
 
-#include "rig/weight_compare.h"
 #include "session/editor_state.h"
 #include "ui/elide_text.h"
 #include "ui/layout.h"
@@ -120,8 +119,8 @@ void draw_weights_panel(session::EditorState& s) {
     const rig::WeightDifference& d = s.report.schemes[current].vs_authored;
     ImGui::Text("vs authored: L1 %.3f, dominant %.0f%%", d.mean_l1, 100.0 * d.dominant_agreement);
   } else {
-    ImGui::TextDisabled(rig::has_authored_weights(s.session.rig()) ? "vs authored: (the authored weights)"
-                                                                   : "vs authored: none in the file");
+    ImGui::TextDisabled(s.report.has_authored_weights ? "vs authored: (the authored weights)"
+                                                      : "vs authored: none in the file");
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(
