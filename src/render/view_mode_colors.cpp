@@ -89,8 +89,7 @@ void difference_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::
     if (o.reference && v < o.reference->vertex_count()) {
       l1 = rig::weight_l1(w, v, *o.reference, v);
     } else {  // against no weights: 1 for a weighted vertex, 0 for one without
-      l1 =
-          std::any_of(w.begin(v), w.end(v), [](const rig::Influence& i) { return rig::detail::usable(i); }) ? 1.0 : 0.0;
+      l1 = rig::has_usable_weight(w, v) ? 1.0 : 0.0;
     }
     out[v] = rgba8(distance_color(static_cast<float>(l1)));
   }

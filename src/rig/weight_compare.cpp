@@ -62,11 +62,6 @@ std::vector<std::vector<uint32_t>> distinct_positions(const Rig& rig) {
   return out;
 }
 
-WeightDifference compare_weights(const Rig& rig, const std::vector<VertexWeights>& a,
-                                 const std::vector<VertexWeights>& b) {
-  return compare_weights(rig, distinct_positions(rig), a, b);
-}
-
 WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
                                  const std::vector<VertexWeights>& a, const std::vector<VertexWeights>& b) {
   WeightDifference out;

@@ -46,9 +46,6 @@ std::vector<std::vector<uint32_t>> distinct_positions(const Rig& rig);
 // O(influences). An empty rig gives positions 0 and agreement 1.
 WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
                                  const std::vector<VertexWeights>& a, const std::vector<VertexWeights>& b);
-// The same, finding the distinct positions itself.
-WeightDifference compare_weights(const Rig& rig, const std::vector<VertexWeights>& a,
-                                 const std::vector<VertexWeights>& b);
 
 // How a set of weights is skinned for compare_deformation: as the editor draws it, the 4 largest
 // renormalised (rig::pack_weights, rig::skin_packed: the product's fast kernel), or with every

@@ -56,6 +56,14 @@ void visit_shares(const VertexWeights& a, size_t va, const VertexWeights& b, siz
   }
 }
 
+// True when vertex v of `w` has a usable weight (positive and finite): one that a distribution is
+// made of.
+inline bool has_usable_weight(const VertexWeights& w, size_t v) {
+  for (const Influence* i = w.begin(v); i != w.end(v); ++i)
+    if (detail::usable(*i)) return true;
+  return false;
+}
+
 // The L1 distance of the two distributions: 0 identical, 2 disjoint, 1 from a vertex without
 // usable weight to any distribution (0 between two such vertices).
 inline double weight_l1(const VertexWeights& a, size_t va, const VertexWeights& b, size_t vb) {

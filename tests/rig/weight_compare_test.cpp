@@ -40,7 +40,7 @@ TEST(WeightCompare, DistancesAgreementAndJointsOnKnownWeights) {
                                         {},                        // no weight
                                         {{2, 0.6f}, {3, 0.4f}}});
   const rig::VertexWeights b = weights({{{1, 1.0f}}, {{1, 3.0f}}, {{1, 3.0f}}, {{2, 1.0f}}, {{2, 0.4f}, {3, 0.6f}}});
-  const rig::WeightDifference d = rig::compare_weights(r, {a}, {b});
+  const rig::WeightDifference d = rig::compare_weights(r, rig::distinct_positions(r), {a}, {b});
   EXPECT_EQ(d.positions, 4u);
   // L1 per position: 2, 0, 1, 0.4.
   EXPECT_NEAR(d.mean_l1, (2.0 + 0.0 + 1.0 + 0.4) / 4.0, 1e-6);
@@ -62,7 +62,7 @@ TEST(WeightCompare, EverySchemeAgainstItselfIsZeroAndFullAgreement) {
   const rig::CandidateSet c = rig::make_candidates(arm.skeleton, rig::Candidates::kBones);
   for (const rig::SchemeInfo& row : rig::schemes()) {
     const std::vector<rig::VertexWeights> w = {rig::compute_weights(row.id, arm.meshes[0], c)};
-    const rig::WeightDifference d = rig::compare_weights(arm, w, w);
+    const rig::WeightDifference d = rig::compare_weights(arm, rig::distinct_positions(arm), w, w);
     EXPECT_EQ(d.mean_l1, 0.0) << row.name;
     EXPECT_EQ(d.dominant_agreement, 1.0) << row.name;
     EXPECT_TRUE(d.joints.empty()) << row.name;
