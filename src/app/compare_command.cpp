@@ -135,14 +135,15 @@ int run_compare(const CompareArgs& args) {
     for (const rig::VertexWeights& w : weights) rig::accumulate(w, r.skeleton.joint_count(), &s.stats);
     if (authored) {
       s.weights = rig::compare_weights(r, distinct, weights, file);
-      s.deformation = rig::compare_deformation(r, weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
+      s.deformation =
+          rig::compare_deformation(r, distinct, weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
     }
     results.push_back(std::move(s));
   }
   // The authored weights' own 4 largest against every influence; also gives the pose count and
   // the height for a file without authored weights.
   const rig::DeformationDifference four =
-      rig::compare_deformation(r, file, rig::Skinner::kEveryInfluence, file, rig::Skinner::kTopFour);
+      rig::compare_deformation(r, distinct, file, rig::Skinner::kEveryInfluence, file, rig::Skinner::kTopFour);
   size_t positions = 0;
   for (const std::vector<uint32_t>& p : distinct) positions += p.size();
   if (args.json) {

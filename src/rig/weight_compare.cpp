@@ -102,17 +102,16 @@ WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<u
   return out;
 }
 
-DeformationDifference compare_deformation(const Rig& rig, const std::vector<VertexWeights>& a, Skinner skin_a,
+DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                          const std::vector<VertexWeights>& a, Skinner skin_a,
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
                                           std::vector<std::vector<float>>* per_vertex) {
   DeformationDifference out;
   out.height = model_height(rig);
-  const size_t meshes = std::min({rig.meshes.size(), a.size(), b.size()});
-  std::vector<std::vector<uint32_t>> positions(meshes);
+  const size_t meshes = std::min({rig.meshes.size(), positions.size(), a.size(), b.size()});
   std::vector<std::vector<uint8_t>> moved(meshes);
   std::vector<PackedWeights> packed_a(meshes), packed_b(meshes);
   for (size_t m = 0; m < meshes; ++m) {
-    positions[m] = mesh_positions(rig.meshes[m]);
     moved[m].assign(positions[m].size(), 0);
     if (skin_a == Skinner::kTopFour) pack_weights(a[m], &packed_a[m]);
     if (skin_b == Skinner::kTopFour) pack_weights(b[m], &packed_b[m]);
@@ -187,7 +186,7 @@ std::vector<std::vector<float>> four_influence_motion(const Rig& rig) {
     for (const Mesh& m : rig.meshes) out.emplace_back(m.vertex_count(), 0.0f);
     return out;
   }
-  compare_deformation(rig, file, Skinner::kEveryInfluence, file, Skinner::kTopFour, &out);
+  compare_deformation(rig, distinct_positions(rig), file, Skinner::kEveryInfluence, file, Skinner::kTopFour, &out);
   return out;
 }
 

@@ -65,12 +65,13 @@ struct DeformationDifference {
 };
 
 // Skins every mesh of `rig` with `a` (by `skin_a`) and with `b` (by `skin_b`) in each pose and
-// measures the distances between the two. Every joint of `a` and `b` must be below the skeleton's
-// joint count. Allocates; O(frames x vertices x influences). A position that is not finite in
-// either pose is left out of that frame.
+// measures the distances between the two at `positions` (distinct_positions(rig)). Every joint of
+// `a` and `b` must be below the skeleton's joint count. Allocates; O(frames x vertices x
+// influences). A position that is not finite in either pose is left out of that frame.
 // With `per_vertex`, also writes per mesh, for every vertex (not only one per position), its
 // largest distance over the poses in percent of the height.
-DeformationDifference compare_deformation(const Rig& rig, const std::vector<VertexWeights>& a, Skinner skin_a,
+DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                          const std::vector<VertexWeights>& a, Skinner skin_a,
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
                                           std::vector<std::vector<float>>* per_vertex = nullptr);
 

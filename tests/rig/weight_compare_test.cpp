@@ -66,8 +66,8 @@ TEST(WeightCompare, EverySchemeAgainstItselfIsZeroAndFullAgreement) {
     EXPECT_EQ(d.mean_l1, 0.0) << row.name;
     EXPECT_EQ(d.dominant_agreement, 1.0) << row.name;
     EXPECT_TRUE(d.joints.empty()) << row.name;
-    const rig::DeformationDifference m =
-        rig::compare_deformation(arm, w, rig::Skinner::kTopFour, w, rig::Skinner::kTopFour);
+    const rig::DeformationDifference m = rig::compare_deformation(arm, rig::distinct_positions(arm), w,
+                                                                  rig::Skinner::kTopFour, w, rig::Skinner::kTopFour);
     EXPECT_EQ(m.max_percent, 0.0) << row.name;
     EXPECT_EQ(m.moved_over_1_percent, 0u) << row.name;
   }
@@ -83,8 +83,8 @@ TEST(WeightCompare, DeformationCountsTheClipsFramesInPercentOfTheHeight) {
   const rig::CandidateSet c = rig::make_candidates(arm.skeleton, rig::Candidates::kBones);
   const std::vector<rig::VertexWeights> file = {arm.meshes[0].authored};
   const std::vector<rig::VertexWeights> nearest = {rig::compute_weights(rig::Scheme::kNearest, arm.meshes[0], c)};
-  const rig::DeformationDifference d =
-      rig::compare_deformation(arm, nearest, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
+  const rig::DeformationDifference d = rig::compare_deformation(arm, rig::distinct_positions(arm), nearest,
+                                                                rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
   EXPECT_EQ(d.frames, 61u);
   EXPECT_GT(d.height, 4.0);
   EXPECT_GT(d.mean_percent, 0.0);
@@ -92,7 +92,10 @@ TEST(WeightCompare, DeformationCountsTheClipsFramesInPercentOfTheHeight) {
   EXPECT_GT(d.moved_over_1_percent, 0u);
   // Without clips: the rest pose, once.
   arm.clips.clear();
-  EXPECT_EQ(rig::compare_deformation(arm, nearest, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour).frames, 1u);
+  EXPECT_EQ(rig::compare_deformation(arm, rig::distinct_positions(arm), nearest, rig::Skinner::kTopFour, file,
+                                     rig::Skinner::kTopFour)
+                .frames,
+            1u);
 }
 
 // The "4 influences" preview: six equal influences lose a third of their weight in the top 4, so
@@ -103,9 +106,10 @@ TEST(WeightCompare, TheFourLargestMoveAVertexOnlyWhenItHasMore) {
   rig::Mesh& m = arm.meshes[0];
   const std::vector<rig::VertexWeights> four = {m.authored};
   // The two kernels agree to float rounding only (rig/skinning.h).
-  EXPECT_LT(
-      rig::compare_deformation(arm, four, rig::Skinner::kEveryInfluence, four, rig::Skinner::kTopFour).max_percent,
-      1e-3);
+  EXPECT_LT(rig::compare_deformation(arm, rig::distinct_positions(arm), four, rig::Skinner::kEveryInfluence, four,
+                                     rig::Skinner::kTopFour)
+                .max_percent,
+            1e-3);
   rig::VertexWeights six;
   for (size_t v = 0; v < m.vertex_count(); ++v) {
     const float w[5] = {0.3f, 0.25f, 0.2f, 0.15f, 0.1f};
@@ -113,8 +117,8 @@ TEST(WeightCompare, TheFourLargestMoveAVertexOnlyWhenItHasMore) {
     six.offsets.push_back(static_cast<uint32_t>(six.influences.size()));
   }
   const std::vector<rig::VertexWeights> five = {six};
-  const rig::DeformationDifference d =
-      rig::compare_deformation(arm, five, rig::Skinner::kEveryInfluence, five, rig::Skinner::kTopFour);
+  const rig::DeformationDifference d = rig::compare_deformation(
+      arm, rig::distinct_positions(arm), five, rig::Skinner::kEveryInfluence, five, rig::Skinner::kTopFour);
   EXPECT_GT(d.max_percent, 0.1);
   EXPECT_GT(d.moved_over_1_percent, 0u);
 }
