@@ -25,6 +25,9 @@ if(RIGSCOPE_WERROR)
 endif()
 
 find_package(glm REQUIRED)
+# The solving schemes (heat, voxel): Eigen's sparse Cholesky (header-only) and Embree's ray casts.
+find_package(Eigen3 3.3 REQUIRED NO_MODULE)
+find_package(embree 3 REQUIRED)
 find_package(assimp REQUIRED)
 find_package(nlohmann_json REQUIRED)
 find_package(Threads REQUIRED)

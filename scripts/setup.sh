@@ -12,7 +12,7 @@ packages=(
   build-essential cmake ninja-build pkg-config git
   libglfw3-dev libassimp-dev assimp-utils assimp-testmodels libglm-dev
   libimgui-dev libstb-dev python3-glad
-  libcli11-dev nlohmann-json3-dev
+  libcli11-dev nlohmann-json3-dev libeigen3-dev libembree-dev
   libgtest-dev libgmock-dev libbenchmark-dev
   xvfb xauth libgl1-mesa-dri libgl-dev
   clang-14 libclang-rt-14-dev clang-format-14

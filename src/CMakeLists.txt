@@ -1,4 +1,5 @@
-# src/rig: core data and algorithms (C++17 + GLM only).
+# src/rig: core data and algorithms (C++17, GLM; the solving schemes add header-only Eigen and
+# Embree's ray casts, neither of which the rest of the core sees).
 add_library(rigscope_rig STATIC
   rig/candidates.cpp
   rig/clip.cpp
@@ -7,6 +8,7 @@ add_library(rigscope_rig STATIC
   rig/diagnostics.cpp
   rig/euler.cpp
   rig/facing.cpp
+  rig/influence_prune.cpp
   rig/linear_bake.cpp
   rig/mesh.cpp
   rig/nearest_joints.cpp
@@ -35,7 +37,7 @@ add_library(rigscope_rig STATIC
   rig/weights.cpp
   rig/weld.cpp)
 target_include_directories(rigscope_rig PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
-target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE rigscope_warnings)
+target_link_libraries(rigscope_rig PUBLIC glm::glm Threads::Threads PRIVATE Eigen3::Eigen embree rigscope_warnings)
 
 # stb (Debian's libstb): io decodes textures with stb_image, render writes PNGs with stb_image_write.
 find_package(PkgConfig REQUIRED)

@@ -1,5 +1,8 @@
 #include "rig/schemes.h"
 
+#include <algorithm>
+#include <cmath>
+
 #include "rig/scheme_nearest.h"
 #include "rig/scheme_segment.h"
 #include "rig/scheme_two_bone.h"
@@ -78,14 +81,29 @@ bool parse_scheme(const std::string& name, Scheme* out) {
   return false;
 }
 
-void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
-                     VertexWeights* out) {
+bool compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
+                     VertexWeights* out, const SchemeSettings* settings, SchemeProgress* progress) {
   SchemeInput in;
   in.positions = mesh.positions.data();
   in.count = mesh.positions.size();
   in.mesh = &mesh;
   in.candidates = &candidates;
+  in.settings = settings;
+  in.progress = progress;
+  scratch->notes.clear();
   scheme_info(scheme).compute(in, scratch, out);
+  if (progress && progress->cancelled()) return false;
+  if (progress) progress->report(1.0f);
+  return true;
+}
+
+SchemeSettings clamped(const SchemeSettings& s) {
+  SchemeSettings c = s;
+  c.max_influences = std::clamp(s.max_influences, 1, 8);
+  c.prune_below = std::isnan(s.prune_below) ? SchemeSettings{}.prune_below : std::clamp(s.prune_below, 0.0f, 0.5f);
+  c.voxel_resolution = s.voxel_resolution <= 0 ? 0 : std::clamp(s.voxel_resolution, 16, 1024);
+  c.voxel_smoothing = std::clamp(s.voxel_smoothing, 0, 16);
+  return c;
 }
 
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates) {

@@ -5,6 +5,7 @@
 // (a SchemeFunction) plus one row in schemes.cpp and one enumerator here.
 
 #include <array>
+#include <atomic>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -33,20 +34,73 @@ enum class SchemeWork : uint8_t {
 // Returns "file", "per-vertex" or "global-solve" (the JSON value of inspect's "work").
 const char* to_string(SchemeWork work);
 
+// The settings of the solving schemes (heat, voxel); the per-vertex schemes have none. Part of a
+// computation's identity: weights computed under other settings are other weights.
+struct SchemeSettings {
+  // At most this many influences per vertex (1..8), the largest, renormalised to sum 1.
+  int max_influences = 4;
+  // Weights below this share (0..0.5) are dropped before renormalising.
+  float prune_below = 0.01f;
+  // voxel: cells along the longest side of the model's bounds (16..1024); 0 chooses it from the
+  // model's size (rig/scheme_voxel.h says how).
+  int voxel_resolution = 0;
+  // voxel: passes of smoothing over the mesh's edges after binding (0..16).
+  int voxel_smoothing = 2;
+
+  bool operator==(const SchemeSettings& o) const {
+    return max_influences == o.max_influences && prune_below == o.prune_below &&
+           voxel_resolution == o.voxel_resolution && voxel_smoothing == o.voxel_smoothing;
+  }
+  bool operator!=(const SchemeSettings& o) const { return !(*this == o); }
+};
+
+// Returns `settings` with every field brought into its range (a NaN prune_below becomes the default).
+SchemeSettings clamped(const SchemeSettings& settings);
+
+// How far a running computation has got, and a request to stop it; shared between the thread that
+// computes and the one that shows it (every member is safe to use from both).
+class SchemeProgress {
+ public:
+  // The part of the whole that the next report()s cover: a caller computing several meshes gives
+  // each its share of [0, 1]. Set it only between computations.
+  void set_span(float begin, float end) {
+    begin_ = begin;
+    end_ = end;
+  }
+  // Called by a scheme with its own fraction done (0..1); stores the span's share of it.
+  void report(float fraction) { fraction_.store(begin_ + (end_ - begin_) * fraction, std::memory_order_relaxed); }
+  // The fraction of the whole done, 0..1.
+  float fraction() const { return fraction_.load(std::memory_order_relaxed); }
+  // Asks the computation to stop; it returns at its next check (within a few milliseconds).
+  void cancel() { cancel_.store(true, std::memory_order_relaxed); }
+  bool cancelled() const { return cancel_.load(std::memory_order_relaxed); }
+
+ private:
+  std::atomic<float> fraction_{0.0f};
+  std::atomic<bool> cancel_{false};
+  float begin_ = 0.0f, end_ = 1.0f;
+};
+
 // What a scheme computes from: `count` bind positions (model space); the mesh they belong to
 // (its authored weights and triangles), or null when the positions are a lone picked vertex,
-// which only kPerVertex schemes accept; the candidate joints.
+// which only kPerVertex schemes accept; the candidate joints; the settings (null: the defaults);
+// where to report progress and read a cancel request (null: neither).
 struct SchemeInput {
   const glm::vec3* positions = nullptr;
   size_t count = 0;
   const Mesh* mesh = nullptr;
   const CandidateSet* candidates = nullptr;
+  const SchemeSettings* settings = nullptr;
+  SchemeProgress* progress = nullptr;
 };
 
 // Working memory of the computed schemes, kept between calls so that switching allocates nothing
 // once the buffers have grown to the mesh.
 struct SchemeScratch {
   std::vector<NearestPair> pairs;
+  // What the last computation has to tell the user, one sentence (a fallback and how many
+  // vertices it took); empty when nothing. Set by every computation.
+  std::string notes;
 };
 
 // For a row function: when `input` has no candidate joint, gives every vertex no influence and
@@ -55,7 +109,8 @@ bool no_candidates(const SchemeInput& input, VertexWeights* out);
 
 // Computes the weights of every input vertex into `out` (storage reused): weights in [0, 1]
 // summing to 1 per vertex, or no influence where the scheme has nothing to bind to (no
-// candidate). Never throws except std::bad_alloc.
+// candidate). A scheme that can take long checks input.progress's cancel request and returns
+// early when it is set, leaving `out` unspecified. Never throws except std::bad_alloc.
 using SchemeFunction = void (*)(const SchemeInput& input, SchemeScratch* scratch, VertexWeights* out);
 
 // One row of the table.
@@ -88,9 +143,11 @@ bool parse_scheme(const std::string& name, Scheme* out);
 VertexWeights compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates);
 
 // compute_weights into caller-owned storage: `out`'s and `scratch`'s vectors are reused, so a
-// live switch on a loaded mesh neither allocates nor faults in fresh pages. Same results.
-void compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
-                     VertexWeights* out);
+// live switch on a loaded mesh neither allocates nor faults in fresh pages. Same results. With
+// `settings` (null: the defaults) and `progress` (null: none). Returns false when the progress's
+// cancel request stopped it (`out` is then unspecified), true otherwise.
+bool compute_weights(Scheme scheme, const Mesh& mesh, const CandidateSet& candidates, SchemeScratch* scratch,
+                     VertexWeights* out, const SchemeSettings* settings = nullptr, SchemeProgress* progress = nullptr);
 
 // The weights of one vertex at bind position `position` under a kPerVertex scheme, into `out`
 // (one vertex; storage reused). Returns false, leaving `out` alone, for a scheme of another kind.
