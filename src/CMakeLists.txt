@@ -1,7 +1,9 @@
 # src/rig: core data and algorithms (C++17, GLM; the solving schemes add header-only Eigen and
 # Embree's ray casts, neither of which the rest of the core sees).
 add_library(rigscope_rig STATIC
+  rig/bone_attachment.cpp
   rig/candidates.cpp
+  rig/cotangent_laplacian.cpp
   rig/clip.cpp
   rig/deforming.cpp
   rig/demo_rig.cpp
@@ -17,12 +19,14 @@ add_library(rigscope_rig STATIC
   rig/parallel_for.cpp
   rig/plural.cpp
   rig/pose.cpp
+  rig/ray_occlusion.cpp
   rig/rig.cpp
   rig/rig_checks.cpp
   rig/rig_codec.cpp
   rig/sampler.cpp
   rig/sampling_lanes.cpp
   rig/synthetic_rig.cpp
+  rig/scheme_heat.cpp
   rig/scheme_nearest.cpp
   rig/scheme_segment.cpp
   rig/scheme_two_bone.cpp

@@ -27,10 +27,12 @@ endfunction()
 rigscope_test(rig_tests
   SOURCES
     rig/clip_test.cpp
+    rig/cotangent_laplacian_test.cpp
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
     rig/euler_test.cpp
     rig/facing_test.cpp
+    rig/influence_prune_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/nearest_segments_test.cpp
@@ -38,11 +40,13 @@ rigscope_test(rig_tests
     rig/parallel_for_test.cpp
     rig/pose_alloc_test.cpp
     rig/plural_test.cpp
+    rig/ray_occlusion_test.cpp
     rig/pose_test.cpp
     rig/rig_codec_test.cpp
     rig/sampler_test.cpp
     rig/sampling_lanes_test.cpp
     rig/mat4_product_test.cpp
+    rig/scheme_heat_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
     rig/skinning_methods_test.cpp
@@ -73,6 +77,7 @@ rigscope_test(io_tests
     io/load_test.cpp
     io/reference_pose_test.cpp
     io/rig_compare.cpp
+    io/schemes_on_models_test.cpp
     io/test_models.cpp
     io/texture_convert_test.cpp
     io/texture_decode_test.cpp

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 
+#include "rig/scheme_heat.h"
 #include "rig/scheme_nearest.h"
 #include "rig/scheme_segment.h"
 #include "rig/scheme_two_bone.h"
@@ -35,6 +36,9 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
     {Scheme::kTwoSegment, "two-segment", "two nearest bones",
      "each vertex bound to the candidates of its two nearest bone segments, weighted by inverse distance",
      SchemeWork::kPerVertex, false, two_segment_scheme},
+    {Scheme::kHeat, "heat", "bone heat",
+     "bone heat diffusion over the welded surface from the nearest bone each vertex can see (Baran and Popovic)",
+     SchemeWork::kGlobalSolve, true, heat_scheme},
 }};
 
 }  // namespace

@@ -4,6 +4,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -231,18 +232,20 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
 
 // Named options list their names, in --help and when given another word, and take any case.
 TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
+  // Every row of the scheme table, in alphabetical order.
+  std::vector<std::string> names;
+  for (const rig::SchemeInfo& row : rig::schemes()) names.push_back(row.name);
+  std::sort(names.begin(), names.end());
+  std::string listed;
+  for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
   const Outcome help = rigscope("render --help");
-  EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, segment, two-bone, two-segment}=authored"),
-            std::string::npos)
-      << help.out;
+  EXPECT_NE(help.out.find("--scheme ENUM:{" + listed + "}=authored"), std::string::npos) << help.out;
   EXPECT_NE(help.out.find("{difference, dominant, four-influences, heatmap, influences, shaded, weight-sum}"),
             std::string::npos)
       << help.out;
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;
   const Outcome bad = rigscope("weights demo:arm --scheme linear --output /tmp/x.json");
-  EXPECT_EQ(bad.err,
-            "rigscope: --scheme: 'linear' is not one of {authored, nearest, segment, two-bone, two-segment} "
-            "(see --help)\n");
+  EXPECT_EQ(bad.err, "rigscope: --scheme: 'linear' is not one of {" + listed + "} (see --help)\n");
   const std::string lower = testing::TempDir() + "/rigscope_lower.json",
                     upper = testing::TempDir() + "/rigscope_upper.json";
   ASSERT_EQ(rigscope("weights demo:arm --scheme two-bone --output " + lower).exit_code, 0);

@@ -209,7 +209,14 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   std::array<float, rig::kSchemeCount> sums{};
   for (const auto& row : s.picked.rows)
     for (size_t k = 0; k < rig::kSchemeCount; ++k) sums[k] += row.weight[k];
-  for (float sum : sums) EXPECT_NEAR(sum, 1.0f, 1e-5f);
+  // Every scheme the pick knows (the file's, each per-vertex one, a solve's when current) sums to 1.
+  for (size_t k = 0; k < rig::kSchemeCount; ++k) {
+    const bool solve = rig::schemes()[k].work == rig::SchemeWork::kGlobalSolve;
+    EXPECT_EQ(s.picked.known[k], !solve) << rig::schemes()[k].name;
+    if (s.picked.known[k]) {
+      EXPECT_NEAR(sums[k], 1.0f, 1e-5f) << rig::schemes()[k].name;
+    }
+  }
   EXPECT_LE(s.picked.rows[0].distance, s.picked.rows[1].distance);  // nearest joint first
   EXPECT_EQ(s.picked.rows[0].joint, 2u);
   EXPECT_TRUE(s.picked.rows[0].has[static_cast<int>(rig::Scheme::kNearest)]);
