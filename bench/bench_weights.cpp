@@ -60,6 +60,14 @@ void BM_NearestSegment(benchmark::State& s) {
 void BM_TwoSegment(benchmark::State& s) {
   run_scheme(s, rig::Scheme::kTwoSegment);
 }
+// Issue 13: the heat solve, on the 10k-vertex, 65-joint synthetic rig the issue names (and 50k),
+// against BM_Nearest in the same run.
+void BM_Heat(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kHeat);
+}
+void solve_args(benchmark::internal::Benchmark* b) {
+  b->Args({10000, 65})->Args({50000, 65})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
 void BM_SeedNearest(benchmark::State& s) {
   run_seed(s, false);
 }
@@ -72,6 +80,7 @@ BENCHMARK(BM_Nearest)->Apply(args);
 BENCHMARK(BM_TwoBone)->Apply(args);
 BENCHMARK(BM_NearestSegment)->Apply(args);
 BENCHMARK(BM_TwoSegment)->Apply(args);
+BENCHMARK(BM_Heat)->Apply(solve_args);
 BENCHMARK(BM_SeedNearest)->Apply(args);
 BENCHMARK(BM_SeedTwoBone)->Apply(args);
 

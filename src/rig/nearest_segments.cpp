@@ -37,6 +37,63 @@ float segment_distance2(const glm::vec3& p, const glm::vec3& a, const glm::vec3&
   return std::fma(ez, ez, std::fma(ey, ey, ex * ex));
 }
 
+// The box around each candidate's segments, which lets a block of vertices skip the candidates
+// that cannot be nearest to any of them (below).
+// Structure of arrays, `count` candidates each, padded with empty boxes (lo +inf, hi -inf) to a
+// multiple of 16 so that the SIMD pass reads whole registers.
+struct CandidateBoxes {
+  const float *lo_x, *lo_y, *lo_z, *hi_x, *hi_y, *hi_z;
+  size_t padded;
+};
+
+// A candidate is skipped for a block when the squared gap between the block's box and its box
+// (no vertex of the block is nearer to any of its segments) exceeds the bound by more than
+// rounding could account for: the kernels' fused distances may lie a few ulps below the exact
+// ones.
+inline float slack(float bound) {
+  return bound * 1.0001f + 1e-30f;
+}
+
+// Writes to `list` (room for boxes.padded) the candidates, in index order, that the block
+// [lo, hi] must evaluate against `bound`; returns how many. Branch-free, so the pattern of
+// skips costs no mispredictions.
+size_t scalar_survivors(const glm::vec3& lo, const glm::vec3& hi, const CandidateBoxes& b, size_t n, float bound,
+                        uint32_t* list) {
+  const float limit = slack(bound);
+  size_t kept = 0;
+  for (size_t i = 0; i < n; ++i) {
+    const float gx = std::max(std::max(b.lo_x[i] - hi.x, lo.x - b.hi_x[i]), 0.0f);
+    const float gy = std::max(std::max(b.lo_y[i] - hi.y, lo.y - b.hi_y[i]), 0.0f);
+    const float gz = std::max(std::max(b.lo_z[i] - hi.z, lo.z - b.hi_z[i]), 0.0f);
+    list[kept] = static_cast<uint32_t>(i);
+    kept += (gx * gx + gy * gy + gz * gz > limit) ? 0 : 1;
+  }
+  return kept;
+}
+
+// The seed candidates of the next block: up to three distinct ones among what the last block's
+// first and last vertices found nearest (then second nearest); `count` of them.
+struct Seeds {
+  uint32_t at[3] = {0, 0, 0};
+  int count = 0;
+  void add(uint32_t i) {
+    for (int k = 0; k < count; ++k)
+      if (at[k] == i) return;
+    if (count < 3) at[count++] = i;
+  }
+};
+
+Seeds next_seeds(const NearestPair& first, const NearestPair& last, bool two) {
+  Seeds s;
+  s.add(first.first);
+  s.add(last.first);
+  if (two) {
+    s.add(first.second);
+    s.add(last.second);
+  }
+  return s;
+}
+
 void scalar_range(const glm::vec3* p, size_t count, const CandidateSet& c, const glm::vec3* u, bool two,
                   NearestPair* out) {
   const size_t n = c.joints.size();
@@ -119,33 +176,72 @@ __attribute__((target("avx2,fma"), always_inline)) inline void store8(const Lane
   }
 }
 
-__attribute__((target("avx2,fma"))) void avx2_range(const glm::vec3* p, size_t count, const CandidateSet& c,
-                                                    const glm::vec3* u, bool two, NearestPair* out) {
-  const size_t n = c.joints.size();
+// The squared distances of a candidate's segments folded by minimum into both groups' `d`.
+__attribute__((target("avx2,fma"), always_inline)) inline void candidate8(Lanes8* a, Lanes8* b, const CandidateSet& c,
+                                                                          const glm::vec3* u, size_t i) {
   const uint32_t* first = c.segment_first.data();
   const glm::vec3* start = c.segment_start.data();
   const glm::vec3* axis = c.segment_axis.data();
+  if (first[i] == first[i + 1]) a->d = b->d = _mm256_set1_ps(kInf);  // no segment: never nearer
+  for (uint32_t s = first[i]; s < first[i + 1]; ++s) {
+    const __m256 px = _mm256_set1_ps(start[s].x), py = _mm256_set1_ps(start[s].y), pz = _mm256_set1_ps(start[s].z);
+    const __m256 ax = _mm256_set1_ps(axis[s].x), ay = _mm256_set1_ps(axis[s].y), az = _mm256_set1_ps(axis[s].z);
+    const __m256 ux = _mm256_set1_ps(u[s].x), uy = _mm256_set1_ps(u[s].y), uz = _mm256_set1_ps(u[s].z);
+    const bool begins = s == first[i];
+    segment8(a, px, py, pz, ax, ay, az, ux, uy, uz, begins);
+    segment8(b, px, py, pz, ax, ay, az, ux, uy, uz, begins);
+  }
+}
+
+__attribute__((target("avx2,fma"), always_inline)) inline float lane_max8(__m256 x) {
+  alignas(32) float xs[8];
+  _mm256_store_ps(xs, x);
+  float m = xs[0];
+  for (int k = 1; k < 8; ++k) m = std::max(m, xs[k]);
+  return m;
+}
+
+// Per block of 16 vertices (`list`: room for boxes.padded candidate indices): a bound first, the
+// largest over the lanes of each lane's nearest (or second nearest) among a few seed candidates
+// (those the previous block found, so the bound is tight where the mesh is stored in order), then
+// every candidate in index order as the plain loop takes them, skipping those whose box lies
+// beyond the bound for the whole block. A skipped candidate is farther than each lane's nearest
+// (or second nearest) and takes part in no tie, so the results are the plain loop's exactly.
+__attribute__((target("avx2,fma"))) void avx2_range(const glm::vec3* p, size_t count, const CandidateSet& c,
+                                                    const glm::vec3* u, const CandidateBoxes& boxes, bool two,
+                                                    uint32_t* list, NearestPair* out) {
+  const size_t n = c.joints.size();
+  Seeds seeds;
+  seeds.add(0);
+  if (n > 1) seeds.add(1);
   size_t v = 0;
   for (; v + 16 <= count; v += 16) {
     Lanes8 a, b;
     load8(p + v, &a);
     load8(p + v + 8, &b);
-    for (size_t i = 0; i < n; ++i) {
-      if (first[i] == first[i + 1]) a.d = b.d = _mm256_set1_ps(kInf);  // no segment: never nearer
-      for (uint32_t s = first[i]; s < first[i + 1]; ++s) {
-        const __m256 px = _mm256_set1_ps(start[s].x), py = _mm256_set1_ps(start[s].y), pz = _mm256_set1_ps(start[s].z);
-        const __m256 ax = _mm256_set1_ps(axis[s].x), ay = _mm256_set1_ps(axis[s].y), az = _mm256_set1_ps(axis[s].z);
-        const __m256 ux = _mm256_set1_ps(u[s].x), uy = _mm256_set1_ps(u[s].y), uz = _mm256_set1_ps(u[s].z);
-        const bool begins = s == first[i];
-        segment8(&a, px, py, pz, ax, ay, az, ux, uy, uz, begins);
-        segment8(&b, px, py, pz, ax, ay, az, ux, uy, uz, begins);
-      }
+    glm::vec3 lo = p[v], hi = p[v];
+    for (size_t k = v + 1; k < v + 16; ++k) lo = glm::min(lo, p[k]), hi = glm::max(hi, p[k]);
+    // m1, m2: per lane the smallest and second smallest seed distance.
+    __m256 m1a = _mm256_set1_ps(kInf), m2a = m1a, m1b = m1a, m2b = m1a;
+    for (int k = 0; k < seeds.count; ++k) {
+      candidate8(&a, &b, c, u, seeds.at[k]);
+      m2a = _mm256_min_ps(m2a, _mm256_max_ps(m1a, a.d));
+      m1a = _mm256_min_ps(m1a, a.d);
+      m2b = _mm256_min_ps(m2b, _mm256_max_ps(m1b, b.d));
+      m1b = _mm256_min_ps(m1b, b.d);
+    }
+    const float bound = two ? std::max(lane_max8(m2a), lane_max8(m2b)) : std::max(lane_max8(m1a), lane_max8(m1b));
+    const size_t kept = scalar_survivors(lo, hi, boxes, n, bound, list);
+    for (size_t k = 0; k < kept; ++k) {
+      const uint32_t i = list[k];
+      candidate8(&a, &b, c, u, i);
       const __m256 index = _mm256_set1_ps(static_cast<float>(i));
       update8(&a, index, two);
       update8(&b, index, two);
     }
     store8(a, n, two, out + v);
     store8(b, n, two, out + v + 8);
+    seeds = next_seeds(out[v], out[v + 15], two);
   }
   _mm256_zeroupper();  // see nearest_joints.cpp
   scalar_range(p + v, count - v, c, u, two, out + v);
@@ -206,36 +302,90 @@ __attribute__((target("avx512f,fma"), always_inline)) inline void store16(const 
   }
 }
 
-__attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, size_t count, const CandidateSet& c,
-                                                         const glm::vec3* u, bool two, NearestPair* out) {
-  const size_t n = c.joints.size();
+__attribute__((target("avx512f,fma"), always_inline)) inline void candidate16(Lanes16* a, Lanes16* b,
+                                                                              const CandidateSet& c, const glm::vec3* u,
+                                                                              size_t i) {
   const uint32_t* first = c.segment_first.data();
   const glm::vec3* start = c.segment_start.data();
   const glm::vec3* axis = c.segment_axis.data();
+  if (first[i] == first[i + 1]) a->d = b->d = _mm512_set1_ps(kInf);  // no segment: never nearer
+  for (uint32_t s = first[i]; s < first[i + 1]; ++s) {
+    const __m512 px = _mm512_set1_ps(start[s].x), py = _mm512_set1_ps(start[s].y), pz = _mm512_set1_ps(start[s].z);
+    const __m512 ax = _mm512_set1_ps(axis[s].x), ay = _mm512_set1_ps(axis[s].y), az = _mm512_set1_ps(axis[s].z);
+    const __m512 ux = _mm512_set1_ps(u[s].x), uy = _mm512_set1_ps(u[s].y), uz = _mm512_set1_ps(u[s].z);
+    const bool begins = s == first[i];
+    segment16(a, px, py, pz, ax, ay, az, ux, uy, uz, begins);
+    segment16(b, px, py, pz, ax, ay, az, ux, uy, uz, begins);
+  }
+}
+
+// scalar_survivors sixteen candidates per step, kept indices compressed into the list.
+__attribute__((target("avx512f,fma"))) size_t avx512_survivors(const glm::vec3& lo, const glm::vec3& hi,
+                                                               const CandidateBoxes& b, float bound, uint32_t* list) {
+  const __m512 zero = _mm512_setzero_ps(), limit = _mm512_set1_ps(slack(bound));
+  const __m512 lx = _mm512_set1_ps(lo.x), ly = _mm512_set1_ps(lo.y), lz = _mm512_set1_ps(lo.z);
+  const __m512 hx = _mm512_set1_ps(hi.x), hy = _mm512_set1_ps(hi.y), hz = _mm512_set1_ps(hi.z);
+  __m512i index = _mm512_setr_epi32(0, 1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12, 13, 14, 15);
+  const __m512i step = _mm512_set1_epi32(16);
+  size_t kept = 0;
+  for (size_t i = 0; i < b.padded; i += 16) {
+    const __m512 gx = _mm512_max_ps(
+        _mm512_max_ps(_mm512_sub_ps(_mm512_loadu_ps(b.lo_x + i), hx), _mm512_sub_ps(lx, _mm512_loadu_ps(b.hi_x + i))),
+        zero);
+    const __m512 gy = _mm512_max_ps(
+        _mm512_max_ps(_mm512_sub_ps(_mm512_loadu_ps(b.lo_y + i), hy), _mm512_sub_ps(ly, _mm512_loadu_ps(b.hi_y + i))),
+        zero);
+    const __m512 gz = _mm512_max_ps(
+        _mm512_max_ps(_mm512_sub_ps(_mm512_loadu_ps(b.lo_z + i), hz), _mm512_sub_ps(lz, _mm512_loadu_ps(b.hi_z + i))),
+        zero);
+    const __m512 g = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz));
+    const __mmask16 keep = _mm512_cmp_ps_mask(g, limit, _CMP_LE_OQ);
+    _mm512_mask_compressstoreu_epi32(list + kept, keep, index);
+    kept += static_cast<size_t>(__builtin_popcount(keep));
+    index = _mm512_add_epi32(index, step);
+  }
+  return kept;
+}
+
+// avx2_range's blocks, 32 vertices each.
+__attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, size_t count, const CandidateSet& c,
+                                                         const glm::vec3* u, const CandidateBoxes& boxes, bool two,
+                                                         uint32_t* list, NearestPair* out) {
+  const size_t n = c.joints.size();
+  Seeds seeds;
+  seeds.add(0);
+  if (n > 1) seeds.add(1);
   size_t v = 0;
   for (; v + 32 <= count; v += 32) {
     Lanes16 a, b;
     load16(p + v, &a);
     load16(p + v + 16, &b);
-    for (size_t i = 0; i < n; ++i) {
-      if (first[i] == first[i + 1]) a.d = b.d = _mm512_set1_ps(kInf);  // no segment: never nearer
-      for (uint32_t s = first[i]; s < first[i + 1]; ++s) {
-        const __m512 px = _mm512_set1_ps(start[s].x), py = _mm512_set1_ps(start[s].y), pz = _mm512_set1_ps(start[s].z);
-        const __m512 ax = _mm512_set1_ps(axis[s].x), ay = _mm512_set1_ps(axis[s].y), az = _mm512_set1_ps(axis[s].z);
-        const __m512 ux = _mm512_set1_ps(u[s].x), uy = _mm512_set1_ps(u[s].y), uz = _mm512_set1_ps(u[s].z);
-        const bool begins = s == first[i];
-        segment16(&a, px, py, pz, ax, ay, az, ux, uy, uz, begins);
-        segment16(&b, px, py, pz, ax, ay, az, ux, uy, uz, begins);
-      }
+    glm::vec3 lo = p[v], hi = p[v];
+    for (size_t k = v + 1; k < v + 32; ++k) lo = glm::min(lo, p[k]), hi = glm::max(hi, p[k]);
+    __m512 m1a = _mm512_set1_ps(kInf), m2a = m1a, m1b = m1a, m2b = m1a;
+    for (int k = 0; k < seeds.count; ++k) {
+      candidate16(&a, &b, c, u, seeds.at[k]);
+      m2a = _mm512_min_ps(m2a, _mm512_max_ps(m1a, a.d));
+      m1a = _mm512_min_ps(m1a, a.d);
+      m2b = _mm512_min_ps(m2b, _mm512_max_ps(m1b, b.d));
+      m1b = _mm512_min_ps(m1b, b.d);
+    }
+    const float bound =
+        two ? _mm512_reduce_max_ps(_mm512_max_ps(m2a, m2b)) : _mm512_reduce_max_ps(_mm512_max_ps(m1a, m1b));
+    const size_t kept = avx512_survivors(lo, hi, boxes, bound, list);
+    for (size_t k = 0; k < kept; ++k) {
+      const uint32_t i = list[k];
+      candidate16(&a, &b, c, u, i);
       const __m512 index = _mm512_set1_ps(static_cast<float>(i));
       update16(&a, index, two);
       update16(&b, index, two);
     }
     store16(a, n, two, out + v);
     store16(b, n, two, out + v + 16);
+    seeds = next_seeds(out[v], out[v + 31], two);
   }
   _mm256_zeroupper();
-  avx2_range(p + v, count - v, c, u, two, out + v);
+  avx2_range(p + v, count - v, c, u, boxes, two, list, out + v);
 }
 
 #if defined(__GNUC__) && !defined(__clang__)
@@ -278,8 +428,33 @@ void nearest_segments_serial(const glm::vec3* positions, size_t count, const Can
   }
   for (size_t s = 0; s < c.segment_axis.size(); ++s) u[s] = scaled_axis(c.segment_axis[s]);
 #ifdef RIGSCOPE_X86
-  if (has_avx512()) return avx512_range(positions, count, c, u, two, out);
-  if (has_avx2()) return avx2_range(positions, count, c, u, two, out);
+  if (has_avx512() || has_avx2()) {
+    // Each candidate's box (six padded float arrays) and the survivors' list, on the stack
+    // likewise.
+    const size_t n = c.joints.size(), padded = (n + 15) / 16 * 16;
+    float box_stack[7 * kStack];
+    std::vector<float> box_heap;
+    float* box = box_stack;
+    if (padded > kStack) {
+      box_heap.resize(7 * padded);
+      box = box_heap.data();
+    }
+    for (size_t i = 0; i < padded; ++i) {
+      glm::vec3 lo(kInf), hi(-kInf);
+      for (uint32_t s = i < n ? c.segment_first[i] : 0; i < n && s < c.segment_first[i + 1]; ++s) {
+        const glm::vec3 a = c.segment_start[s], b = a + c.segment_axis[s];
+        lo = glm::min(lo, glm::min(a, b));
+        hi = glm::max(hi, glm::max(a, b));
+      }
+      box[i] = lo.x, box[padded + i] = lo.y, box[2 * padded + i] = lo.z;
+      box[3 * padded + i] = hi.x, box[4 * padded + i] = hi.y, box[5 * padded + i] = hi.z;
+    }
+    const CandidateBoxes boxes{
+        box, box + padded, box + 2 * padded, box + 3 * padded, box + 4 * padded, box + 5 * padded, padded};
+    uint32_t* list = reinterpret_cast<uint32_t*>(box + 6 * padded);
+    if (has_avx512()) return avx512_range(positions, count, c, u, boxes, two, list, out);
+    return avx2_range(positions, count, c, u, boxes, two, list, out);
+  }
 #endif
   scalar_range(positions, count, c, u, two, out);
 }
