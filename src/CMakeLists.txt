@@ -121,7 +121,10 @@ add_library(rigscope_session STATIC
   session/rig_session.cpp
   session/rig_source.cpp
   session/size_limits.cpp
-  session/vertex_pick.cpp)
+  session/vertex_pick.cpp
+  session/weight_cache.cpp
+  session/weight_job.cpp
+  session/weight_set.cpp)
 target_link_libraries(rigscope_session PUBLIC rigscope_io rigscope_render Threads::Threads PRIVATE rigscope_warnings)
 target_compile_definitions(rigscope_session PRIVATE RIGSCOPE_IMPORT_HELPER_BUILD_PATH="$<TARGET_FILE:rigscope-import>")
 
@@ -164,6 +167,7 @@ add_library(rigscope_app STATIC
   app/inspect_command.cpp
   app/output_file.cpp
   app/pose_file.cpp
+  app/progress_line.cpp
   app/render_command.cpp
   app/rig_json.cpp
   app/shortcuts.cpp

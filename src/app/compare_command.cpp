@@ -1,4 +1,3 @@
-#include <chrono>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -6,9 +5,11 @@
 #include <nlohmann/json.hpp>
 
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
 #include "session/rig_source.h"
+#include "session/weight_set.h"
 
 namespace app {
 
@@ -124,15 +125,23 @@ int run_compare(const CompareArgs& args) {
   }
   const std::vector<std::vector<uint32_t>> distinct = rig::distinct_positions(r);
   std::vector<SchemeResult> results;
+  rig::SchemeScratch scratch;
   for (const rig::SchemeInfo& row : rig::schemes()) {
     if (all ? row.work == rig::SchemeWork::kFile : row.id != only) continue;
     SchemeResult s;
     s.row = &row;
-    std::vector<rig::VertexWeights> weights;
-    const auto start = std::chrono::steady_clock::now();
-    for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(row.id, m, candidates));
-    s.ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-    for (const rig::VertexWeights& w : weights) rig::accumulate(w, r.skeleton.joint_count(), &s.stats);
+    session::WeightKey key;
+    key.scheme = row.id;
+    key.candidates = args.candidates;
+    session::WeightSet set;
+    rig::SchemeProgress progress;
+    {
+      ProgressLine line(row.id, &progress);
+      session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
+    }
+    const std::vector<rig::VertexWeights>& weights = set.weights;
+    s.ms = set.report.compute_ms;
+    s.stats = set.report.stats;
     if (authored) {
       s.weights = rig::compare_weights(r, distinct, weights, file);
       s.deformation =

@@ -571,8 +571,8 @@ void update(Run& r) {
   // Nothing moves: wait for input (the timeout keeps a spinner or a message fresh) instead of
   // redrawing the same frame. Smoke and scripted runs (--frames) never wait.
   const bool idle = r.args.frames == 0 && r.initial_applied && !s.playback.playing() && !s.loader.busy() &&
-                    r.editor->input.size() == 0 && r.quiet_frames >= 3 && !ImGui::GetIO().WantTextInput &&
-                    r.script_next >= r.script.size();
+                    !s.session.computing() && r.editor->input.size() == 0 && r.quiet_frames >= 3 &&
+                    !ImGui::GetIO().WantTextInput && r.script_next >= r.script.size();
   r.waited = idle;
   if (idle) {
     glfwWaitEventsTimeout(0.5);
@@ -588,6 +588,7 @@ void update(Run& r) {
   r.previous_start = r.frame_start;
   r.quiet_frames = r.editor->input.size() > 0 ? 0 : r.quiet_frames + 1;
   take_loads(r);
+  session::poll_weights(&s);
   play_script(r);
   const double now = glfwGetTime();
   const float dt = r.args.fixed_step_s > 0.0f ? r.args.fixed_step_s : static_cast<float>(now - r.last);

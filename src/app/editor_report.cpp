@@ -72,10 +72,21 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
   }
   // The Weights panel's line: the current scheme against the authored weights, when known.
   json vs_authored;
-  const size_t current = static_cast<size_t>(s.session.scheme());
-  if (current < s.report.schemes.size() && s.report.schemes[current].vs_authored_known)
-    vs_authored = {{"mean_l1", s.report.schemes[current].vs_authored.mean_l1},
-                   {"dominant_agreement", s.report.schemes[current].vs_authored.dominant_agreement}};
+  if (const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
+      current && current->vs_authored_known)
+    vs_authored = {{"mean_l1", current->vs_authored.mean_l1},
+                   {"dominant_agreement", current->vs_authored.dominant_agreement}};
+  // The weight worker: what it computes, and what the cache holds for the loaded rig.
+  json cached = json::array();
+  for (const std::shared_ptr<const session::WeightSet>& set : s.session.cache().sets())
+    cached.push_back({{"scheme", rig::to_string(set->key.scheme)},
+                      {"candidates", set->key.candidates == rig::Candidates::kBones ? "bones" : "all"}});
+  const bool computing = s.session.computing();
+  json job = {{"running", computing ? json(rig::to_string(s.session.requested().scheme)) : json()},
+              {"fraction", s.session.computation_fraction()},
+              {"cancelled", s.session.cancelled_computations()},
+              {"cached", cached},
+              {"notes", s.session.weight_set().notes}};
   json report = {
       {"source", loaded ? s.session.rig().source : std::string()},
       {"frames", frames},
@@ -89,7 +100,12 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
                              : json()},
       {"overflow_x", overflow},
       {"joint_plots", plots},
-      {"weights_controls", {{"view_combo", rect(weights.view_combo)}, {"statistics", rect(weights.statistics)}}},
+      {"weights_controls",
+       {{"view_combo", rect(weights.view_combo)},
+        {"statistics", rect(weights.statistics)},
+        {"progress", rect(weights.progress)},
+        {"cancel", rect(weights.cancel)}}},
+      {"weights_job", job},
       {"pose_controls",
        {{"save", rect(ui::pose_controls_geometry().save)}, {"load", rect(ui::pose_controls_geometry().load)}}},
       {"pose_path", s.pose_path},

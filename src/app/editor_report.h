@@ -23,9 +23,15 @@ namespace app {
 //    "joint_plots": {CHANNEL: {"rect": [x, y, w, h], "time_axis": [x at 0 s, x at the clip's end],
 //                    "marker_y": y of the key markers}}   (the Joint panel's plots fully in view;
 //                    CHANNEL "translation", "rotation" or "scale"),
-//    "weights_controls": {"view_combo": [x, y, w, h], "statistics": [x, y, w, h]}
-//                        (where the Weights panel drew its view combo and statistics table; zeros
-//                        before it drew them),
+//    "weights_controls": {"view_combo", "statistics", "progress", "cancel": [x, y, w, h]}
+//                        (where the Weights panel drew its view combo, statistics table, and while
+//                        weights are computed on the worker its progress bar and cancel button;
+//                        zeros where it did not draw them in the last frame),
+//    "weights_job": {"running": SCHEME or null (computing on the worker), "fraction": 0..1,
+//                    "cancelled": computations cancelled so far,
+//                    "cached": [{"scheme", "candidates": "bones" or "all"}...] (the weights
+//                    computed for the loaded rig, first computed first), "notes": the shown
+//                    weights' notes or ""},
 //    "selected_joint": NAME or null, "picked": {"mesh", "vertex"} or null,
 //    "time_s", "playing", "clip", "scheme", "view", "skinning", "show_help",
 //    "camera": {"yaw", "pitch", "distance"},

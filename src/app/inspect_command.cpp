@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/progress_line.h"
 #include "app/rig_json.h"
 #include "session/inspect_report.h"
 #include "session/rig_source.h"
@@ -26,7 +27,14 @@ int fail(const std::string& message) {
 int run_inspect(const InspectArgs& args) {
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
-  const InspectReport report = make_inspect_report(*loaded.rig, args.candidates);
+  // Every scheme, as the report lists them; a slow one with its progress line on a terminal.
+  InspectReport report = make_inspect_report(*loaded.rig, args.candidates, false);
+  const std::shared_ptr<const session::AuthoredReference> reference = session::make_authored_reference(*loaded.rig);
+  for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    rig::SchemeProgress progress;
+    ProgressLine line(scheme.id, &progress);
+    session::compute_scheme_report(&report, scheme.id, reference.get(), &progress);
+  }
   if (args.json) {
     // Names that are not UTF-8 (some files carry Latin-1) print as U+FFFD instead of throwing.
     std::cout << to_json(report).dump(2, ' ', false, nlohmann::json::error_handler_t::replace) << "\n";

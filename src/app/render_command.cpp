@@ -5,6 +5,7 @@
 #include "app/gl_context.h"
 #include "app/output_file.h"
 #include "app/pose_file.h"
+#include "app/progress_line.h"
 #include "render/offscreen.h"
 #include "render/orbit_camera.h"
 #include "render/scene_renderer.h"
@@ -39,12 +40,17 @@ std::string prepare_session(const RenderArgs& args, RigSession* session, int* jo
   if (args.animation_index_set && (args.animation_index < 0 || args.animation_index >= clip_count))
     return "animation index " + std::to_string(args.animation_index) + " is out of range: '" + args.source + "' has " +
            rig::counted(static_cast<size_t>(clip_count), "clip", "clips");
+  // Recorded before the load, computed once by reset (with a progress line for a slow scheme).
   session->set_scheme(args.scheme);
   session->set_candidates(args.candidates);
   session->set_view_mode(args.view);
   session->set_dark_zero_weight(args.dark_zero);
   session->set_skinning_method(args.skinning);
-  session->reset(std::move(*loaded.rig));
+  {
+    rig::SchemeProgress progress;
+    ProgressLine line(args.scheme, &progress);
+    session->reset(std::move(*loaded.rig), RigSession::Compute::kNow, &progress);
+  }
   session->set_heatmap_joint(*joint);
   if (!args.pose.empty())
     if (const std::string error = apply_pose_file(args.pose, session); !error.empty()) return error;

@@ -2,8 +2,10 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "app/progress_line.h"
 #include "app/rig_json.h"
 #include "session/rig_source.h"
+#include "session/weight_set.h"
 
 namespace app {
 
@@ -16,10 +18,17 @@ int run_weights(const WeightsArgs& args) {
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
   const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
-  std::vector<rig::VertexWeights> weights;
-  weights.reserve(r.meshes.size());
-  for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(args.scheme, m, candidates));
-  std::string text = weights_json_text(r, args.scheme, args.candidates, weights);
+  session::WeightKey key;
+  key.scheme = args.scheme;
+  key.candidates = args.candidates;
+  session::WeightSet set;
+  rig::SchemeScratch scratch;
+  rig::SchemeProgress progress;
+  {
+    ProgressLine line(args.scheme, &progress);
+    session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
+  }
+  std::string text = weights_json_text(r, args.scheme, args.candidates, set.weights);
   text += '\n';
   if (const std::string error = write_output(args.output, text, r.source_files); !error.empty()) return fail(error);
   return kExitOk;

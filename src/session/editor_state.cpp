@@ -18,9 +18,8 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
     s->status = s->session.loaded() ? "kept the current model, '" + s->session.rig().source + "'" : std::string();
     return;
   }
-  s->session.reset(std::move(*result.rig));
+  s->session.reset(std::move(*result.rig), RigSession::Compute::kAuto);
   select_joint(s, -1);
-  s->report = make_inspect_report(s->session.rig(), s->session.candidates());
   s->playback = Playback{};
   s->picked = PickedVertex{};
   s->curves_joint = s->curves_clip = -2;
@@ -62,24 +61,57 @@ void toggle_authored(EditorState* s) {
   }
 }
 
-void switch_scheme(EditorState* s, rig::Scheme scheme) {
-  if (rig::scheme_info(scheme).work != rig::SchemeWork::kFile) s->last_computed = scheme;
-  const double ms = s->session.set_scheme(scheme);
+namespace {
+
+// The new weights are shown: what derives from them, and the status line.
+void weights_shown(EditorState* s) {
+  const rig::Scheme scheme = s->session.scheme();
   char buf[96];
   if (rig::scheme_info(scheme).work == rig::SchemeWork::kFile)
     std::snprintf(buf, sizeof buf, "%s weights (from the file)", rig::to_string(scheme));
   else
-    std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme), ms);
+    std::snprintf(buf, sizeof buf, "%s weights computed in %.3f ms", rig::to_string(scheme),
+                  s->session.last_compute_ms());
   s->status = buf;
   refresh_weighted_vertices(s);
   if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
 }
 
+// After a switch: shown now, or being computed.
+void switched(EditorState* s, bool shown) {
+  if (shown) {
+    weights_shown(s);
+  } else if (s->session.computing()) {
+    s->status = std::string("computing ") + rig::to_string(s->session.requested().scheme) + " weights";
+  }
+}
+
+}  // namespace
+
+void switch_scheme(EditorState* s, rig::Scheme scheme) {
+  if (rig::scheme_info(scheme).work != rig::SchemeWork::kFile) s->last_computed = scheme;
+  switched(s, s->session.set_scheme(scheme, RigSession::Compute::kAuto));
+}
+
 void switch_candidates(EditorState* s, rig::Candidates candidates) {
-  s->session.set_candidates(candidates);
-  s->report = make_inspect_report(s->session.rig(), s->session.candidates());
-  refresh_weighted_vertices(s);
-  if (s->picked.mesh >= 0) pick_vertex(s, s->picked.mesh, s->picked.vertex);
+  switched(s, s->session.set_candidates(candidates, RigSession::Compute::kAuto));
+}
+
+void poll_weights(EditorState* s) {
+  const bool was_computing = s->session.computing();
+  if (s->session.poll()) {
+    weights_shown(s);
+  } else if (was_computing && !s->session.computing() && !s->session.computation_error().empty()) {
+    s->error = s->session.computation_error();
+  }
+}
+
+void cancel_weights(EditorState* s) {
+  if (!s->session.computing()) return;
+  const rig::Scheme pending = s->session.requested().scheme;
+  s->session.cancel_computation();
+  s->status = std::string("cancelled the ") + rig::to_string(pending) + " weights; showing " +
+              rig::to_string(s->session.scheme());
 }
 
 void refresh_weighted_vertices(EditorState* s) {
@@ -148,8 +180,8 @@ void pick_vertex(EditorState* s, int mesh, int vertex) {
                                        &single)) {
       w = &single;
       v = 0;
-    } else if (scheme.id == s->session.scheme()) {
-      w = &s->session.weights()[static_cast<size_t>(mesh)];
+    } else if (const WeightSet* set = s->session.cached(scheme.id)) {
+      w = &set->weights[static_cast<size_t>(mesh)];
     }
     if (!w) continue;
     const size_t k = static_cast<size_t>(scheme.id);

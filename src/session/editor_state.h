@@ -10,7 +10,6 @@
 #include "render/orbit_camera.h"
 #include "rig/clip.h"
 #include "session/async_loader.h"
-#include "session/inspect_report.h"
 #include "session/joint_rows.h"
 #include "session/playback.h"
 #include "session/rig_session.h"
@@ -30,15 +29,16 @@ struct PickedVertex {
   int mesh = -1;
   int vertex = -1;
   glm::vec3 bind_position{0.0f};
-  // Whether each scheme's weights are known for the vertex: a global solve's only while it is
-  // the session's scheme (it cannot be computed for one vertex alone).
+  // Whether each scheme's weights are known for the vertex: a global solve's only once computed
+  // for the candidates and settings shown (it cannot be computed for one vertex alone).
   std::array<bool, rig::kSchemeCount> known{};
   std::vector<Row> rows;
 };
 
 struct EditorState {
+  // The rig and its weights; every scheme's statistics, computed when the scheme is first shown,
+  // are in its cache (RigSession::scheme_report).
   RigSession session;
-  InspectReport report;  // statistics of every scheme of the table, for the Weights panel
   Playback playback;
   render::OrbitCamera camera;
 
@@ -94,7 +94,8 @@ struct EditorState {
 };
 
 // Applies a finished load: on success the new rig replaces the old (selection, playback and
-// picking reset, camera reframed, scheme statistics recomputed); on failure the old rig stays,
+// picking reset, camera reframed, the weight cache cleared and the current scheme computed, on
+// the worker when it is slow); on failure the old rig stays,
 // `error` says why ("cannot load 'SOURCE': REASON") and `status` names the model kept, or is
 // empty when there is none (the Scene panel then says that no model is loaded). Allocates;
 // called once per load.
@@ -117,16 +118,26 @@ void toggle_authored(EditorState* state);
 // selection; an index outside the loaded rig, or any index while no rig is loaded, clears it too.
 void select_joint(EditorState* state, int joint);
 
-// Switches the scheme and refreshes what derives from the weights (the picked vertex's weights
-// and deforming_rows; the session recounts its weighted vertices). `status` says how long a computed scheme took
-// ("nearest weights computed in 0.204 ms"), or that the file's weights are shown ("authored weights (from the file)"):
-// those are copied, not computed.
+// Switches the scheme: weights computed before (the session's cache) or of a fast scheme are
+// shown at once, a slow scheme's are computed on the worker while the current ones stay
+// (RigSession::Compute::kAuto; poll_weights shows them when done). When shown, what derives from
+// the weights is refreshed (the picked vertex's weights and deforming_rows; the session recounts
+// its weighted vertices) and `status` says how long a computed scheme took ("nearest weights
+// computed in 0.204 ms", also when taken from the cache) or that the file's weights are shown
+// ("authored weights (from the file)"): those are copied, not computed. While computing it says
+// "computing heat weights".
 void switch_scheme(EditorState* state, rig::Scheme scheme);
 
-// Switches which joints the computed schemes may bind to, and refreshes what derives from it at
-// once: the weights and colours (through the session), the inspect report, the picked vertex's
-// per-scheme weights and deforming_rows.
+// Switches which joints the computed schemes may bind to, like switch_scheme.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
+
+// Once a frame: when the worker has finished the pending weights, shows them and refreshes what
+// derives from them as switch_scheme does. Allocates nothing when nothing finished.
+void poll_weights(EditorState* state);
+
+// Cancels the pending computation: the weights, scheme and candidates shown stay; `status` says
+// so. Nothing when none is pending.
+void cancel_weights(EditorState* state);
 
 // Rebuilds deforming_rows from the session's weighted-vertex counts (empty without a rig).
 // Allocates only to grow; apply_load_result, switch_scheme and switch_candidates call it.
@@ -151,7 +162,8 @@ void jump_to_key(EditorState* state, int direction);
 
 // Picks vertex `vertex` of mesh `mesh` and gathers its weights under every scheme of the table:
 // the file's, a per-vertex scheme's computed for the vertex alone, a global solve's from the
-// session's weights when it is the current scheme (else not known). Allocates; called per click.
+// session's cache when it has been computed for the candidates and settings shown (else not
+// known). Allocates; called per click.
 void pick_vertex(EditorState* state, int mesh, int vertex);
 
 // Refreshes `curves` for the selected joint and current clip if either changed: translation in

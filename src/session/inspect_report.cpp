@@ -3,46 +3,43 @@
 #include "rig/plural.h"
 #include "session/missing_parts.h"
 
-#include <chrono>
 #include <cstdio>
+#include <memory>
 #include <sstream>
 
 namespace session {
 
-InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates) {
+InspectReport make_inspect_report(const rig::Rig& r, rig::Candidates candidates, bool schemes) {
   InspectReport report;
   report.rig = &r;
   report.candidates = candidates;
   const rig::CandidateSet set = rig::make_candidates(r.skeleton, candidates);
   report.candidate_count = r.skeleton.joint_count() > 0 ? set.joints.size() : 0;
-  const int joints = r.skeleton.joint_count();
-  const bool authored = report.has_authored_weights = rig::has_authored_weights(r);
-  std::vector<std::vector<uint32_t>> positions;
-  std::vector<rig::VertexWeights> file;
-  if (authored) {
-    positions = rig::distinct_positions(r);
-    for (const rig::Mesh& m : r.meshes) file.push_back(m.authored);
-  }
+  report.has_authored_weights = rig::has_authored_weights(r);
   for (const rig::SchemeInfo& scheme : rig::schemes()) {
     SchemeReport s;
     s.scheme = scheme.id;
-    if (scheme.work == rig::SchemeWork::kFile) {
-      for (const rig::Mesh& m : r.meshes) rig::accumulate(m.authored, joints, &s.stats);
-    } else {
-      const auto start = std::chrono::steady_clock::now();
-      std::vector<rig::VertexWeights> weights;
-      weights.reserve(r.meshes.size());
-      for (const rig::Mesh& m : r.meshes) weights.push_back(rig::compute_weights(scheme.id, m, set));
-      s.compute_ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-      for (const rig::VertexWeights& w : weights) rig::accumulate(w, joints, &s.stats);
-      if (authored) {
-        s.vs_authored = rig::compare_weights(r, positions, weights, file);
-        s.vs_authored_known = true;
-      }
-    }
-    report.schemes.push_back(std::move(s));
+    report.schemes.push_back(s);
   }
+  if (!schemes) return report;
+  const std::shared_ptr<const AuthoredReference> reference = make_authored_reference(r);
+  for (const rig::SchemeInfo& scheme : rig::schemes())
+    compute_scheme_report(&report, scheme.id, reference.get(), nullptr);
   return report;
+}
+
+bool compute_scheme_report(InspectReport* report, rig::Scheme scheme, const AuthoredReference* reference,
+                           rig::SchemeProgress* progress) {
+  const rig::Rig& r = *report->rig;
+  const rig::CandidateSet set = rig::make_candidates(r.skeleton, report->candidates);
+  WeightKey key;
+  key.scheme = scheme;
+  key.candidates = report->candidates;
+  rig::SchemeScratch scratch;
+  WeightSet weights;
+  if (!compute_weight_set(WeightInputs::of(r, set, reference), key, &scratch, progress, &weights)) return false;
+  report->schemes[static_cast<size_t>(scheme)] = weights.report;
+  return true;
 }
 
 namespace {

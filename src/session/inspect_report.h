@@ -9,18 +9,9 @@
 #include "rig/schemes.h"
 #include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
+#include "session/weight_set.h"
 
 namespace session {
-
-// Statistics of one weighting scheme over every mesh of the rig.
-struct SchemeReport {
-  rig::Scheme scheme;
-  rig::WeightStats stats;
-  double compute_ms = 0.0;  // wall time to compute the weights of every mesh (0 for the file's)
-  // Against the file's authored weights (rig/weight_compare.h), when it has any (vs_authored_known).
-  bool vs_authored_known = false;
-  rig::WeightDifference vs_authored;
-};
 
 struct InspectReport {
   const rig::Rig* rig = nullptr;
@@ -30,9 +21,16 @@ struct InspectReport {
   std::vector<SchemeReport> schemes;  // one per row of rig::schemes(), in table order
 };
 
-// Computes every scheme's weights over `candidates` and their statistics. `rig` must outlive
-// the report.
-InspectReport make_inspect_report(const rig::Rig& rig, rig::Candidates candidates);
+// Computes every scheme's weights over `candidates` and their statistics (compute_weight_set).
+// `rig` must outlive the report. With `schemes` false, computes none: every row has computed
+// false, for the caller to fill with compute_scheme_report.
+InspectReport make_inspect_report(const rig::Rig& rig, rig::Candidates candidates, bool schemes = true);
+
+// Computes `scheme`'s row of `report` (made by make_inspect_report for its rig and candidates)
+// with `reference` (make_authored_reference of the rig, null without authored weights) and
+// `progress` (null: none). Returns false, leaving the row as it was, when progress cancelled it.
+bool compute_scheme_report(InspectReport* report, rig::Scheme scheme, const AuthoredReference* reference,
+                           rig::SchemeProgress* progress);
 
 // Writes the report for a person: one section per topic, the joint tree indented by depth.
 std::string format_text(const InspectReport& report);

@@ -1,7 +1,6 @@
 #include "session/rig_session.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 
 #include "render/region_colors.h"
@@ -11,81 +10,167 @@
 
 namespace session {
 
-void RigSession::reset(rig::Rig r) {
-  rig_ = std::move(r);
+void RigSession::reset(rig::Rig r, Compute compute, rig::SchemeProgress* progress) {
+  cancel_job();
+  cache_.clear();
+  error_.clear();
+  rig_ = std::make_shared<const rig::Rig>(std::move(r));
+  const rig::Rig& rig = *rig_;
   loaded_ = true;
-  candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
-  deforming_ = rig::deforming_joints(rig_);
-  hand_posed_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), 0);
-  hand_rotations_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), glm::quat(1, 0, 0, 0));
+  reference_ = make_authored_reference(rig);
+  deforming_ = rig::deforming_joints(rig);
+  hand_posed_.assign(static_cast<size_t>(rig.skeleton.joint_count()), 0);
+  hand_rotations_.assign(static_cast<size_t>(rig.skeleton.joint_count()), glm::quat(1, 0, 0, 0));
   hand_count_ = 0;
-  if (heatmap_joint_ >= rig_.skeleton.joint_count()) heatmap_joint_ = -1;
-  weighted_counts_.assign(static_cast<size_t>(rig_.skeleton.joint_count()), 0);
-  clip_ = rig_.clips.empty() ? -1 : 0;
-  pose_.reset(rig_.skeleton, current_clip());
-  weights_.assign(rig_.meshes.size(), rig::VertexWeights{});
-  packed_.assign(rig_.meshes.size(), rig::PackedWeights{});
-  colors_.assign(rig_.meshes.size(), {});
+  if (heatmap_joint_ >= rig.skeleton.joint_count()) heatmap_joint_ = -1;
+  clip_ = rig.clips.empty() ? -1 : 0;
+  pose_.reset(rig.skeleton, current_clip());
+  colors_.assign(rig.meshes.size(), {});
   four_motion_.clear();
   need_four_motion();
-  recompute_weights();
-}
-
-double RigSession::set_scheme(rig::Scheme scheme) {
-  scheme_ = scheme;
-  if (loaded_) recompute_weights();
-  return last_compute_ms_;
-}
-
-double RigSession::set_candidates(rig::Candidates candidates) {
-  candidates_ = candidates;
-  if (loaded_) {
-    candidate_set_ = rig::make_candidates(rig_.skeleton, candidates_);
-    recompute_weights();
+  const WeightKey wanted = requested_;
+  // Something is shown from the start: the file's weights while the wanted ones are computed on
+  // the worker, or when `progress` cancels computing them here.
+  WeightKey file = wanted;
+  file.scheme = rig::Scheme::kAuthored;
+  const bool later = compute == Compute::kAuto && for_worker(wanted);
+  if (later || wanted.scheme == rig::Scheme::kAuthored || !request(wanted, compute, progress)) {
+    request(file, Compute::kNow, nullptr);
+    if (later) request(wanted, compute, nullptr);
   }
-  return last_compute_ms_;
 }
 
-void RigSession::recompute_weights() {
-  const auto start = std::chrono::steady_clock::now();
-  for (size_t m = 0; m < rig_.meshes.size(); ++m)
-    rig::compute_weights(scheme_, rig_.meshes[m], candidate_set_, &scratch_, &weights_[m]);
-  last_compute_ms_ = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - start).count();
-  for (size_t m = 0; m < rig_.meshes.size(); ++m) rig::pack_weights(weights_[m], &packed_[m]);
-  count_weighted_vertices();
-  render::region_colors(rig_, weights_, &joint_colors_);
+bool RigSession::set_scheme(rig::Scheme scheme, Compute compute, rig::SchemeProgress* progress) {
+  WeightKey key = requested_;
+  key.scheme = scheme;
+  return request(key, compute, progress);
+}
+
+bool RigSession::set_candidates(rig::Candidates candidates, Compute compute, rig::SchemeProgress* progress) {
+  WeightKey key = requested_;
+  key.candidates = candidates;
+  return request(key, compute, progress);
+}
+
+bool RigSession::set_settings(const rig::SchemeSettings& settings, Compute compute, rig::SchemeProgress* progress) {
+  WeightKey key = requested_;
+  key.settings = rig::clamped(settings);
+  return request(key, compute, progress);
+}
+
+bool RigSession::for_worker(const WeightKey& key) const {
+  const rig::SchemeInfo& info = rig::scheme_info(key.scheme);
+  if (info.work == rig::SchemeWork::kFile) return false;  // a copy
+  return info.slow || rig_->vertex_count() > background_vertices_;
+}
+
+bool RigSession::request(const WeightKey& key, Compute compute, rig::SchemeProgress* progress) {
+  requested_ = key;
+  if (!loaded_) {
+    shown_key_ = key;
+    return true;
+  }
+  if (const std::shared_ptr<const WeightSet>* hit = cache_.find(key)) {
+    cancel_job();
+    adopt(*hit, key);
+    return true;
+  }
+  const rig::CandidateSet candidates = rig::make_candidates(rig_->skeleton, key.candidates);
+  if (compute == Compute::kAuto && for_worker(key)) {
+    if (!job_) job_ = std::make_unique<WeightJob>();
+    if (job_->busy()) ++cancelled_;
+    // Everything the worker reads is its own or shared and immutable: the rig, the reference, a
+    // copy of the candidates. A load or a switch meanwhile replaces the session's, never these.
+    job_->start(key, [rig = rig_, reference = reference_, candidates, key](rig::SchemeScratch* scratch,
+                                                                           rig::SchemeProgress* job_progress) {
+      auto set = std::make_shared<WeightSet>();
+      const WeightInputs in = WeightInputs::of(*rig, candidates, reference.get());
+      std::shared_ptr<const WeightSet> done;
+      if (compute_weight_set(in, key, scratch, job_progress, set.get())) done = std::move(set);
+      return done;
+    });
+    return false;
+  }
+  cancel_job();
+  auto set = std::make_shared<WeightSet>();
+  if (!compute_weight_set(WeightInputs::of(*rig_, candidates, reference_.get()), key, &scratch_, progress, set.get())) {
+    requested_ = shown_key_;
+    ++cancelled_;
+    return false;
+  }
+  cache_.insert(set);
+  adopt(std::move(set), key);
+  return true;
+}
+
+void RigSession::adopt(std::shared_ptr<const WeightSet> set, const WeightKey& key) {
+  shown_ = std::move(set);
+  shown_key_ = key;
+  requested_ = key;
+  candidate_set_ = rig::make_candidates(rig_->skeleton, key.candidates);
+  render::region_colors(*rig_, shown_->weights, &joint_colors_);
   ++weights_version_;
   recolor();
 }
 
-void RigSession::need_four_motion() {
-  if (color_options_.mode == render::ViewMode::kFourInfluences && four_motion_.empty())
-    four_motion_ = rig::four_influence_motion(rig_);
+bool RigSession::poll() {
+  if (!job_ || !job_->busy()) return false;
+  std::shared_ptr<const WeightSet> set;
+  if (!job_->poll(&set)) return false;
+  if (!set) {
+    error_ = std::string("computing the ") + rig::scheme_info(requested_.scheme).label +
+             " weights needs more memory than is available";
+    requested_ = shown_key_;
+    return false;
+  }
+  const WeightKey key = job_->key();
+  cache_.insert(set);
+  adopt(std::move(set), key);
+  return true;
 }
 
-void RigSession::count_weighted_vertices() {
-  std::fill(weighted_counts_.begin(), weighted_counts_.end(), 0u);
-  for (const rig::VertexWeights& w : weights_) rig::count_weighted_vertices(w, &weighted_counts_);
+void RigSession::cancel_job() {
+  if (!job_ || !job_->busy()) return;
+  job_->cancel();
+  ++cancelled_;
+  requested_ = shown_key_;
+}
+
+void RigSession::cancel_computation() {
+  cancel_job();
+}
+
+const WeightSet* RigSession::cached(rig::Scheme scheme) const {
+  WeightKey key = shown_key_;
+  key.scheme = scheme;
+  const std::shared_ptr<const WeightSet>* hit = cache_.find(key);
+  return hit ? hit->get() : nullptr;
+}
+
+void RigSession::need_four_motion() {
+  if (color_options_.mode == render::ViewMode::kFourInfluences && four_motion_.empty())
+    four_motion_ = rig::four_influence_motion(*rig_);
 }
 
 void RigSession::recolor() {
   int painted = heatmap_joint_;
   if (painted < 0) {
+    const std::vector<uint32_t>& counts = shown_->weighted_counts;
     uint32_t most = 0;
-    for (size_t j = 0; j < weighted_counts_.size(); ++j) {
-      if (weighted_counts_[j] > most) {
-        most = weighted_counts_[j];
+    for (size_t j = 0; j < counts.size(); ++j) {
+      if (counts[j] > most) {
+        most = counts[j];
         painted = static_cast<int>(j);
       }
     }
   }
   color_options_.selected_joint = painted;
   color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
-  for (size_t m = 0; m < rig_.meshes.size(); ++m) {
-    color_options_.material = glm::vec3(rig_.meshes[m].color);
-    color_options_.reference = &rig_.meshes[m].authored;
+  for (size_t m = 0; m < rig_->meshes.size(); ++m) {
+    color_options_.material = glm::vec3(rig_->meshes[m].color);
+    color_options_.reference = &rig_->meshes[m].authored;
     color_options_.motion = m < four_motion_.size() ? four_motion_[m].data() : nullptr;
-    render::vertex_colors(weights_[m], color_options_, &colors_[m]);
+    render::vertex_colors(shown_->weights[m], color_options_, &colors_[m]);
   }
   ++colors_version_;
 }
@@ -97,12 +182,12 @@ void RigSession::set_view_mode(render::ViewMode mode) {
 }
 
 void RigSession::set_heatmap_joint(int joint) {
-  heatmap_joint_ = (loaded_ && joint >= 0 && joint < rig_.skeleton.joint_count()) ? joint : -1;
+  heatmap_joint_ = (loaded_ && joint >= 0 && joint < rig_->skeleton.joint_count()) ? joint : -1;
   if (loaded_) recolor();
 }
 
 void RigSession::set_highlight_joint(int joint) {
-  if (!loaded_ || joint >= rig_.skeleton.joint_count()) joint = -1;
+  if (!loaded_ || joint >= rig_->skeleton.joint_count()) joint = -1;
   if (joint < -1) joint = -1;
   if (joint == color_options_.highlight_joint) return;
   color_options_.highlight_joint = joint;
@@ -115,15 +200,15 @@ void RigSession::set_dark_zero_weight(bool dark) {
 }
 
 void RigSession::set_clip(int clip) {
-  clip_ = (clip >= 0 && clip < static_cast<int>(rig_.clips.size())) ? clip : -1;
-  pose_.reset(rig_.skeleton, current_clip());
+  clip_ = (clip >= 0 && clip < static_cast<int>(rig_->clips.size())) ? clip : -1;
+  pose_.reset(rig_->skeleton, current_clip());
 }
 
 bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const {
-  if (!loaded_ || mesh >= rig_.meshes.size()) return false;
-  const rig::Mesh& m = rig_.meshes[mesh];
+  if (!loaded_ || mesh >= rig_->meshes.size()) return false;
+  const rig::Mesh& m = rig_->meshes[mesh];
   rig::skinning_method_info(skinning_method_)
-      .skin(pose_.skinning().data(), packed_[mesh], m.positions.data(), out_normals ? m.normals.data() : nullptr,
+      .skin(pose_.skinning().data(), shown_->packed[mesh], m.positions.data(), out_normals ? m.normals.data() : nullptr,
             m.vertex_count(), out_positions, out_normals);
   return true;
 }
@@ -131,19 +216,19 @@ bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out
 bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
   bool ok = true;
   if (bind_pose) {
-    pose_.evaluate_bind(rig_.skeleton);
+    pose_.evaluate_bind(rig_->skeleton);
     return true;  // the bind pose is the file's, never posed by hand
   }
   if (const rig::Clip* c = current_clip()) {
-    if (!pose_.evaluate(rig_.skeleton, *c, time_s, loop)) {
+    if (!pose_.evaluate(rig_->skeleton, *c, time_s, loop)) {
       // Not a stale frame: a pose that is known, if not the one asked for.
-      pose_.evaluate_rest(rig_.skeleton);
+      pose_.evaluate_rest(rig_->skeleton);
       ok = false;
     }
   } else {
-    pose_.evaluate_rest(rig_.skeleton);
+    pose_.evaluate_rest(rig_->skeleton);
   }
-  if (hand_count_ > 0) pose_.apply_hand_rotations(rig_.skeleton, hand_posed_.data(), hand_rotations_.data());
+  if (hand_count_ > 0) pose_.apply_hand_rotations(rig_->skeleton, hand_posed_.data(), hand_rotations_.data());
   return ok;
 }
 

@@ -1,10 +1,14 @@
 #pragma once
 // The loaded rig and everything derived from it for display: the weights of the chosen scheme,
-// their packed GPU form, per-vertex colours for the view mode and the pose. Shared by the editor
+// their packed GPU form, per-vertex colours for the view mode and the pose; the weights computed
+// so far (a cache per scheme, candidates and settings) and the computation running on the
+// worker for a slow scheme. Shared by the editor
 // and the headless renderer; no GL, so it is tested without a window. What the user selected is
 // editor state (session::EditorState); the session only knows which joint the heatmap paints.
 
 #include <cstdint>
+#include <memory>
+#include <string>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -15,27 +19,92 @@
 #include "rig/rig.h"
 #include "rig/schemes.h"
 #include "rig/skinning_methods.h"
+#include "session/weight_cache.h"
+#include "session/weight_job.h"
+#include "session/weight_set.h"
 
 namespace session {
 
 class RigSession {
  public:
-  // Takes the rig, computes the current scheme's weights and colours and sizes every buffer.
-  // Allocates; so do set_scheme / set_candidates, which recompute weights, and set_clip, which
-  // resizes the pose's sampling cache. Nothing else does.
-  void reset(rig::Rig rig);
-  bool loaded() const { return loaded_; }
-  const rig::Rig& rig() const { return rig_; }
+  // How a switch computes weights that are not in the cache.
+  enum class Compute : uint8_t {
+    kNow,   // on the calling thread before returning (the command line, tests)
+    kAuto,  // the editor: a slow scheme (rig::SchemeInfo::slow), or any scheme on a rig of more
+            // than background_vertex_limit() vertices, goes to the worker (session/weight_job.h);
+            // the weights shown stay until poll() adopts the new ones
+  };
 
-  // Switches the weighting scheme and recomputes every mesh's weights, packed weights and
-  // colours at once. Returns the time the scheme's computation took in milliseconds.
-  double set_scheme(rig::Scheme scheme);
-  // Switches the candidate joints of the computed schemes (recomputes like set_scheme).
-  double set_candidates(rig::Candidates candidates);
-  rig::Scheme scheme() const { return scheme_; }
-  rig::Candidates candidates() const { return candidates_; }
+  // Takes the rig (a running computation is cancelled; the cache is cleared), finds what the
+  // comparison with its authored weights reads, computes the requested weights and colours and
+  // sizes every buffer. With Compute::kAuto a scheme for the worker starts there and the file's
+  // weights are shown meanwhile. `progress` (null: none) reports a kNow computation and may
+  // cancel it (the file's weights are then shown). Allocates; so do the switches below when they
+  // compute, and set_clip, which resizes the pose's sampling cache. Nothing else does.
+  void reset(rig::Rig rig, Compute compute = Compute::kNow, rig::SchemeProgress* progress = nullptr);
+  bool loaded() const { return loaded_; }
+  const rig::Rig& rig() const { return *rig_; }
+  // The rig, shared: a computation on the worker holds it until it returns, so a load never
+  // waits for one.
+  const std::shared_ptr<const rig::Rig>& shared_rig() const { return rig_; }
+
+  // Switches the weighting scheme, the candidate joints of the computed schemes, or the solving
+  // schemes' settings: weights computed before for the new (scheme, candidates, settings) are
+  // shown at once from the cache, else computed as `compute` says (with `progress` as in
+  // reset()). Returns true when the new weights are shown on return; false when they are being
+  // computed on the worker (computing()), or `progress` cancelled them (the weights shown stay).
+  // A switch cancels a computation still running for another key. Before a load it only records
+  // the choice, which reset() computes.
+  bool set_scheme(rig::Scheme scheme, Compute compute = Compute::kNow, rig::SchemeProgress* progress = nullptr);
+  bool set_candidates(rig::Candidates candidates, Compute compute = Compute::kNow,
+                      rig::SchemeProgress* progress = nullptr);
+  bool set_settings(const rig::SchemeSettings& settings, Compute compute = Compute::kNow,
+                    rig::SchemeProgress* progress = nullptr);
+  // What the weights shown were computed with (the pending computation's key is requested()).
+  rig::Scheme scheme() const { return shown_key_.scheme; }
+  rig::Candidates candidates() const { return shown_key_.candidates; }
+  const rig::SchemeSettings& settings() const { return shown_key_.settings; }
   const rig::CandidateSet& candidate_set() const { return candidate_set_; }
-  double last_compute_ms() const { return last_compute_ms_; }
+  // The computation of the weights shown, in milliseconds (0 for the file's; from the cache:
+  // what it took when it was computed).
+  double last_compute_ms() const { return shown_->report.compute_ms; }
+
+  // The computation on the worker. poll() is called once a frame: when the pending computation
+  // has finished it is cached and shown (packed, recoloured) and poll returns true; otherwise it
+  // returns false at once, allocating nothing. cancel_computation() drops it: the weights,
+  // scheme and candidates shown stay. A computation that runs out of memory ends like a cancel,
+  // with computation_error() saying so.
+  bool poll();
+  void cancel_computation();
+  bool computing() const { return job_ && job_->busy(); }
+  // The (scheme, candidates, settings) last asked for: the pending computation's while
+  // computing(), else the shown weights'.
+  const WeightKey& requested() const { return requested_; }
+  // The pending computation's fraction done, 0..1 (0 when none).
+  float computation_fraction() const { return computing() ? job_->fraction() : 0.0f; }
+  // How many computations were cancelled (by cancel_computation, a switch or a load) since the
+  // session was made, and the last failure ("" when none since the last load).
+  int cancelled_computations() const { return cancelled_; }
+  const std::string& computation_error() const { return error_; }
+  // Computations of more vertices than this go to the worker under Compute::kAuto even for a
+  // fast scheme (default kDefaultBackgroundVertices, where the per-vertex schemes take about a
+  // frame); 0 sends every computation there.
+  static constexpr size_t kDefaultBackgroundVertices = 200000;
+  void set_background_vertex_limit(size_t vertices) { background_vertices_ = vertices; }
+  size_t background_vertex_limit() const { return background_vertices_; }
+
+  // The finished computations of the loaded rig (cleared by reset()), the one shown, and the one
+  // of `scheme` under the candidates and settings shown (null when not computed yet): what the
+  // Weights panel's statistics and the picked vertex's rows read.
+  const WeightCache& cache() const { return cache_; }
+  const WeightSet& weight_set() const { return *shown_; }
+  const WeightSet* cached(rig::Scheme scheme) const;
+  const SchemeReport* scheme_report(rig::Scheme scheme) const {
+    const WeightSet* set = cached(scheme);
+    return set ? &set->report : nullptr;
+  }
+  // Whether the loaded rig has weights of its own (rig::has_authored_weights), found by reset().
+  bool has_authored_weights() const { return reference_ != nullptr; }
 
   // View mode, the joint whose weights the heatmap paints and the heatmap's zero-weight toggle;
   // each recolours the meshes. The heatmap joint is a joint index, or -1 for none chosen: the
@@ -62,7 +131,7 @@ class RigSession {
   const std::vector<glm::u8vec4>& joint_colors() const { return joint_colors_; }
   // Per joint, how many vertices (over every mesh) it weights with a positive weight under the
   // current scheme; refreshed with the weights.
-  const std::vector<uint32_t>& weighted_vertex_counts() const { return weighted_counts_; }
+  const std::vector<uint32_t>& weighted_vertex_counts() const { return shown_->weighted_counts; }
   bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
 
   // The skinning method the renderer draws with and skin_mesh uses (a row of
@@ -92,7 +161,7 @@ class RigSession {
   // Chooses the clip to play (-1 or out of range: none, the rest pose) and resets its cursor.
   void set_clip(int clip);
   int clip() const { return clip_; }
-  const rig::Clip* current_clip() const { return clip_ >= 0 ? &rig_.clips[static_cast<size_t>(clip_)] : nullptr; }
+  const rig::Clip* current_clip() const { return clip_ >= 0 ? &rig_->clips[static_cast<size_t>(clip_)] : nullptr; }
   // Poses the rig: the bind pose, or the current clip at time_s in seconds (looped or clamped),
   // or the rest pose when there is no clip, and returns true. Returns false, leaving the rest
   // pose, only if the pose refused the clip as not the one it was reset for, which reset() and
@@ -104,22 +173,34 @@ class RigSession {
   const std::vector<uint8_t>& deforming() const { return deforming_; }
 
   // Per mesh, under the current scheme.
-  const std::vector<rig::VertexWeights>& weights() const { return weights_; }
-  const std::vector<rig::PackedWeights>& packed() const { return packed_; }
+  const std::vector<rig::VertexWeights>& weights() const { return shown_->weights; }
+  const std::vector<rig::PackedWeights>& packed() const { return shown_->packed; }
   const std::vector<std::vector<glm::u8vec4>>& colors() const { return colors_; }
   // Bumped whenever weights or colours change, so a renderer knows when to upload.
   uint64_t weights_version() const { return weights_version_; }
   uint64_t colors_version() const { return colors_version_; }
 
  private:
-  void recompute_weights();
+  // Shows `key`'s weights: from the cache, computed now, or started on the worker (see set_scheme).
+  bool request(const WeightKey& key, Compute compute, rig::SchemeProgress* progress);
+  // Whether `key` is computed on the worker under Compute::kAuto.
+  bool for_worker(const WeightKey& key) const;
+  // Makes `set` (computed for `key`) the weights shown: packs nothing (the set is packed),
+  // recolours and bumps the versions.
+  void adopt(std::shared_ptr<const WeightSet> set, const WeightKey& key);
+  void cancel_job();
   void recolor();
-  void count_weighted_vertices();
 
-  rig::Rig rig_;
+  std::shared_ptr<const rig::Rig> rig_ = std::make_shared<const rig::Rig>();
   bool loaded_ = false;
-  rig::Scheme scheme_ = rig::Scheme::kAuthored;
-  rig::Candidates candidates_ = rig::Candidates::kBones;
+  WeightKey shown_key_, requested_;
+  std::shared_ptr<const WeightSet> shown_ = std::make_shared<const WeightSet>();
+  std::shared_ptr<const AuthoredReference> reference_;
+  WeightCache cache_;
+  std::unique_ptr<WeightJob> job_;  // made with the first computation for the worker
+  int cancelled_ = 0;
+  std::string error_;
+  size_t background_vertices_ = kDefaultBackgroundVertices;
   rig::SkinningMethod skinning_method_ = rig::SkinningMethod::kLinearBlend;
   rig::CandidateSet candidate_set_;
   render::ColorOptions color_options_;
@@ -130,7 +211,6 @@ class RigSession {
   std::vector<uint8_t> hand_posed_;
   std::vector<glm::quat> hand_rotations_;
   int hand_count_ = 0;
-  std::vector<uint32_t> weighted_counts_;
   std::vector<glm::u8vec4> joint_colors_;
   // The 4-influences view's values (rig::four_influence_motion), computed when the view is first
   // shown after a load (it skins every clip frame twice); empty until then.
@@ -138,11 +218,8 @@ class RigSession {
   // Computes four_motion_ when the 4-influences view is the mode and it has not been yet.
   void need_four_motion();
   int heatmap_joint_ = -1;
-  std::vector<rig::VertexWeights> weights_;
-  std::vector<rig::PackedWeights> packed_;
   std::vector<std::vector<glm::u8vec4>> colors_;
   uint64_t weights_version_ = 0, colors_version_ = 0;
-  double last_compute_ms_ = 0.0;
 };
 
 }  // namespace session

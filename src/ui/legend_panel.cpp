@@ -53,9 +53,7 @@ void swatch(const glm::vec3& c, const char* text) {
 
 // The dominant joints by vertex count, most first, hovering a row highlights its region.
 void joint_list(session::EditorState& s) {
-  const session::SchemeReport* report = nullptr;
-  for (const session::SchemeReport& r : s.report.schemes)
-    if (r.scheme == s.session.scheme()) report = &r;
+  const session::SchemeReport* report = s.session.scheme_report(s.session.scheme());
   if (!report) return;
   const std::vector<size_t>& dominant = report->stats.dominant;
   const std::vector<glm::u8vec4>& colors = s.session.joint_colors();

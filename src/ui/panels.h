@@ -38,12 +38,16 @@ void draw_joint_inspector_panel(session::EditorState& state);
 // report); not visible when it drew none (no joint, no keys, a closed block) or it was scrolled
 // out of sight.
 const PlotGeometry& joint_panel_plot(rig::Channel channel);
-// Where draw_weights_panel drew its view combo and its statistics table in the last frame, in
-// window pixels (all zero before it drew them): the report gives them so that a test can see that
-// switching the view or the scheme leaves them where they were.
+// Where draw_weights_panel drew its view combo, its statistics table, and while weights are
+// being computed on the worker its progress bar and cancel button, in the last frame, in window
+// pixels (all zero before it drew them; the progress bar's and the button's zero again in a frame
+// without a computation): the report gives them so that a test can see that switching the view or
+// the scheme leaves them where they were, and click cancel.
 struct WeightsPanelGeometry {
   Rect view_combo;
   Rect statistics;
+  Rect progress;
+  Rect cancel;
 };
 const WeightsPanelGeometry& weights_panel_geometry();
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.

@@ -1,4 +1,6 @@
 #include <algorithm>
+#include <cstdio>
+#include <string>
 
 #include <imgui.h>
 
@@ -49,10 +51,21 @@ void statistics(const session::EditorState& s) {
     ImGui::TableHeader(kHeads[c]);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", kTips[c]);
   }
-  for (const session::SchemeReport& r : s.report.schemes) {
+  for (const rig::SchemeInfo& row : rig::schemes()) {
     ImGui::TableNextRow();
     ImGui::TableNextColumn();
-    ImGui::TextUnformatted(rig::to_string(r.scheme));
+    ImGui::TextUnformatted(row.name);
+    const session::SchemeReport* report = s.session.scheme_report(row.id);
+    if (!report) {
+      // Computed when first shown (each scheme when asked for, never all at a load).
+      for (int c = 1; c < 6; ++c) {
+        ImGui::TableNextColumn();
+        ImGui::TextDisabled("-");
+        if (ImGui::IsItemHovered()) ImGui::SetTooltip("not computed yet: choose the scheme to compute it");
+      }
+      continue;
+    }
+    const session::SchemeReport& r = *report;
     ImGui::TableNextColumn();
     ImGui::Text("%u", r.stats.max_influences);
     ImGui::TableNextColumn();
@@ -72,6 +85,40 @@ void statistics(const session::EditorState& s) {
   g_geometry.statistics = last_item_rect();
 }
 
+// The line under the schemes: while weights are computed on the worker, a progress bar naming
+// the scheme and a cancel button; otherwise what the shown scheme had to say (its notes: a
+// fallback and how many vertices took it), or nothing. One line of the same height either way.
+void progress_line(session::EditorState& s) {
+  g_geometry.progress = g_geometry.cancel = Rect{};
+  if (s.session.computing()) {
+    const char* cancel = "cancel";
+    const float button = ImGui::CalcTextSize(cancel).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    char overlay[96];
+    const float fraction = s.session.computation_fraction();
+    std::snprintf(overlay, sizeof overlay, "%s %.0f%%", rig::scheme_info(s.session.requested().scheme).label,
+                  100.0f * fraction);
+    ImGui::ProgressBar(fraction, ImVec2(-button - ImGui::GetStyle().ItemSpacing.x, 0.0f), overlay);
+    g_geometry.progress = last_item_rect();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("computing on a worker; the weights shown stay until the new ones are ready");
+    ImGui::SameLine();
+    if (ImGui::Button(cancel)) session::cancel_weights(&s);
+    g_geometry.cancel = last_item_rect();
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("stop computing; keep the weights shown");
+    return;
+  }
+  const std::string& notes = s.session.weight_set().notes;
+  ImGui::AlignTextToFramePadding();
+  if (notes.empty()) {
+    ImGui::TextDisabled("no notes");
+    return;
+  }
+  char shown[256];
+  elide_to_width(notes.c_str(), ImGui::GetContentRegionAvail().x, shown, sizeof shown);
+  ImGui::TextUnformatted(shown);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", notes.c_str());
+}
+
 }  // namespace
 
 const WeightsPanelGeometry& weights_panel_geometry() {
@@ -88,13 +135,23 @@ void draw_weights_panel(session::EditorState& s) {
     return;
   }
   ImGui::TextUnformatted("scheme");
+  const bool computing = s.session.computing();
+  const rig::Scheme pending = s.session.requested().scheme;
   for (const rig::SchemeInfo& scheme : rig::schemes()) {
     same_line_if_fits(radio_width(scheme.name));
-    if (ImGui::RadioButton(scheme.name, s.session.scheme() == scheme.id) && s.session.scheme() != scheme.id)
+    // The scheme being computed is marked by colour, not by another label, so nothing moves.
+    const bool marked = computing && scheme.id == pending;
+    if (marked) ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));
+    // A click on the scheme shown while another computes cancels that and keeps this one.
+    if (ImGui::RadioButton(scheme.name, s.session.scheme() == scheme.id) &&
+        (s.session.scheme() != scheme.id || computing))
       session::switch_scheme(&s, scheme.id);
+    if (marked) ImGui::PopStyleColor();
     if (ImGui::IsItemHovered())
-      ImGui::SetTooltip("%s: %s%s", scheme.label, scheme.summary, scheme.slow ? " (may take seconds)" : "");
+      ImGui::SetTooltip("%s: %s%s%s", scheme.label, scheme.summary, scheme.slow ? " (may take seconds)" : "",
+                        marked ? "; being computed, the weights shown stay until it is done" : "");
   }
+  progress_line(s);
   ImGui::TextUnformatted("skinning");
   for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
     same_line_if_fits(radio_width(method.label));
@@ -114,13 +171,13 @@ void draw_weights_panel(session::EditorState& s) {
   }
   // The current scheme against the file's weights (rigscope compare's first figures), on a line
   // that is there for every scheme.
-  const size_t current = static_cast<size_t>(s.session.scheme());
-  if (current < s.report.schemes.size() && s.report.schemes[current].vs_authored_known) {
-    const rig::WeightDifference& d = s.report.schemes[current].vs_authored;
+  const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
+  if (current && current->vs_authored_known) {
+    const rig::WeightDifference& d = current->vs_authored;
     ImGui::Text("vs authored: L1 %.3f, dominant %.0f%%", d.mean_l1, 100.0 * d.dominant_agreement);
   } else {
-    ImGui::TextDisabled(s.report.has_authored_weights ? "vs authored: (the authored weights)"
-                                                      : "vs authored: none in the file");
+    ImGui::TextDisabled(s.session.has_authored_weights() ? "vs authored: (the authored weights)"
+                                                         : "vs authored: none in the file");
   }
   if (ImGui::IsItemHovered())
     ImGui::SetTooltip(

@@ -26,7 +26,10 @@ TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   load(&s, "demo:arm");
   ASSERT_TRUE(s.session.loaded());
   EXPECT_TRUE(s.error.empty());
-  EXPECT_EQ(s.report.schemes.size(), rig::kSchemeCount);
+  // Only the scheme shown is computed at a load (issue 13 point 7): the others when asked for.
+  EXPECT_NE(s.session.scheme_report(rig::Scheme::kAuthored), nullptr);
+  EXPECT_EQ(s.session.scheme_report(rig::Scheme::kNearest), nullptr);
+  EXPECT_EQ(s.session.cache().sets().size(), 1u);
   EXPECT_EQ(s.joint_rows.depths, (std::vector<int>{0, 1, 2, 3, 4}));
   session::select_joint(&s, 2);
   session::apply_load_result(&s, session::load_source("/nonexistent.fbx"), "/nonexistent.fbx");

@@ -1,0 +1,42 @@
+#include "app/progress_line.h"
+
+#include <chrono>
+#include <cstdio>
+
+#include <unistd.h>
+
+namespace app {
+
+ProgressLine::ProgressLine(rig::Scheme scheme, const rig::SchemeProgress* progress) : progress_(progress) {
+  const rig::SchemeInfo& info = rig::scheme_info(scheme);
+  if (!info.slow || !progress || !isatty(STDERR_FILENO)) return;
+  label_ = std::string("computing ") + info.name + " weights";
+  thread_ = std::thread([this] {
+    while (!stop_.load(std::memory_order_relaxed)) {
+      draw();
+      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    }
+  });
+}
+
+ProgressLine::~ProgressLine() {
+  finish();
+}
+
+void ProgressLine::draw() const {
+  // Padded so that a shorter redraw covers the longer one before it.
+  std::fprintf(stderr, "\r%s %3.0f%%%s", label_.c_str(), 100.0 * progress_->fraction(),
+               progress_->cancelled() ? " (cancelled)" : "");
+  std::fflush(stderr);
+}
+
+void ProgressLine::finish() {
+  if (!thread_.joinable()) return;
+  stop_.store(true, std::memory_order_relaxed);
+  thread_.join();
+  draw();
+  std::fputc('\n', stderr);
+  std::fflush(stderr);
+}
+
+}  // namespace app
