@@ -91,6 +91,7 @@ rigscope_test(session_tests
     session/rig_session_test.cpp
     session/size_limits_test.cpp
     session/vertex_pick_test.cpp
+    session/weight_job_test.cpp
     io/test_models.cpp
   LIBS rigscope_session assimp::assimp)
 add_dependencies(session_tests rigscope-import)

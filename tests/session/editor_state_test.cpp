@@ -439,3 +439,51 @@ TEST(EditorState, JumpingToAChannelKeySetsItsTimeAndPauses) {
 }
 
 }  // namespace channel_keys
+
+namespace worker {
+
+// Issue 13 point 7 in the editor's state: a switch that goes to the worker says so, the frame's
+// poll shows the weights and refreshes what derives from them, and cancel keeps what was shown.
+bool poll_until(session::EditorState* s, double seconds = 20.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (s->session.computing() && std::chrono::steady_clock::now() < end) {
+    session::poll_weights(s);
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return !s->session.computing();
+}
+
+TEST(EditorState, AWorkerSwitchSaysItComputesAndThePollShowsTheWeights) {
+  session::EditorState s;
+  s.session.set_background_vertex_limit(0);
+  load(&s, "synthetic:20000x30");
+  const std::vector<uint32_t> authored = s.session.weighted_vertex_counts();
+  session::switch_scheme(&s, rig::Scheme::kNearest);
+  EXPECT_EQ(s.status, "computing nearest weights");
+  EXPECT_EQ(s.session.scheme(), rig::Scheme::kAuthored);
+  EXPECT_EQ(s.last_computed, rig::Scheme::kNearest);
+  ASSERT_TRUE(poll_until(&s));
+  EXPECT_EQ(s.session.scheme(), rig::Scheme::kNearest);
+  EXPECT_EQ(s.status.rfind("nearest weights computed in ", 0), 0u) << s.status;
+  EXPECT_NE(s.session.weighted_vertex_counts(), authored);
+  size_t rows = 0;
+  for (uint32_t c : s.session.weighted_vertex_counts()) rows += c > 0 ? 1 : 0;
+  EXPECT_EQ(s.deforming_rows.joints.size(), rows);  // refreshed from the new counts
+}
+
+TEST(EditorState, AWorkerCancelKeepsTheWeightsShownAndSaysSo) {
+  session::EditorState s;
+  s.session.set_background_vertex_limit(0);
+  load(&s, "synthetic:20000x30");
+  session::switch_scheme(&s, rig::Scheme::kTwoSegment);
+  ASSERT_TRUE(s.session.computing());
+  session::cancel_weights(&s);
+  EXPECT_EQ(s.status, "cancelled the two-segment weights; showing authored");
+  std::this_thread::sleep_for(std::chrono::milliseconds(100));
+  session::poll_weights(&s);
+  EXPECT_EQ(s.session.scheme(), rig::Scheme::kAuthored);
+  session::cancel_weights(&s);  // nothing pending: nothing happens
+  EXPECT_EQ(s.status, "cancelled the two-segment weights; showing authored");
+}
+
+}  // namespace worker

@@ -1,13 +1,17 @@
-// The rig session's derived data: the weighted-vertex counts and the heatmap's default joint.
+// The rig session's derived data: the weighted-vertex counts and the heatmap's default joint;
+// its weight cache and the computations on the worker.
 
 #include "session/rig_session.h"
 
 #include <algorithm>
+#include <chrono>
 #include <set>
+#include <thread>
 
 #include <gtest/gtest.h>
 
 #include "rig/demo_rig.h"
+#include "rig/synthetic_rig.h"
 
 namespace {
 
@@ -142,3 +146,200 @@ TEST(RigSession, AHandRotationMovesOnlyTheJointsRegion) {
 }
 
 }  // namespace hand_pose
+
+namespace worker {
+
+// Issue 13 point 7: weights are computed when first asked for, kept per (scheme, candidates,
+// settings), and computed on the worker while the weights shown stay. The background vertex limit
+// at 0 sends every computed scheme to the worker, as a slow scheme goes there on any rig.
+
+rig::Rig synthetic(size_t vertices) {
+  rig::SyntheticRigSpec spec;
+  spec.vertices = vertices;
+  spec.joints = 30;
+  return rig::make_synthetic_rig(spec);
+}
+
+// Polls the session as the editor does, once a "frame", until it shows new weights or `seconds` pass.
+bool poll_until_shown(session::RigSession* s, double seconds = 20.0) {
+  const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+  while (std::chrono::steady_clock::now() < end) {
+    if (s->poll()) return true;
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+  }
+  return false;
+}
+
+bool same(const rig::VertexWeights& a, const rig::VertexWeights& b) {
+  if (a.offsets != b.offsets || a.influences.size() != b.influences.size()) return false;
+  for (size_t i = 0; i < a.influences.size(); ++i)
+    if (a.influences[i].joint != b.influences[i].joint || a.influences[i].weight != b.influences[i].weight)
+      return false;
+  return true;
+}
+
+TEST(RigSessionWorker, ALoadComputesOnlyTheSchemeShown) {
+  session::RigSession s;
+  s.reset(synthetic(2000));
+  ASSERT_EQ(s.cache().sets().size(), 1u);
+  EXPECT_EQ(s.cache().sets()[0]->key.scheme, rig::Scheme::kAuthored);
+  EXPECT_NE(s.scheme_report(rig::Scheme::kAuthored), nullptr);
+  for (const rig::SchemeInfo& row : rig::schemes())
+    if (row.id != rig::Scheme::kAuthored) {
+      EXPECT_EQ(s.scheme_report(row.id), nullptr) << row.name;
+    }
+  EXPECT_TRUE(s.has_authored_weights());
+  s.set_scheme(rig::Scheme::kNearest);
+  const session::SchemeReport* nearest = s.scheme_report(rig::Scheme::kNearest);
+  ASSERT_NE(nearest, nullptr);
+  EXPECT_TRUE(nearest->computed);
+  EXPECT_TRUE(nearest->vs_authored_known);  // the figures come with the weights
+  EXPECT_EQ(nearest->stats.vertices, s.rig().vertex_count());
+}
+
+TEST(RigSessionWorker, WeightsComputedOnTheWorkerAreShownWhenPolledAndTheOldOnesStayMeanwhile) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  s.set_view_mode(render::ViewMode::kHeatmap);
+  s.reset(synthetic(20000), session::RigSession::Compute::kAuto);
+  EXPECT_EQ(s.scheme(), rig::Scheme::kAuthored);  // the file's weights are never sent to the worker
+  EXPECT_FALSE(s.computing());
+  const uint64_t weights = s.weights_version(), colors = s.colors_version();
+  const session::WeightSet* authored = &s.weight_set();
+  EXPECT_FALSE(s.set_scheme(rig::Scheme::kTwoSegment, session::RigSession::Compute::kAuto));
+  EXPECT_TRUE(s.computing());
+  EXPECT_EQ(s.requested().scheme, rig::Scheme::kTwoSegment);
+  EXPECT_EQ(s.scheme(), rig::Scheme::kAuthored);  // still shown, untouched
+  EXPECT_EQ(&s.weight_set(), authored);
+  EXPECT_EQ(s.weights_version(), weights);
+  ASSERT_TRUE(poll_until_shown(&s));
+  EXPECT_FALSE(s.computing());
+  EXPECT_EQ(s.scheme(), rig::Scheme::kTwoSegment);
+  EXPECT_GT(s.weights_version(), weights);
+  EXPECT_GT(s.colors_version(), colors);
+  EXPECT_FLOAT_EQ(s.computation_fraction(), 0.0f);
+  const rig::VertexWeights direct =
+      rig::compute_weights(rig::Scheme::kTwoSegment, s.rig().meshes[0], s.candidate_set());
+  EXPECT_TRUE(same(s.weights()[0], direct));  // the worker's weights are the scheme's
+  EXPECT_EQ(s.packed()[0].weights.size(), s.rig().meshes[0].vertex_count());
+  EXPECT_FALSE(s.poll());  // once
+}
+
+TEST(RigSessionWorker, CancelLeavesThePreviousWeightsAndScheme) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  s.reset(synthetic(20000));
+  s.set_scheme(rig::Scheme::kNearest);  // now, on this thread
+  const session::WeightSet* nearest = &s.weight_set();
+  const uint64_t weights = s.weights_version(), colors = s.colors_version();
+  EXPECT_FALSE(s.set_scheme(rig::Scheme::kTwoBone, session::RigSession::Compute::kAuto));
+  EXPECT_FALSE(s.set_candidates(rig::Candidates::kAllJoints, session::RigSession::Compute::kAuto));
+  EXPECT_EQ(s.requested().scheme, rig::Scheme::kTwoBone);  // the candidates switch kept the pending scheme
+  EXPECT_EQ(s.requested().candidates, rig::Candidates::kAllJoints);
+  const int cancelled = s.cancelled_computations();
+  s.cancel_computation();
+  EXPECT_FALSE(s.computing());
+  EXPECT_EQ(s.cancelled_computations(), cancelled + 1);
+  EXPECT_EQ(s.requested().scheme, rig::Scheme::kNearest);
+  EXPECT_EQ(s.requested().candidates, rig::Candidates::kBones);
+  // However long the worker takes to stop, its result never lands.
+  EXPECT_FALSE(poll_until_shown(&s, 0.5));
+  EXPECT_EQ(s.scheme(), rig::Scheme::kNearest);
+  EXPECT_EQ(s.candidates(), rig::Candidates::kBones);
+  EXPECT_EQ(&s.weight_set(), nearest);
+  EXPECT_EQ(s.weights_version(), weights);
+  EXPECT_EQ(s.colors_version(), colors);
+  EXPECT_EQ(s.cached(rig::Scheme::kTwoBone), nullptr);
+}
+
+TEST(RigSessionWorker, SwitchingBackToComputedWeightsIsACacheHitWithoutAComputation) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  s.reset(synthetic(20000), session::RigSession::Compute::kAuto);
+  s.set_scheme(rig::Scheme::kSegment, session::RigSession::Compute::kAuto);
+  ASSERT_TRUE(poll_until_shown(&s));
+  const session::WeightSet* segment = &s.weight_set();
+  // Back to the file's, then to segment: both from the cache, at once, the same sets.
+  EXPECT_TRUE(s.set_scheme(rig::Scheme::kAuthored, session::RigSession::Compute::kAuto));
+  const session::WeightSet* authored = &s.weight_set();
+  EXPECT_TRUE(s.set_scheme(rig::Scheme::kSegment, session::RigSession::Compute::kAuto));
+  EXPECT_FALSE(s.computing());
+  EXPECT_EQ(&s.weight_set(), segment);
+  EXPECT_EQ(s.cache().sets().size(), 2u);
+  // The file's weights are the same whatever the candidates: no second authored set.
+  s.set_candidates(rig::Candidates::kAllJoints, session::RigSession::Compute::kAuto);
+  ASSERT_TRUE(poll_until_shown(&s));
+  EXPECT_TRUE(s.set_scheme(rig::Scheme::kAuthored, session::RigSession::Compute::kAuto));
+  EXPECT_EQ(&s.weight_set(), authored);
+  EXPECT_EQ(s.candidates(), rig::Candidates::kAllJoints);  // the choice stays for the computed schemes
+  EXPECT_EQ(s.cache().sets().size(), 3u);
+  // A click on the scheme shown while another computes cancels that one.
+  EXPECT_FALSE(s.set_scheme(rig::Scheme::kNearest, session::RigSession::Compute::kAuto));
+  EXPECT_TRUE(s.set_scheme(rig::Scheme::kAuthored, session::RigSession::Compute::kAuto));
+  EXPECT_FALSE(s.computing());
+  EXPECT_EQ(&s.weight_set(), authored);
+}
+
+TEST(RigSessionWorker, ANewRequestWhileOneRunsReplacesIt) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  s.reset(synthetic(20000));
+  s.set_scheme(rig::Scheme::kTwoSegment, session::RigSession::Compute::kAuto);
+  s.set_scheme(rig::Scheme::kNearest, session::RigSession::Compute::kAuto);
+  ASSERT_TRUE(poll_until_shown(&s));
+  EXPECT_EQ(s.scheme(), rig::Scheme::kNearest);
+  EXPECT_EQ(s.cached(rig::Scheme::kTwoSegment), nullptr);
+  EXPECT_FALSE(poll_until_shown(&s, 0.2));
+}
+
+// A load while the worker computes for the old rig cancels that computation; the worker keeps the
+// old rig alive until it returns (the sanitizer builds check that nothing is touched after free
+// or from two threads at once), and nothing of it lands on the new rig.
+TEST(RigSessionWorker, ALoadDuringAComputationCancelsItCleanly) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  for (int round = 0; round < 4; ++round) {
+    s.reset(synthetic(20000 + 1000 * static_cast<size_t>(round)), session::RigSession::Compute::kAuto);
+    s.set_scheme(rig::Scheme::kTwoSegment, session::RigSession::Compute::kAuto);
+    EXPECT_TRUE(s.computing());
+    if (round % 2) std::this_thread::sleep_for(std::chrono::milliseconds(3));
+  }
+  rig::Rig small;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &small));
+  s.set_scheme(rig::Scheme::kAuthored);  // cancels; recorded for the load
+  s.reset(std::move(small), session::RigSession::Compute::kAuto);
+  EXPECT_FALSE(poll_until_shown(&s, 0.3));
+  EXPECT_EQ(s.rig().source, "demo:arm");
+  EXPECT_EQ(s.scheme(), rig::Scheme::kAuthored);
+  ASSERT_EQ(s.weights().size(), s.rig().meshes.size());
+  EXPECT_EQ(s.weights()[0].vertex_count(), s.rig().meshes[0].vertex_count());
+  EXPECT_EQ(s.cache().sets().size(), 1u);
+}
+
+// A slow scheme chosen before a load (the editor's --scheme, or the last one shown) is computed
+// on the worker after it, the file's weights shown meanwhile.
+TEST(RigSessionWorker, ALoadWithASchemeForTheWorkerShowsTheFilesWeightsMeanwhile) {
+  session::RigSession s;
+  s.set_background_vertex_limit(0);
+  s.set_scheme(rig::Scheme::kNearest);
+  s.reset(synthetic(20000), session::RigSession::Compute::kAuto);
+  EXPECT_EQ(s.scheme(), rig::Scheme::kAuthored);
+  EXPECT_TRUE(s.computing());
+  ASSERT_TRUE(poll_until_shown(&s));
+  EXPECT_EQ(s.scheme(), rig::Scheme::kNearest);
+}
+
+// The command line's way: a progress that is cancelled before the computation keeps what is shown.
+TEST(RigSessionWorker, AComputationCancelledByItsProgressKeepsTheWeightsShown) {
+  session::RigSession s;
+  s.reset(synthetic(2000));
+  const session::WeightSet* authored = &s.weight_set();
+  rig::SchemeProgress progress;
+  progress.cancel();
+  EXPECT_FALSE(s.set_scheme(rig::Scheme::kNearest, session::RigSession::Compute::kNow, &progress));
+  EXPECT_EQ(s.scheme(), rig::Scheme::kAuthored);
+  EXPECT_EQ(&s.weight_set(), authored);
+  EXPECT_EQ(s.cached(rig::Scheme::kNearest), nullptr);
+}
+
+}  // namespace worker
