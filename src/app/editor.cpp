@@ -703,7 +703,8 @@ int finish_frame(Run& r, bool* last) {
   const EditorState& s = r.editor->state;
   ++r.frame;
   const bool timed_out = r.args.seconds > 0.0f && r.initial_applied && glfwGetTime() - r.start_s >= r.args.seconds;
-  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy();
+  // A counted run ends with what it asked for: no load and no weight computation still running.
+  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy() && !s.session.computing();
   if (*last && !r.args.screenshot.empty()) {
     std::vector<uint8_t> pixels;
     glReadBuffer(GL_BACK);

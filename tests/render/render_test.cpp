@@ -1257,6 +1257,27 @@ class RenderBaseline : public ::testing::TestWithParam<render::ViewModeInfo> {};
 
 }  // namespace
 
+// Issue 13 point 7 in the real editor: a computation on the worker (two-bone on a rig over the
+// session's 200,000-vertex limit) is shown by the frame loop, with the frames going on meanwhile
+// (a counted run waits for it); each scheme is computed once, and A's switches to the file's
+// weights and back come from the cache (a switch that lands while the first computation still
+// runs cancels it, and the switch back starts it again: either way the run ends with two-bone
+// shown and two sets cached). Clicking cancel needs a scheme slow enough to be caught running,
+// which the solving schemes (heat, voxel) will give.
+TEST(EditorWeights, AComputationOnTheWorkerIsShownAndASwitchBackComesFromTheCache) {
+  const nlohmann::json r = run_script("synthetic:300000x30", "1 key a\n3 key a\n", 5, "--scheme two-bone");
+  ASSERT_TRUE(r.is_object());
+  EXPECT_EQ(r["scheme"], "two-bone");
+  const nlohmann::json& job = r["weights_job"];
+  EXPECT_TRUE(job["running"].is_null()) << job.dump();
+  ASSERT_EQ(job["cached"].size(), 2u) << job.dump();
+  EXPECT_EQ(job["cached"][0]["scheme"], "authored");
+  EXPECT_EQ(job["cached"][1]["scheme"], "two-bone");
+  EXPECT_EQ(r["weights_controls"]["cancel"], nlohmann::json({0, 0, 0, 0}));  // no computation: no button
+  EXPECT_EQ(r["status"].get<std::string>().rfind("two-bone weights computed in ", 0), 0u) << r["status"];
+  EXPECT_TRUE(r["vs_authored"].is_object());  // its figures came with it
+}
+
 namespace render {
 // gtest's name for a row in failure messages.
 void PrintTo(const ViewModeInfo& row, std::ostream* os) {
