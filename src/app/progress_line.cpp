@@ -12,9 +12,10 @@ ProgressLine::ProgressLine(rig::Scheme scheme, const rig::SchemeProgress* progre
   if (!info.slow || !progress || !isatty(STDERR_FILENO)) return;
   label_ = std::string("computing ") + info.name + " weights";
   thread_ = std::thread([this] {
-    while (!stop_.load(std::memory_order_relaxed)) {
+    std::unique_lock<std::mutex> lock(mutex_);
+    while (!stop_) {
       draw();
-      std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      wake_.wait_for(lock, std::chrono::milliseconds(100));
     }
   });
 }
@@ -32,7 +33,11 @@ void ProgressLine::draw() const {
 
 void ProgressLine::finish() {
   if (!thread_.joinable()) return;
-  stop_.store(true, std::memory_order_relaxed);
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    stop_ = true;
+  }
+  wake_.notify_one();
   thread_.join();
   draw();
   std::fputc('\n', stderr);

@@ -4,7 +4,8 @@
 // place with a carriage return a few times a second and ended by one newline. Only when stderr is
 // a terminal: a script or a test reading stderr never sees it.
 
-#include <atomic>
+#include <condition_variable>
+#include <mutex>
 #include <string>
 #include <thread>
 
@@ -33,7 +34,9 @@ class ProgressLine {
 
   std::string label_;
   const rig::SchemeProgress* progress_;
-  std::atomic<bool> stop_{false};
+  std::mutex mutex_;
+  std::condition_variable wake_;
+  bool stop_ = false;  // guarded by mutex_
   std::thread thread_;
 };
 
