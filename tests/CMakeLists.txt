@@ -96,6 +96,7 @@ rigscope_test(session_tests
     session/rig_session_test.cpp
     session/size_limits_test.cpp
     session/vertex_pick_test.cpp
+    session/weight_job_test.cpp
     io/test_models.cpp
   LIBS rigscope_session assimp::assimp)
 add_dependencies(session_tests rigscope-import)
@@ -186,6 +187,7 @@ rigscope_render_test(RenderTentacle.ThreeHundredJointsSkinOnTheGpuWhereTheCpuSay
 rigscope_render_test(CesiumTexture.*)
 rigscope_render_test(RenderFacing.*)
 rigscope_render_test(RenderDifference.*)
+rigscope_render_test(EditorWeights.*)
 # The pose controls' buttons lie right of x = 1280 in a 1400-pixel window: a screen wider than it.
 add_test(NAME render.EditorPose.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorPose.*)
