@@ -321,7 +321,8 @@ __attribute__((target("avx512f,fma"), always_inline)) inline void candidate16(La
 
 // scalar_survivors sixteen candidates per step, kept indices compressed into the list.
 __attribute__((target("avx512f,fma"))) size_t avx512_survivors(const glm::vec3& lo, const glm::vec3& hi,
-                                                               const CandidateBoxes& b, float bound, uint32_t* list) {
+                                                               const CandidateBoxes& b, size_t n, float bound,
+                                                               uint32_t* list) {
   const __m512 zero = _mm512_setzero_ps(), limit = _mm512_set1_ps(slack(bound));
   const __m512 lx = _mm512_set1_ps(lo.x), ly = _mm512_set1_ps(lo.y), lz = _mm512_set1_ps(lo.z);
   const __m512 hx = _mm512_set1_ps(hi.x), hy = _mm512_set1_ps(hi.y), hz = _mm512_set1_ps(hi.z);
@@ -339,7 +340,9 @@ __attribute__((target("avx512f,fma"))) size_t avx512_survivors(const glm::vec3& 
         _mm512_max_ps(_mm512_sub_ps(_mm512_loadu_ps(b.lo_z + i), hz), _mm512_sub_ps(lz, _mm512_loadu_ps(b.hi_z + i))),
         zero);
     const __m512 g = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz));
-    const __mmask16 keep = _mm512_cmp_ps_mask(g, limit, _CMP_LE_OQ);
+    // The padding past the n candidates never survives, even against an infinite bound.
+    const __mmask16 real = static_cast<__mmask16>(n - i >= 16 ? 0xFFFFu : (1u << (n - i)) - 1u);
+    const __mmask16 keep = _mm512_cmp_ps_mask(g, limit, _CMP_LE_OQ) & real;
     _mm512_mask_compressstoreu_epi32(list + kept, keep, index);
     kept += static_cast<size_t>(__builtin_popcount(keep));
     index = _mm512_add_epi32(index, step);
@@ -372,7 +375,7 @@ __attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, siz
     }
     const float bound =
         two ? _mm512_reduce_max_ps(_mm512_max_ps(m2a, m2b)) : _mm512_reduce_max_ps(_mm512_max_ps(m1a, m1b));
-    const size_t kept = avx512_survivors(lo, hi, boxes, bound, list);
+    const size_t kept = avx512_survivors(lo, hi, boxes, n, bound, list);
     for (size_t k = 0; k < kept; ++k) {
       const uint32_t i = list[k];
       candidate16(&a, &b, c, u, i);

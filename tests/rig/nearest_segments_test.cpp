@@ -134,42 +134,46 @@ TEST(SegmentSchemes, FastPathsEqualTheirReferences) {
 // candidates (a grid against joints on the grid), and repeated and far-away points, they still
 // pick what the plain loop picks, bit for bit.
 TEST(SegmentSchemes, SkippingCandidatesPerBlockChangesNoResult) {
-  rig::CandidateSet c;
-  for (int i = 0; i < 40; ++i) {
-    c.joints.push_back(static_cast<uint32_t>(i));
-    const glm::vec3 at(static_cast<float>(i % 5), static_cast<float>((i / 5) % 4), static_cast<float>(i / 20));
-    c.positions.push_back(at);
-    c.segment_first.push_back(static_cast<uint32_t>(c.segment_start.size()));
-    c.segment_start.push_back(at);
-    c.segment_axis.push_back(i % 3 == 0 ? glm::vec3(0.0f) : glm::vec3(i % 2 ? 1.0f : 0.0f, i % 2 ? 0.0f : 1.0f, 0.0f));
-    if (i % 7 == 0) {  // a second segment
+  // One candidate (no second nearest bounds anything), a count that leaves SIMD padding, and many.
+  for (int joints : {1, 2, 17, 40}) {
+    rig::CandidateSet c;
+    for (int i = 0; i < joints; ++i) {
+      c.joints.push_back(static_cast<uint32_t>(i));
+      const glm::vec3 at(static_cast<float>(i % 5), static_cast<float>((i / 5) % 4), static_cast<float>(i / 20));
+      c.positions.push_back(at);
+      c.segment_first.push_back(static_cast<uint32_t>(c.segment_start.size()));
       c.segment_start.push_back(at);
-      c.segment_axis.push_back(glm::vec3(0, 0, 1));
-    }
-  }
-  c.segment_first.push_back(static_cast<uint32_t>(c.segment_start.size()));
-  std::vector<glm::vec3> grid, shuffled;
-  for (int x = -2; x <= 12; ++x)
-    for (int y = -2; y <= 8; ++y)
-      for (int z = -1; z <= 2; ++z) grid.push_back(0.5f * glm::vec3(x, y, z));
-  grid.insert(grid.end(), 40, glm::vec3(1.0f, 1.0f, 0.0f));
-  grid.push_back(glm::vec3(1e6f, -1e6f, 3.0f));
-  shuffled = grid;
-  for (size_t k = 0; k < shuffled.size(); ++k) std::swap(shuffled[k], shuffled[(k * 7919) % shuffled.size()]);
-  for (const std::vector<glm::vec3>* p : {&grid, &shuffled})
-    for (bool two : {false, true}) {
-      std::vector<rig::NearestPair> fast(p->size()), ref(p->size());
-      rig::nearest_segments_serial(p->data(), p->size(), c, two, fast.data());
-      rig::nearest_segments_reference(p->data(), p->size(), c, two, ref.data());
-      for (size_t v = 0; v < p->size(); ++v) {
-        ASSERT_EQ(fast[v].first, ref[v].first) << v;
-        ASSERT_EQ(fast[v].d1, ref[v].d1) << v;
-        if (two) {
-          ASSERT_EQ(fast[v].second, ref[v].second) << v;
-          ASSERT_EQ(fast[v].d2, ref[v].d2) << v;
-        }
+      c.segment_axis.push_back(i % 3 == 0 ? glm::vec3(0.0f)
+                                          : glm::vec3(i % 2 ? 1.0f : 0.0f, i % 2 ? 0.0f : 1.0f, 0.0f));
+      if (i % 7 == 0) {  // a second segment
+        c.segment_start.push_back(at);
+        c.segment_axis.push_back(glm::vec3(0, 0, 1));
       }
     }
+    c.segment_first.push_back(static_cast<uint32_t>(c.segment_start.size()));
+    std::vector<glm::vec3> grid, shuffled;
+    for (int x = -2; x <= 12; ++x)
+      for (int y = -2; y <= 8; ++y)
+        for (int z = -1; z <= 2; ++z) grid.push_back(0.5f * glm::vec3(x, y, z));
+    grid.insert(grid.end(), 40, glm::vec3(1.0f, 1.0f, 0.0f));
+    grid.push_back(glm::vec3(1e6f, -1e6f, 3.0f));
+    shuffled = grid;
+    for (size_t k = 0; k < shuffled.size(); ++k) std::swap(shuffled[k], shuffled[(k * 7919) % shuffled.size()]);
+    for (const std::vector<glm::vec3>* p : {&grid, &shuffled})
+      for (bool two : {false, true}) {
+        std::vector<rig::NearestPair> fast(p->size()), ref(p->size());
+        rig::nearest_segments_serial(p->data(), p->size(), c, two, fast.data());
+        rig::nearest_segments_reference(p->data(), p->size(), c, two, ref.data());
+        for (size_t v = 0; v < p->size(); ++v) {
+          ASSERT_EQ(fast[v].first, ref[v].first) << joints << " joints, vertex " << v;
+          ASSERT_EQ(fast[v].d1, ref[v].d1) << v;
+          if (two) {
+            ASSERT_EQ(fast[v].second, ref[v].second) << joints << " joints, vertex " << v;
+            ASSERT_EQ(fast[v].d2, ref[v].d2) << v;
+          }
+        }
+      }
+  }
 }
 
 }  // namespace

@@ -21,6 +21,17 @@ void load(session::EditorState* s, const std::string& source) {
   session::apply_load_result(s, session::load_source(source), source);
 }
 
+// Switches the scheme as the editor does and, for a scheme the worker computes, polls once a
+// "frame" until its weights are shown (at most 20 s).
+void switch_and_wait(session::EditorState* s, rig::Scheme scheme) {
+  session::switch_scheme(s, scheme);
+  const auto end = std::chrono::steady_clock::now() + std::chrono::seconds(20);
+  while (s->session.computing() && std::chrono::steady_clock::now() < end) {
+    std::this_thread::sleep_for(std::chrono::milliseconds(2));
+    session::poll_weights(s);
+  }
+}
+
 TEST(EditorState, ALoadReplacesTheRigAndAFailedOneKeepsIt) {
   session::EditorState s;
   load(&s, "demo:arm");
@@ -116,7 +127,7 @@ TEST(EditorState, TheStatusClaimsAComputationOnlyForAComputedScheme) {
   session::EditorState s;
   load(&s, "demo:arm");
   for (const rig::SchemeInfo& scheme : rig::schemes()) {
-    session::switch_scheme(&s, scheme.id);
+    switch_and_wait(&s, scheme.id);
     if (scheme.work == rig::SchemeWork::kFile) {
       EXPECT_EQ(s.status, std::string(scheme.name) + " weights (from the file)");
     } else {
@@ -228,20 +239,21 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
 }
 
 // With every row of the scheme table current in turn, a picked vertex shows every scheme it can
-// know (a global solve only while current), and the current scheme's column is exactly the
-// weights the session draws with.
+// know (a global solve once computed: current or in the cache), and the current scheme's column
+// is exactly the weights the session draws with.
 TEST(EditorState, APickShowsEverySchemeOfTheTableAndTheCurrentOneAsDrawn) {
   session::EditorState s;
   load(&s, "demo:mannequin");
   const rig::Mesh& m = s.session.rig().meshes[0];
   for (const rig::SchemeInfo& current : rig::schemes()) {
-    session::switch_scheme(&s, current.id);
+    switch_and_wait(&s, current.id);
     ASSERT_EQ(s.session.scheme(), current.id);
     for (size_t v = 0; v < m.vertex_count(); v += m.vertex_count() / 7) {
       session::pick_vertex(&s, 0, static_cast<int>(v));
       for (const rig::SchemeInfo& row : rig::schemes())
-        EXPECT_EQ(s.picked.known[static_cast<size_t>(row.id)],
-                  row.work != rig::SchemeWork::kGlobalSolve || row.id == current.id)
+        EXPECT_EQ(s.picked.known[static_cast<size_t>(row.id)], row.work != rig::SchemeWork::kGlobalSolve ||
+                                                                   row.id == current.id ||
+                                                                   s.session.cached(row.id) != nullptr)
             << row.name;
       // The drawn weights summed per joint (a file may list a joint twice for one vertex).
       const rig::VertexWeights& drawn = s.session.weights()[0];
