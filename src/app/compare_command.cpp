@@ -27,6 +27,7 @@ struct SchemeResult {
   rig::WeightStats stats;
   rig::WeightDifference weights;
   rig::DeformationDifference deformation;
+  std::string notes;  // what the scheme had to say (a fallback and how many vertices took it)
 };
 
 json deformation_json(const rig::DeformationDifference& d) {
@@ -46,7 +47,8 @@ std::string report_json(const rig::Rig& r, const CompareArgs& args, bool authore
                 {"weights",
                  {{"max_influences", s.stats.max_influences},
                   {"unweighted", s.stats.unweighted},
-                  {"sum_off", s.stats.sum_off}}}};
+                  {"sum_off", s.stats.sum_off}}},
+                {"notes", s.notes}};
     if (authored) {
       json joints = json::array();
       for (size_t k = 0; k < s.weights.joints.size() && k < kJointsShown; ++k) {
@@ -92,6 +94,8 @@ void print_text(const rig::Rig& r, bool authored, size_t positions, const std::v
     std::printf("%-12s %8.2f %8.3f %8.1f%% %8.1f%% %7.2f / %-6.2f %11zu\n", s.row->name, s.ms, s.weights.mean_l1,
                 100.0 * s.weights.dominant_agreement, 100.0 * s.weights.share_above_half, s.deformation.mean_percent,
                 s.deformation.max_percent, s.deformation.moved_over_1_percent);
+  for (const SchemeResult& s : results)
+    if (!s.notes.empty()) std::printf("  %s: %s\n", s.row->name, s.notes.c_str());
   for (const SchemeResult& s : results) {
     if (s.weights.joints.empty()) continue;
     std::printf("  %s differs most on:", s.row->name);
@@ -123,7 +127,8 @@ int run_compare(const CompareArgs& args) {
     file.push_back(m.authored);
     rig::accumulate(m.authored, r.skeleton.joint_count(), &authored_stats);
   }
-  const std::vector<std::vector<uint32_t>> distinct = rig::distinct_positions(r);
+  const std::shared_ptr<const session::AuthoredReference> reference = session::make_authored_reference(r);
+  const std::vector<std::vector<uint32_t>> distinct = reference ? reference->distinct : rig::distinct_positions(r);
   std::vector<SchemeResult> results;
   rig::SchemeScratch scratch;
   for (const rig::SchemeInfo& row : rig::schemes()) {
@@ -137,15 +142,19 @@ int run_compare(const CompareArgs& args) {
     rig::SchemeProgress progress;
     {
       ProgressLine line(row.id, &progress);
-      session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
+      session::compute_weight_set(session::WeightInputs::of(r, candidates, reference.get()), key, &scratch, &progress,
+                                  &set);
     }
-    const std::vector<rig::VertexWeights>& weights = set.weights;
     s.ms = set.report.compute_ms;
     s.stats = set.report.stats;
-    if (authored) {
-      s.weights = rig::compare_weights(r, distinct, weights, file);
+    s.notes = set.notes;
+    if (set.report.vs_authored_known) {
+      s.weights = set.report.vs_authored;
+      s.deformation = set.report.deformation;
+    } else if (authored) {  // the file's own weights, which the session never compares with themselves
+      s.weights = rig::compare_weights(r, distinct, set.weights, file);
       s.deformation =
-          rig::compare_deformation(r, distinct, weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
+          rig::compare_deformation(r, distinct, set.weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
     }
     results.push_back(std::move(s));
   }

@@ -102,6 +102,29 @@ WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<u
   return out;
 }
 
+namespace {
+
+// The frames k / 30 of a clip up to its end, and the end itself when it falls between two.
+struct ClipFrames {
+  double duration;
+  size_t count;
+};
+
+ClipFrames clip_frames(const Clip& clip) {
+  const double duration = std::isfinite(clip.duration_s) && clip.duration_s > 0.0f ? clip.duration_s : 0.0;
+  const size_t whole = static_cast<size_t>(std::floor(duration * 30.0 + 1e-6));
+  const bool tail = duration - static_cast<double>(whole) / 30.0 > 1e-6;
+  return {duration, whole + 1 + (tail ? 1 : 0)};
+}
+
+}  // namespace
+
+size_t comparison_frames(const Rig& rig) {
+  size_t frames = rig.clips.empty() ? 1 : 0;
+  for (const Clip& clip : rig.clips) frames += clip_frames(clip).count;
+  return frames;
+}
+
 DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
                                           const std::vector<VertexWeights>& a, Skinner skin_a,
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
@@ -157,12 +180,9 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<std:
   }
   for (const Clip& clip : rig.clips) {
     pose.reset(rig.skeleton, &clip);
-    const double duration = std::isfinite(clip.duration_s) && clip.duration_s > 0.0f ? clip.duration_s : 0.0;
-    // Frames k / 30 up to the end, and the end itself when it falls between two.
-    const size_t whole = static_cast<size_t>(std::floor(duration * 30.0 + 1e-6));
-    const bool tail = duration - static_cast<double>(whole) / 30.0 > 1e-6;
-    for (size_t k = 0; k <= whole + (tail ? 1 : 0); ++k) {
-      const double t = std::min(static_cast<double>(k) / 30.0, duration);
+    const ClipFrames frames = clip_frames(clip);
+    for (size_t k = 0; k < frames.count; ++k) {
+      const double t = std::min(static_cast<double>(k) / 30.0, frames.duration);
       pose.evaluate(rig.skeleton, clip, static_cast<float>(t), false);
       measure(pose);
     }

@@ -64,6 +64,9 @@ struct DeformationDifference {
   size_t moved_over_1_percent = 0;  // positions farther apart than 1% of the height at some frame
 };
 
+// The number of poses compare_deformation measures `rig` in (1 without clips). No allocation.
+size_t comparison_frames(const Rig& rig);
+
 // Skins every mesh of `rig` with `a` (by `skin_a`) and with `b` (by `skin_b`) in each pose and
 // measures the distances between the two at `positions` (distinct_positions(rig)). Every joint of
 // `a` and `b` must be below the skeleton's joint count. Allocates; O(frames x vertices x

@@ -18,6 +18,7 @@ void RigSession::reset(rig::Rig r, Compute compute, rig::SchemeProgress* progres
   const rig::Rig& rig = *rig_;
   loaded_ = true;
   reference_ = make_authored_reference(rig);
+  comparison_frames_ = rig::comparison_frames(rig);
   deforming_ = rig::deforming_joints(rig);
   hand_posed_.assign(static_cast<size_t>(rig.skeleton.joint_count()), 0);
   hand_rotations_.assign(static_cast<size_t>(rig.skeleton.joint_count()), glm::quat(1, 0, 0, 0));
@@ -61,7 +62,9 @@ bool RigSession::set_settings(const rig::SchemeSettings& settings, Compute compu
 bool RigSession::for_worker(const WeightKey& key) const {
   const rig::SchemeInfo& info = rig::scheme_info(key.scheme);
   if (info.work == rig::SchemeWork::kFile) return false;  // a copy
-  return info.slow || rig_->vertex_count() > background_vertices_;
+  const size_t vertices = rig_->vertex_count();
+  const size_t compared = reference_ ? vertices * comparison_frames_ : 0;
+  return info.slow || vertices > background_vertices_ || compared > 10 * background_vertices_;
 }
 
 bool RigSession::request(const WeightKey& key, Compute compute, rig::SchemeProgress* progress) {

@@ -88,7 +88,9 @@ class RigSession {
   const std::string& computation_error() const { return error_; }
   // Computations of more vertices than this go to the worker under Compute::kAuto even for a
   // fast scheme (default kDefaultBackgroundVertices, where the per-vertex schemes take about a
-  // frame); 0 sends every computation there.
+  // frame), and so do those whose comparison with the authored weights skins more than ten times
+  // as many vertices over the clip frames (rig::comparison_frames x vertices); 0 sends every
+  // computation there.
   static constexpr size_t kDefaultBackgroundVertices = 200000;
   void set_background_vertex_limit(size_t vertices) { background_vertices_ = vertices; }
   size_t background_vertex_limit() const { return background_vertices_; }
@@ -201,6 +203,7 @@ class RigSession {
   int cancelled_ = 0;
   std::string error_;
   size_t background_vertices_ = kDefaultBackgroundVertices;
+  size_t comparison_frames_ = 1;  // rig::comparison_frames of the rig
   rig::SkinningMethod skinning_method_ = rig::SkinningMethod::kLinearBlend;
   rig::CandidateSet candidate_set_;
   render::ColorOptions color_options_;

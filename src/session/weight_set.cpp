@@ -62,6 +62,9 @@ bool compute_weight_set(const WeightInputs& in, const WeightKey& key, rig::Schem
   if (progress && progress->cancelled()) return false;
   if (!file && in.distinct && in.authored) {
     report.vs_authored = rig::compare_weights(r, *in.distinct, out->weights, *in.authored);
+    if (progress && progress->cancelled()) return false;
+    report.deformation = rig::compare_deformation(r, *in.distinct, out->weights, rig::Skinner::kTopFour, *in.authored,
+                                                  rig::Skinner::kTopFour);
     report.vs_authored_known = true;
   }
   if (progress) progress->set_span(0.0f, 1.0f);

@@ -47,6 +47,9 @@ struct SchemeReport {
   // Against the file's authored weights (rig/weight_compare.h), when it has any (vs_authored_known).
   bool vs_authored_known = false;
   rig::WeightDifference vs_authored;
+  // With vs_authored: the posed distance to the file's weights over every clip frame
+  // (rig::compare_deformation, both as the GPU keeps them: the 4 largest renormalised).
+  rig::DeformationDifference deformation;
 };
 
 // A finished computation. Immutable once made; shared between the cache, the session showing it
@@ -94,7 +97,9 @@ struct WeightInputs {
 
 // Computes `key`'s weights over every mesh of `in.rig` into `out` (every member set, storage
 // reused), with `progress` (null: none) given each mesh's share of [0, 1] by vertex count, then
-// the statistics and, with in.distinct, the comparison with the authored weights. Returns false
+// the statistics and, with in.distinct, the comparison with the authored weights (their L1 and
+// the deformation over every clip frame: O(frames x vertices), which is why a rig whose frames
+// times vertices exceed RigSession's budget computes on the worker). Returns false
 // when progress's cancel request stopped it (`out` is then unspecified). Allocates.
 bool compute_weight_set(const WeightInputs& in, const WeightKey& key, rig::SchemeScratch* scratch,
                         rig::SchemeProgress* progress, WeightSet* out);
