@@ -26,12 +26,16 @@ add_library(rigscope_rig STATIC
   rig/scheme_nearest.cpp
   rig/scheme_segment.cpp
   rig/scheme_two_bone.cpp
+  rig/scheme_voxel.cpp
   rig/schemes.cpp
   rig/skeleton.cpp
   rig/skinning.cpp
   rig/skinning_methods.cpp
   rig/texture.cpp
   rig/transform.cpp
+  rig/voxel_geodesic.cpp
+  rig/voxel_grid.cpp
+  rig/voxel_shells.cpp
   rig/weight_stats.cpp
   rig/weight_compare.cpp
   rig/weights.cpp

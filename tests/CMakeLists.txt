@@ -43,6 +43,7 @@ rigscope_test(rig_tests
     rig/sampler_test.cpp
     rig/sampling_lanes_test.cpp
     rig/mat4_product_test.cpp
+    rig/scheme_voxel_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
     rig/skinning_methods_test.cpp

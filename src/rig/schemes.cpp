@@ -6,6 +6,7 @@
 #include "rig/scheme_nearest.h"
 #include "rig/scheme_segment.h"
 #include "rig/scheme_two_bone.h"
+#include "rig/scheme_voxel.h"
 
 namespace rig {
 
@@ -35,6 +36,10 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
     {Scheme::kTwoSegment, "two-segment", "two nearest bones",
      "each vertex bound to the candidates of its two nearest bone segments, weighted by inverse distance",
      SchemeWork::kPerVertex, false, two_segment_scheme},
+    {Scheme::kVoxel, "voxel", "geodesic voxel",
+     "each vertex bound to the bones nearest to it through the voxelised solid of the mesh, with the falloff of "
+     "geodesic voxel binding (Dionne and de Lasa 2013)",
+     SchemeWork::kGlobalSolve, true, voxel_scheme},
 }};
 
 }  // namespace

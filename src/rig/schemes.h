@@ -21,8 +21,8 @@
 namespace rig {
 
 // A scheme's id: its row in schemes(), in table order.
-enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone, kSegment, kTwoSegment };
-inline constexpr size_t kSchemeCount = 5;
+enum class Scheme : uint8_t { kAuthored, kNearest, kTwoBone, kSegment, kTwoSegment, kVoxel };
+inline constexpr size_t kSchemeCount = 6;
 
 // What a scheme needs to compute a vertex's weights.
 enum class SchemeWork : uint8_t {

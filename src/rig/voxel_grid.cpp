@@ -1,0 +1,162 @@
+#include "rig/voxel_grid.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "rig/schemes.h"
+
+namespace rig {
+
+namespace {
+
+constexpr float kGrow = 1e-4f;  // of a cell's edge: a surface on a cell face marks both sides
+
+bool finite(const glm::vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// The interval of the three corners' projections on `axis` lies farther than the cube's
+// projected radius from the cube's centre (at the origin): `axis` separates them.
+bool separated(const glm::vec3& axis, float half, const glm::vec3& a, const glm::vec3& b, const glm::vec3& c) {
+  const float pa = glm::dot(axis, a), pb = glm::dot(axis, b), pc = glm::dot(axis, c);
+  const float r = half * (std::fabs(axis.x) + std::fabs(axis.y) + std::fabs(axis.z));
+  return std::min({pa, pb, pc}) > r || std::max({pa, pb, pc}) < -r;
+}
+
+}  // namespace
+
+glm::ivec3 VoxelGrid::cell_of(const glm::vec3& p) const {
+  const glm::vec3 f = (p - origin) / cell;
+  glm::ivec3 c;
+  for (int k = 0; k < 3; ++k) {
+    const float v = std::floor(std::clamp(f[k], 1.0f, static_cast<float>(dims[k] - 2)));
+    c[k] = std::clamp(static_cast<int>(v), 1, dims[k] - 2);
+  }
+  return c;
+}
+
+bool layout_grid(const glm::vec3& lo, const glm::vec3& hi, int resolution, size_t max_cells, VoxelGrid* grid) {
+  grid->dims = glm::ivec3(0);
+  grid->label.clear();
+  const glm::vec3 size = hi - lo;
+  const float longest = std::max({size.x, size.y, size.z});
+  if (!(longest > 0.0f) || !std::isfinite(longest) || resolution < 1) return false;
+  const float cell = longest / static_cast<float>(resolution);
+  glm::ivec3 inner;
+  for (int k = 0; k < 3; ++k) {
+    inner[k] = std::clamp(static_cast<int>(std::ceil(size[k] / cell)), 1, resolution);
+  }
+  const glm::ivec3 dims = inner + 2;
+  const double cells = static_cast<double>(dims.x) * dims.y * dims.z;
+  if (cells > static_cast<double>(max_cells) || cells > 4.0e9) return false;
+  grid->dims = dims;
+  grid->cell = cell;
+  // Centre the model in the inner box; the border is one cell outside it.
+  grid->origin = 0.5f * (lo + hi) - 0.5f * glm::vec3(inner) * cell - glm::vec3(cell);
+  grid->label.assign(grid->cell_count(), uint8_t(VoxelLabel::kEmpty));
+  return true;
+}
+
+void layout_window(const VoxelGrid& parent, const glm::ivec3& first, const glm::ivec3& last, VoxelGrid* grid) {
+  grid->dims = last - first + 3;
+  grid->cell = parent.cell;
+  grid->origin = parent.origin + glm::vec3(first - 1) * parent.cell;
+  grid->label.assign(grid->cell_count(), uint8_t(VoxelLabel::kEmpty));
+}
+
+bool triangle_overlaps_cube(const glm::vec3& center, float half, const glm::vec3& a0, const glm::vec3& b0,
+                            const glm::vec3& c0) {
+  const glm::vec3 a = a0 - center, b = b0 - center, c = c0 - center;
+  // The cube's own axes: the triangle's bounding box against the cube.
+  for (int k = 0; k < 3; ++k) {
+    if (std::min({a[k], b[k], c[k]}) > half || std::max({a[k], b[k], c[k]}) < -half) return false;
+  }
+  const glm::vec3 e0 = b - a, e1 = c - b, e2 = a - c;
+  // The triangle's plane (a zero normal of a degenerate triangle separates nothing).
+  if (separated(glm::cross(e0, e1), half, a, b, c)) return false;
+  const glm::vec3 axes[3] = {glm::vec3(1, 0, 0), glm::vec3(0, 1, 0), glm::vec3(0, 0, 1)};
+  for (const glm::vec3& u : axes) {
+    if (separated(glm::cross(u, e0), half, a, b, c)) return false;
+    if (separated(glm::cross(u, e1), half, a, b, c)) return false;
+    if (separated(glm::cross(u, e2), half, a, b, c)) return false;
+  }
+  return true;
+}
+
+bool mark_surface(const glm::vec3* positions, size_t count, const uint32_t* indices, const uint32_t* triangles,
+                  size_t triangle_count, VoxelGrid* grid, SchemeProgress* progress, size_t* used) {
+  const float cell = grid->cell;
+  const float half = 0.5f * cell * (1.0f + kGrow);
+  const glm::ivec3 top = grid->dims - 2;
+  size_t marked = 0;
+  for (size_t n = 0; n < triangle_count; ++n) {
+    if ((n & 4095) == 4095 && progress && progress->cancelled()) return false;
+    const size_t t = triangles ? triangles[n] : n;
+    const uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
+    if (i0 >= count || i1 >= count || i2 >= count) continue;
+    const glm::vec3 a = positions[i0], b = positions[i1], c = positions[i2];
+    if (!finite(a) || !finite(b) || !finite(c)) continue;
+    ++marked;
+    const glm::vec3 lo = (glm::min(a, glm::min(b, c)) - grid->origin) / cell - kGrow;
+    const glm::vec3 hi = (glm::max(a, glm::max(b, c)) - grid->origin) / cell + kGrow;
+    glm::ivec3 first, last;
+    for (int k = 0; k < 3; ++k) {
+      first[k] = std::clamp(static_cast<int>(std::floor(std::max(lo[k], 0.0f))), 1, top[k]);
+      last[k] = std::clamp(static_cast<int>(std::floor(std::min(hi[k], float(top[k])))), 1, top[k]);
+    }
+    const bool one_cell = first == last;
+    for (int z = first.z; z <= last.z; ++z) {
+      for (int y = first.y; y <= last.y; ++y) {
+        for (int x = first.x; x <= last.x; ++x) {
+          uint8_t& l = grid->label[grid->index(x, y, z)];
+          if (l == uint8_t(VoxelLabel::kSurface)) continue;
+          if (one_cell || triangle_overlaps_cube(grid->center({x, y, z}), half, a, b, c)) {
+            l = uint8_t(VoxelLabel::kSurface);
+          }
+        }
+      }
+    }
+  }
+  if (used) *used = marked;
+  return true;
+}
+
+size_t fill_exterior(VoxelGrid* grid, std::vector<uint32_t>* queue) {
+  const glm::ivec3 d = grid->dims;
+  uint8_t* label = grid->label.data();
+  queue->clear();
+  queue->reserve(grid->cell_count());
+  const auto seed = [&](size_t i) {
+    if (label[i] == uint8_t(VoxelLabel::kEmpty)) {
+      label[i] = uint8_t(VoxelLabel::kExterior);
+      queue->push_back(static_cast<uint32_t>(i));
+    }
+  };
+  // The border layer is never surface: start from all of it.
+  for (int z = 0; z < d.z; ++z) {
+    for (int y = 0; y < d.y; ++y) {
+      for (int x = 0; x < d.x; ++x) {
+        if (x == 0 || y == 0 || z == 0 || x == d.x - 1 || y == d.y - 1 || z == d.z - 1) seed(grid->index(x, y, z));
+      }
+    }
+  }
+  const size_t sx = 1, sy = static_cast<size_t>(d.x), sz = static_cast<size_t>(d.x) * d.y;
+  for (size_t head = 0; head < queue->size(); ++head) {
+    const size_t i = (*queue)[head];
+    const glm::ivec3 c = grid->coords(i);
+    if (c.x > 0) seed(i - sx);
+    if (c.x < d.x - 1) seed(i + sx);
+    if (c.y > 0) seed(i - sy);
+    if (c.y < d.y - 1) seed(i + sy);
+    if (c.z > 0) seed(i - sz);
+    if (c.z < d.z - 1) seed(i + sz);
+  }
+  size_t solid = 0;
+  for (size_t i = 0, n = grid->cell_count(); i < n; ++i) {
+    if (label[i] == uint8_t(VoxelLabel::kEmpty)) label[i] = uint8_t(VoxelLabel::kInterior);
+    solid += label[i] != uint8_t(VoxelLabel::kExterior);
+  }
+  return solid;
+}
+
+}  // namespace rig
