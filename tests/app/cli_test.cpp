@@ -232,7 +232,7 @@ TEST(Cli, BadArgumentsExitTwoWithOneLine) {
 // Named options list their names, in --help and when given another word, and take any case.
 TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   const Outcome help = rigscope("render --help");
-  EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, segment, two-bone, two-segment}=authored"),
+  EXPECT_NE(help.out.find("--scheme ENUM:{authored, nearest, segment, two-bone, two-segment, voxel}=authored"),
             std::string::npos)
       << help.out;
   EXPECT_NE(help.out.find("{difference, dominant, four-influences, heatmap, influences, shaded, weight-sum}"),
@@ -241,8 +241,8 @@ TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;
   const Outcome bad = rigscope("weights demo:arm --scheme linear --output /tmp/x.json");
   EXPECT_EQ(bad.err,
-            "rigscope: --scheme: 'linear' is not one of {authored, nearest, segment, two-bone, two-segment} "
-            "(see --help)\n");
+            "rigscope: --scheme: 'linear' is not one of {authored, nearest, segment, two-bone, two-segment, "
+            "voxel} (see --help)\n");
   const std::string lower = testing::TempDir() + "/rigscope_lower.json",
                     upper = testing::TempDir() + "/rigscope_upper.json";
   ASSERT_EQ(rigscope("weights demo:arm --scheme two-bone --output " + lower).exit_code, 0);

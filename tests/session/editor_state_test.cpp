@@ -209,7 +209,14 @@ TEST(EditorState, PickedVertexShowsEverySchemeSideBySide) {
   std::array<float, rig::kSchemeCount> sums{};
   for (const auto& row : s.picked.rows)
     for (size_t k = 0; k < rig::kSchemeCount; ++k) sums[k] += row.weight[k];
-  for (float sum : sums) EXPECT_NEAR(sum, 1.0f, 1e-5f);
+  // Every scheme the pick knows sums to 1; a global solve is known only while it is current.
+  for (size_t k = 0; k < rig::kSchemeCount; ++k) {
+    const bool known = rig::schemes()[k].work != rig::SchemeWork::kGlobalSolve || s.session.scheme() == rig::Scheme(k);
+    EXPECT_EQ(s.picked.known[k], known) << rig::schemes()[k].name;
+    if (known) {
+      EXPECT_NEAR(sums[k], 1.0f, 1e-5f) << rig::schemes()[k].name;
+    }
+  }
   EXPECT_LE(s.picked.rows[0].distance, s.picked.rows[1].distance);  // nearest joint first
   EXPECT_EQ(s.picked.rows[0].joint, 2u);
   EXPECT_TRUE(s.picked.rows[0].has[static_cast<int>(rig::Scheme::kNearest)]);
