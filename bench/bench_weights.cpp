@@ -60,6 +60,17 @@ void BM_NearestSegment(benchmark::State& s) {
 void BM_TwoSegment(benchmark::State& s) {
   run_scheme(s, rig::Scheme::kTwoSegment);
 }
+// Issue 13 point 8: geodesic voxel binding on the 10k-vertex, 65-joint rig (target 0.5 s on two
+// cores), against BM_NearestVoxelBaseline, the nearest-joint scheme on the same rig in the same run.
+void BM_Voxel(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kVoxel);
+}
+void BM_NearestVoxelBaseline(benchmark::State& s) {
+  run_scheme(s, rig::Scheme::kNearest);
+}
+void voxel_args(benchmark::internal::Benchmark* b) {
+  b->Args({10000L, 65L})->Args({50000L, 65L})->Unit(benchmark::kMillisecond)->UseRealTime();
+}
 void BM_SeedNearest(benchmark::State& s) {
   run_seed(s, false);
 }
@@ -72,6 +83,8 @@ BENCHMARK(BM_Nearest)->Apply(args);
 BENCHMARK(BM_TwoBone)->Apply(args);
 BENCHMARK(BM_NearestSegment)->Apply(args);
 BENCHMARK(BM_TwoSegment)->Apply(args);
+BENCHMARK(BM_NearestVoxelBaseline)->Apply(voxel_args);
+BENCHMARK(BM_Voxel)->Apply(voxel_args);
 BENCHMARK(BM_SeedNearest)->Apply(args);
 BENCHMARK(BM_SeedTwoBone)->Apply(args);
 
