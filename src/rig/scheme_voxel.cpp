@@ -111,6 +111,7 @@ class VoxelBinding {
   VoxelGrid grid_;
   SolidCells solid_;
   int resolution_ = 0, asked_resolution_ = 0;
+  float cell_ = 0.0f;                  // the grid's cell edge, scaled frame
   std::vector<uint32_t> vertex_cell_;  // per distinct position: its solid cell, or kNone
   std::vector<float> vertex_offset_;   // ... and the distance to that cell's centre
   // Per candidate: the grid cells its bones pass through, and the seeds of its search.
@@ -175,7 +176,8 @@ bool VoxelBinding::voxelize() {
   for (const glm::vec3& p : q_) {
     if (finite(p)) hi = glm::max(hi, p);
   }
-  while (!layout_grid(glm::vec3(0.0f), hi, resolution_, kVoxelMaxCells, &grid_)) {
+  const size_t budget = settings_.voxel_resolution > 0 ? kVoxelMaxCells : kVoxelDefaultCells;
+  while (!layout_grid(glm::vec3(0.0f), hi, resolution_, budget, &grid_)) {
     if (resolution_ <= 1) {
       whole_fallback_ = "the mesh has no extent";
       return false;
@@ -193,6 +195,10 @@ bool VoxelBinding::voxelize() {
   }
   std::vector<uint32_t> queue;
   fill_exterior(&grid_, &queue);
+  {
+    std::vector<uint8_t> votes;
+    fill_by_votes(q_.data(), distinct_, triangles_.data(), nullptr, triangle_count, &grid_, &votes);
+  }
   if (!number_solid(grid_, &solid_)) {
     whole_fallback_ = "the solid has too many voxels";
     return false;
@@ -347,12 +353,27 @@ bool VoxelBinding::solve() {
   };
   std::vector<Worker> workers(threads);
   for (Worker& w : workers) w.slots.assign(distinct_ * k_, Influence{kNone, 0.0f});
+  // The bones that pass through this mesh's solid bind it; the others (the hands hanging beside a
+  // separate legs mesh) only when none does, from the solid nearest to them. Skipping them also
+  // saves their searches, most of the work on a mesh that holds few of the skeleton's bones.
+  std::vector<uint8_t> through(n, 0);
+  bool any_through = false;
+  for (size_t j = 0; j < n; ++j) {
+    for (uint32_t r = raster_first_[j]; r < raster_first_[j + 1] && !through[j]; ++r) {
+      through[j] = solid_.id_of[raster_[r]] >= 0;
+    }
+    any_through = any_through || through[j];
+  }
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
   parallel_for(threads, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
       Worker& w = workers[t];
       for (size_t j = next++; j < n && !stop; j = next++) {
+        if (any_through && !through[j]) {
+          ++done;
+          continue;
+        }
         seeds(j, &w.seed, &w.start);
         if (w.seed.empty()) continue;
         if (!geodesic_distances(grid_, solid_, w.seed.data(), w.start.data(), w.seed.size(), &w.work, progress_)) {
@@ -416,8 +437,8 @@ void VoxelBinding::normalise() {
   }
 }
 
-// settings_.voxel_smoothing passes: each distinct position's weights become half its own and half
-// the mean of its neighbours' over the welded mesh's edges, the k_ largest kept, renormalised.
+// settings_.voxel_smoothing passes: each distinct position's weights move towards the mean of its
+// neighbours' over the welded mesh's edges (by at most a half, see `reach`), the k_ largest kept, renormalised.
 bool VoxelBinding::smooth() {
   const int passes = settings_.voxel_smoothing;
   if (passes <= 0 || triangles_.empty()) return true;
@@ -449,6 +470,16 @@ bool VoxelBinding::smooth() {
     std::sort(b, next.data() + first[u + 1]);
     row_end[u] = static_cast<uint32_t>(std::unique(b, next.data() + first[u + 1]) - next.data());
   }
+  // The share of the neighbours: a half where the edges are at most two cells long, less where
+  // they are longer. Smoothing is there to take out the voxels' staircase, which a long edge
+  // averages out by itself; on a coarse mesh one ring of neighbours reaches far across a bone.
+  std::vector<float> reach(distinct_, 0.0f);
+  for (size_t u = 0; u < distinct_; ++u) {
+    float length = 0.0f;
+    for (uint32_t e = first[u]; e < row_end[u]; ++e) length += glm::length(q_[next[e]] - q_[u]);
+    const uint32_t n = row_end[u] - first[u];
+    if (n > 0 && length > 0.0f) reach[u] = 0.5f * std::min(1.0f, 2.0f * cell_ * static_cast<float>(n) / length);
+  }
   std::vector<Influence> other(slots_.size());
   std::vector<uint8_t> other_used(distinct_);
   const size_t n = c_.joints.size();
@@ -475,9 +506,10 @@ bool VoxelBinding::smooth() {
         size_t neighbours = 0;
         for (uint32_t e = first[u]; e < row_end[u]; ++e) neighbours += used_[next[e]] > 0;
         touched.clear();
-        add(u, neighbours > 0 ? 0.5f : 1.0f);
+        const float lambda = neighbours > 0 ? reach[u] : 0.0f;
+        add(u, 1.0f - lambda);
         for (uint32_t e = first[u]; e < row_end[u]; ++e) {
-          if (used_[next[e]] > 0) add(next[e], 0.5f / static_cast<float>(neighbours));
+          if (used_[next[e]] > 0) add(next[e], lambda / static_cast<float>(neighbours));
         }
         for (int i = 0; i < k_; ++i) dst[i] = {kNone, 0.0f};
         for (uint32_t j : touched) {
@@ -530,7 +562,7 @@ void VoxelBinding::write_notes() {
       sentence(counted(unreached_, "vertex", "vertices") +
                " that no bone reaches through the voxels bound by nearest bone");
     }
-    if (resolution_ != asked_resolution_) {
+    if (resolution_ != asked_resolution_ && settings_.voxel_resolution > 0) {
       sentence("voxel resolution lowered from " + std::to_string(asked_resolution_) + " to " +
                std::to_string(resolution_) + " to bound memory");
     }
@@ -555,6 +587,7 @@ void VoxelBinding::run() {
     report(0.15f);
     if (!solve()) return;
     // The grid's memory is not needed past the searches.
+    cell_ = grid_.cell;
     grid_ = VoxelGrid{};
     solid_ = SolidCells{};
   } else if (cancelled()) {

@@ -18,11 +18,15 @@
 
 namespace rig {
 
-// The falloff of the paper (its section 4, "bind smoothness" alpha in [0, 1]):
+// The falloff of the paper (section 4; Maya's "falloff", 0.2 there by default), alpha in [0, 1]:
 //   w = (1 / ((1 - alpha) d + alpha d^2))^2,
-// with d the geodesic distance in units of the model's longest side (so that the weights do not
-// depend on the model's scale). Larger alpha makes the weights fall off faster away from a bone.
-inline constexpr float kVoxelFalloff = 0.5f;
+// with d the geodesic distance in units of the model's longest side, so that the weights do not
+// depend on the model's scale. Larger alpha falls off faster: 1 is the sharpest the formula gives
+// (w = 1 / d^4). Chosen at 1 by measuring `rigscope compare` against the authored weights of the
+// test models: artists' (and Blender's) weights are sharper than even this, and 1 gave the lower
+// mean L1 on five of the seven (docs/WEIGHTS.md's models), 0.2 only on the two whose files blend
+// six influences per vertex.
+inline constexpr float kVoxelFalloff = 1.0f;
 
 // The distance below which a vertex counts as on a bone (same units as d): every bone within it
 // shares the vertex equally instead of one taking an infinite weight.
@@ -34,15 +38,21 @@ inline constexpr size_t kVoxelMaxCells = size_t{1} << 23;
 
 // The resolution (cells along the longest side of the model's bounds) when
 // SchemeSettings::voxel_resolution is 0: 6 cells per cube root of the mesh's distinct vertex
-// positions, within 48..160. A mesh's vertex count follows the detail it models (fingers, ears,
-// the gap between the legs), and the voxels must resolve that detail to keep those parts apart;
-// 160 bounds the time (under 0.5 s on two cores for 10,000 vertices and 65 bones).
+// positions, within 48..160, lowered further (by eighths) while the grid's box would have more
+// than kVoxelDefaultCells cells. A mesh's vertex count follows the detail it models (fingers,
+// ears, the gap between the legs), and the voxels must resolve that detail to keep those parts
+// apart; the bounds keep a bulky model's solid, and so the time, in check (0.26 s on two cores
+// for the 10,000-vertex, 65-bone synthetic rig, under 0.2 s on each test model).
+inline constexpr size_t kVoxelDefaultCells = size_t{1} << 21;
 int default_voxel_resolution(size_t distinct_positions);
 
 // The row function (see SchemeFunction). Memory, all of it allocated per call and released on
-// return: 5 bytes per cell of the grid's box and 16 per solid cell plus, per worker thread, 12
-// bytes per solid cell and 8 * max_influences per distinct vertex position; at most
-// kVoxelMaxCells cells. Work runs on every core (one bone at a time per thread).
+// return: per cell of the grid's box 5 bytes kept (label and solid number) and 5 while the solid
+// is built (flood queue and votes), at most kVoxelMaxCells cells; per solid cell at most 112
+// bytes (its number and its solid neighbours, 4 bytes each); per worker thread 5 bytes per solid
+// cell plus the search's open front (4 bytes per entry), and 8 * max_influences bytes per
+// distinct vertex position. The 10,000-vertex synthetic rig: a 1.3 million-cell box, 45,000 solid
+// cells, about 17 MB at the peak. Work runs on every core, one bone at a time per thread.
 //
 // Never fails: without candidates every vertex gets no influence; a vertex whose position is not
 // finite gets none either; when the mesh cannot be voxelised (no mesh, no triangle with finite

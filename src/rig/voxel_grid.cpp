@@ -159,4 +159,93 @@ size_t fill_exterior(VoxelGrid* grid, std::vector<uint32_t>* queue) {
   return solid;
 }
 
+size_t fill_by_votes(const glm::vec3* positions, size_t count, const uint32_t* indices, const uint32_t* triangles,
+                     size_t triangle_count, VoxelGrid* grid, std::vector<uint8_t>* votes) {
+  const auto corners = [&](size_t n, glm::vec3* p) {
+    const size_t t = triangles ? triangles[n] : n;
+    for (int k = 0; k < 3; ++k) {
+      const uint32_t i = indices[3 * t + k];
+      if (i >= count || !finite(positions[i])) return false;
+      p[k] = positions[i];
+    }
+    return true;
+  };
+  // Outward winding: the enclosed volume is positive.
+  double volume = 0.0;
+  glm::vec3 p[3];
+  for (size_t n = 0; n < triangle_count; ++n) {
+    if (!corners(n, p)) continue;
+    const glm::vec3 o = grid->origin;
+    volume += glm::dot(glm::dvec3(p[0] - o), glm::cross(glm::dvec3(p[1] - o), glm::dvec3(p[2] - o)));
+  }
+  const float outward = volume < 0.0 ? -1.0f : 1.0f;
+  const glm::ivec3 d = grid->dims;
+  votes->assign(grid->cell_count(), 0);
+  struct Hit {
+    uint32_t row;
+    float depth;
+    int8_t facing;  // +1: the triangle's outside is towards +axis
+  };
+  std::vector<Hit> hits;
+  for (int axis = 0; axis < 3; ++axis) {
+    const int u = (axis + 1) % 3, v = (axis + 2) % 3;
+    hits.clear();
+    for (size_t n = 0; n < triangle_count; ++n) {
+      if (!corners(n, p)) continue;
+      const glm::vec3 normal = glm::cross(p[1] - p[0], p[2] - p[0]) * outward;
+      if (normal[axis] == 0.0f) continue;  // edge-on along this axis: no row crosses it
+      // The rows whose centre line lies inside the triangle's shadow on the (u, v) plane.
+      const glm::vec2 a((p[0][u] - grid->origin[u]) / grid->cell, (p[0][v] - grid->origin[v]) / grid->cell);
+      const glm::vec2 b((p[1][u] - grid->origin[u]) / grid->cell, (p[1][v] - grid->origin[v]) / grid->cell);
+      const glm::vec2 c((p[2][u] - grid->origin[u]) / grid->cell, (p[2][v] - grid->origin[v]) / grid->cell);
+      const float area = (b.x - a.x) * (c.y - a.y) - (b.y - a.y) * (c.x - a.x);
+      if (area == 0.0f) continue;
+      const int i0 = std::max(1, static_cast<int>(std::ceil(std::min({a.x, b.x, c.x}) - 0.5f)));
+      const int i1 = std::min(d[u] - 2, static_cast<int>(std::floor(std::max({a.x, b.x, c.x}) - 0.5f)));
+      const int j0 = std::max(1, static_cast<int>(std::ceil(std::min({a.y, b.y, c.y}) - 0.5f)));
+      const int j1 = std::min(d[v] - 2, static_cast<int>(std::floor(std::max({a.y, b.y, c.y}) - 0.5f)));
+      for (int j = j0; j <= j1; ++j) {
+        for (int i = i0; i <= i1; ++i) {
+          const glm::vec2 q(static_cast<float>(i) + 0.5f, static_cast<float>(j) + 0.5f);
+          const float wa = ((b.x - q.x) * (c.y - q.y) - (b.y - q.y) * (c.x - q.x)) / area;
+          const float wb = ((c.x - q.x) * (a.y - q.y) - (c.y - q.y) * (a.x - q.x)) / area;
+          const float wc = 1.0f - wa - wb;
+          if (wa < 0.0f || wb < 0.0f || wc < 0.0f) continue;
+          const float depth = wa * p[0][axis] + wb * p[1][axis] + wc * p[2][axis];
+          hits.push_back({static_cast<uint32_t>(j * d[u] + i), depth, static_cast<int8_t>(normal[axis] > 0 ? 1 : -1)});
+        }
+      }
+    }
+    std::sort(hits.begin(), hits.end(),
+              [](const Hit& x, const Hit& y) { return x.row != y.row ? x.row < y.row : x.depth < y.depth; });
+    glm::ivec3 cell;
+    for (size_t h = 0; h < hits.size();) {
+      size_t e = h;
+      while (e < hits.size() && hits[e].row == hits[h].row) ++e;
+      cell[u] = static_cast<int>(hits[h].row % static_cast<uint32_t>(d[u]));
+      cell[v] = static_cast<int>(hits[h].row / static_cast<uint32_t>(d[u]));
+      size_t next = h;  // the first hit beyond the cell's centre
+      for (int k = 1; k <= d[axis] - 2; ++k) {
+        const float at = grid->origin[axis] + (static_cast<float>(k) + 0.5f) * grid->cell;
+        while (next < e && hits[next].depth <= at) ++next;
+        const bool ahead = next < e && hits[next].facing > 0;  // the back of a surface ahead
+        const bool behind = next > h && hits[next - 1].facing < 0;
+        if (ahead && behind) {
+          cell[axis] = k;
+          ++(*votes)[grid->index(cell.x, cell.y, cell.z)];
+        }
+      }
+      h = e;
+    }
+  }
+  size_t turned = 0;
+  for (size_t i = 0, n = grid->cell_count(); i < n; ++i) {
+    if (grid->label[i] == uint8_t(VoxelLabel::kExterior) && (*votes)[i] >= 2) {
+      grid->label[i] = uint8_t(VoxelLabel::kInterior);
+      ++turned;
+    }
+  }
+  return turned;
+}
+
 }  // namespace rig

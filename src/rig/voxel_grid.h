@@ -74,4 +74,18 @@ bool mark_surface(const glm::vec3* positions, size_t count, const uint32_t* indi
 // cells.
 size_t fill_exterior(VoxelGrid* grid, std::vector<uint32_t>* queue);
 
+// Turns kInterior the exterior cells (after fill_exterior) that the triangles enclose, by a vote
+// after the paper's (Dionne and de Lasa 2013, section 3): along each axis a cell looks both ways
+// down its row of cells and sees the inside of a surface when the first triangle it meets faces
+// away from it; it is inside on that axis when it sees an inside both ways, and inside when at
+// least two of the three axes say so. (The paper takes either way; both ways keeps a lone open
+// sheet, a cape, from filling the half of the grid behind it.) A hole lets the flood of
+// fill_exterior into a shell, but it only changes the votes of the rows through it, so a body
+// open at the neck or a sleeve stays solid. Facing comes from the winding, made outward by the
+// sign of the volume the triangles enclose. `votes` is working memory (1 byte per cell, kept for
+// reuse); the crossings of rows and triangles take 12 bytes each while it runs. Triangles as
+// mark_surface takes them; returns the number of cells turned.
+size_t fill_by_votes(const glm::vec3* positions, size_t count, const uint32_t* indices, const uint32_t* triangles,
+                     size_t triangle_count, VoxelGrid* grid, std::vector<uint8_t>* votes);
+
 }  // namespace rig

@@ -134,6 +134,7 @@ bool find_shell_bones(const VoxelGrid& grid, const glm::vec3* positions, size_t 
   double budget = 2.0 * static_cast<double>(grid.cell_count());
   VoxelGrid window;
   std::vector<uint32_t> queue;
+  std::vector<uint8_t> votes;
   for (uint32_t s : order) {
     const double cells = window_cells(s);
     if (cells > budget) continue;
@@ -145,6 +146,7 @@ bool find_shell_bones(const VoxelGrid& grid, const glm::vec3* positions, size_t 
       return false;
     }
     fill_exterior(&window, &queue);
+    fill_by_votes(positions, count, triangles, lists.data() + first[s], first[s + 1] - first[s], &window, &votes);
     bool closed = false;
     for (uint8_t l : window.label) closed = closed || l == uint8_t(VoxelLabel::kInterior);
     const auto solid = [&](uint32_t cell) {
