@@ -159,6 +159,31 @@ TEST(VoxelGrid, ClosedShellsAreFilledAndOpenOnesKeepTheirSurface) {
       EXPECT_EQ(solid, 1000u);  // all 10 x 10 x 10 inner cells
     }
   }
+  // The vote fills the open box again (its rows through the hole see the inside on one side
+  // only, the other two axes still vote) and leaves a lone sheet's half-space empty.
+  for (bool sheet : {false, true}) {
+    rig::Mesh m;
+    if (sheet) {
+      add_box(&m, glm::vec3(0.0f), glm::vec3(1.0f), 2);
+      m.indices.resize(8 * 3);  // the face x = 0 alone
+    } else {
+      add_box(&m, glm::vec3(0.0f), glm::vec3(1.0f), 2, 5);
+    }
+    rig::VoxelGrid g;
+    ASSERT_TRUE(rig::layout_grid(glm::vec3(0.0f), glm::vec3(1.0f), 10, 1u << 20, &g));
+    ASSERT_TRUE(rig::mark_surface(m.positions.data(), m.positions.size(), m.indices.data(), nullptr,
+                                  m.indices.size() / 3, &g, nullptr));
+    std::vector<uint32_t> queue;
+    rig::fill_exterior(&g, &queue);
+    std::vector<uint8_t> votes;
+    const size_t turned = rig::fill_by_votes(m.positions.data(), m.positions.size(), m.indices.data(), nullptr,
+                                             m.indices.size() / 3, &g, &votes);
+    const glm::ivec3 mid = g.cell_of(glm::vec3(0.5f));
+    EXPECT_EQ(g.label[g.index(mid.x, mid.y, mid.z)],
+              uint8_t(sheet ? rig::VoxelLabel::kExterior : rig::VoxelLabel::kInterior))
+        << (sheet ? "sheet" : "open box");
+    if (sheet) EXPECT_EQ(turned, 0u);
+  }
   // Geodesic: a U of solid cells (a slab with a wall cut out of its middle).
   rig::VoxelGrid g;
   ASSERT_TRUE(rig::layout_grid(glm::vec3(0.0f), glm::vec3(5.0f, 3.0f, 1.0f), 5, 1u << 20, &g));
@@ -226,8 +251,7 @@ TEST(VoxelScheme, ATwoBoneTubeIsSmoothAndMonotone) {
 // The solid keeps a bent limb's bones apart: in an upside-down U the right arm's inner face lies
 // 0.2 from the left arm's bone and 0.5 from its own (the straight line would bind it to the left
 // bone), but through the solid the left bone is up, across and down again: it keeps its own.
-// The arms are open at the bottom, so they are shells of surface voxels without interior and
-// bind through the solid they touch (no shell restriction helps here).
+// The arms are open at the bottom (the flood gets into them; the vote fills them again).
 TEST(VoxelScheme, DistancesRunThroughTheSolidNotTheAir) {
   rig::Mesh m;
   const int bottom = 2;                                                            // the face y = lo
