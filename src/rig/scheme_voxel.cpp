@@ -118,6 +118,8 @@ class VoxelBinding {
   std::vector<uint32_t> raster_first_, raster_;
   std::vector<uint32_t> segment_first_;  // the candidate's bone segments in the scaled frame
   std::vector<glm::vec3> segment_a_, segment_axis_;
+  std::vector<uint8_t> through_;  // per candidate: a bone of it passes through a solid cell
+  bool any_through_ = false;
   ShellBones shells_;
   // The result: per distinct position k_ slots (candidate numbers) and how many are used.
   std::vector<Influence> slots_;
@@ -176,32 +178,44 @@ bool VoxelBinding::voxelize() {
   for (const glm::vec3& p : q_) {
     if (finite(p)) hi = glm::max(hi, p);
   }
-  const size_t budget = settings_.voxel_resolution > 0 ? kVoxelMaxCells : kVoxelDefaultCells;
-  while (!layout_grid(glm::vec3(0.0f), hi, resolution_, budget, &grid_)) {
-    if (resolution_ <= 1) {
-      whole_fallback_ = "the mesh has no extent";
+  const bool chosen = settings_.voxel_resolution <= 0;
+  const size_t budget = chosen ? kVoxelDefaultCells : kVoxelMaxCells;
+  const size_t triangle_count = triangles_.size() / 3;
+  std::vector<uint32_t> queue;
+  std::vector<uint8_t> votes;
+  for (int attempt = 0;; ++attempt) {
+    while (!layout_grid(glm::vec3(0.0f), hi, resolution_, budget, &grid_)) {
+      if (resolution_ <= 1) {
+        whole_fallback_ = "the mesh has no extent";
+        return false;
+      }
+      resolution_ = std::max(1, resolution_ * 7 / 8);
+    }
+    size_t used = 0;
+    if (!mark_surface(q_.data(), distinct_, triangles_.data(), nullptr, triangle_count, &grid_, progress_, &used)) {
       return false;
     }
-    resolution_ = std::max(1, resolution_ * 7 / 8);
-  }
-  size_t used = 0;
-  const size_t triangle_count = triangles_.size() / 3;
-  if (!mark_surface(q_.data(), distinct_, triangles_.data(), nullptr, triangle_count, &grid_, progress_, &used)) {
-    return false;
-  }
-  if (used == 0) {
-    whole_fallback_ = "no triangle of the mesh has finite corners";
-    return false;
-  }
-  std::vector<uint32_t> queue;
-  fill_exterior(&grid_, &queue);
-  {
-    std::vector<uint8_t> votes;
+    if (used == 0) {
+      whole_fallback_ = "no triangle of the mesh has finite corners";
+      return false;
+    }
+    fill_exterior(&grid_, &queue);
     fill_by_votes(q_.data(), distinct_, triangles_.data(), nullptr, triangle_count, &grid_, &votes);
-  }
-  if (!number_solid(grid_, &solid_)) {
-    whole_fallback_ = "the solid has too many voxels";
-    return false;
+    if (!number_solid(grid_, &solid_)) {
+      whole_fallback_ = "the solid has too many voxels";
+      return false;
+    }
+    rasterize_bones();
+    // A chosen resolution keeps the searches' work (solid cells times the bones searched) within
+    // kVoxelDefaultVisits: a bulky mesh crossed by many bones gets coarser voxels.
+    size_t searched = 0;
+    for (uint8_t t : through_) searched += t;
+    if (searched == 0) searched = c_.joints.size();
+    const double visits = static_cast<double>(solid_.size()) * static_cast<double>(searched);
+    if (!chosen || attempt >= 3 || resolution_ <= 16 || visits <= static_cast<double>(kVoxelDefaultVisits)) break;
+    const double shrink = std::cbrt(static_cast<double>(kVoxelDefaultVisits) / visits);
+    resolution_ = std::max(16, static_cast<int>(static_cast<double>(resolution_) * shrink));
+    if (cancelled()) return false;
   }
   return true;
 }
@@ -274,6 +288,15 @@ void VoxelBinding::rasterize_bones() {
       }
     }
     raster_first_[j + 1] = static_cast<uint32_t>(raster_.size());
+  }
+  // The bones that pass through this mesh's solid.
+  through_.assign(n, 0);
+  any_through_ = false;
+  for (size_t j = 0; j < n; ++j) {
+    for (uint32_t r = raster_first_[j]; r < raster_first_[j + 1] && !through_[j]; ++r) {
+      through_[j] = solid_.id_of[raster_[r]] >= 0;
+    }
+    any_through_ = any_through_ || through_[j];
   }
 }
 
@@ -356,21 +379,13 @@ bool VoxelBinding::solve() {
   // The bones that pass through this mesh's solid bind it; the others (the hands hanging beside a
   // separate legs mesh) only when none does, from the solid nearest to them. Skipping them also
   // saves their searches, most of the work on a mesh that holds few of the skeleton's bones.
-  std::vector<uint8_t> through(n, 0);
-  bool any_through = false;
-  for (size_t j = 0; j < n; ++j) {
-    for (uint32_t r = raster_first_[j]; r < raster_first_[j + 1] && !through[j]; ++r) {
-      through[j] = solid_.id_of[raster_[r]] >= 0;
-    }
-    any_through = any_through || through[j];
-  }
   std::atomic<size_t> next{0}, done{0};
   std::atomic<bool> stop{false};
   parallel_for(threads, 1, [&](size_t begin, size_t end) {
     for (size_t t = begin; t < end; ++t) {
       Worker& w = workers[t];
       for (size_t j = next++; j < n && !stop; j = next++) {
-        if (any_through && !through[j]) {
+        if (any_through_ && !through_[j]) {
           ++done;
           continue;
         }
@@ -579,7 +594,6 @@ void VoxelBinding::run() {
     if (cancelled()) return;
     report(0.1f);
     place_vertices();
-    rasterize_bones();
     if (!find_shell_bones(grid_, q_.data(), distinct_, triangles_.data(), triangles_.size() / 3, raster_first_.data(),
                           raster_.data(), c_.joints.size(), progress_, &shells_)) {
       return;

@@ -44,6 +44,12 @@ inline constexpr size_t kVoxelMaxCells = size_t{1} << 23;
 // apart; the bounds keep a bulky model's solid, and so the time, in check (0.26 s on two cores
 // for the 10,000-vertex, 65-bone synthetic rig, under 0.2 s on each test model).
 inline constexpr size_t kVoxelDefaultCells = size_t{1} << 21;
+
+// A chosen resolution (not one set in SchemeSettings) is lowered further, down to 16, while the
+// searches would visit more than this many cells (solid cells times the bones that pass through
+// the solid): about 0.1 s on two cores, so that a file of 64 small boxes crossed by 66 bones each
+// takes seconds, not half a minute.
+inline constexpr size_t kVoxelDefaultVisits = size_t{1} << 21;
 int default_voxel_resolution(size_t distinct_positions);
 
 // The row function (see SchemeFunction). Memory, all of it allocated per call and released on

@@ -182,7 +182,9 @@ TEST(VoxelGrid, ClosedShellsAreFilledAndOpenOnesKeepTheirSurface) {
     EXPECT_EQ(g.label[g.index(mid.x, mid.y, mid.z)],
               uint8_t(sheet ? rig::VoxelLabel::kExterior : rig::VoxelLabel::kInterior))
         << (sheet ? "sheet" : "open box");
-    if (sheet) EXPECT_EQ(turned, 0u);
+    if (sheet) {
+      EXPECT_EQ(turned, 0u);
+    }
   }
   // Geodesic: a U of solid cells (a slab with a wall cut out of its middle).
   rig::VoxelGrid g;
