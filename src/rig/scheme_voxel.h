@@ -41,7 +41,7 @@ inline constexpr size_t kVoxelMaxCells = size_t{1} << 23;
 // positions, within 48..160, lowered further (by eighths) while the grid's box would have more
 // than kVoxelDefaultCells cells. A mesh's vertex count follows the detail it models (fingers,
 // ears, the gap between the legs), and the voxels must resolve that detail to keep those parts
-// apart; the bounds keep a bulky model's solid, and so the time, in check (0.26 s on two cores
+// apart; the bounds keep a bulky model's solid, and so the time, in check (0.16 s on two cores
 // for the 10,000-vertex, 65-bone synthetic rig, under 0.2 s on each test model).
 inline constexpr size_t kVoxelDefaultCells = size_t{1} << 21;
 
