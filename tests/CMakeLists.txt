@@ -47,6 +47,7 @@ rigscope_test(rig_tests
     rig/sampling_lanes_test.cpp
     rig/mat4_product_test.cpp
     rig/scheme_heat_test.cpp
+    rig/scheme_voxel_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
     rig/skinning_methods_test.cpp
@@ -82,6 +83,7 @@ rigscope_test(io_tests
     io/texture_convert_test.cpp
     io/texture_decode_test.cpp
     io/unit_scale_test.cpp
+    io/voxel_models_test.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB_TESTS)
 
 rigscope_test(session_tests

@@ -7,6 +7,7 @@
 #include "rig/scheme_nearest.h"
 #include "rig/scheme_segment.h"
 #include "rig/scheme_two_bone.h"
+#include "rig/scheme_voxel.h"
 
 namespace rig {
 
@@ -39,6 +40,10 @@ const std::array<SchemeInfo, kSchemeCount> kSchemes = {{
     {Scheme::kHeat, "heat", "bone heat",
      "bone heat diffusion over the welded surface from the nearest bone each vertex can see (Baran and Popovic)",
      SchemeWork::kGlobalSolve, true, heat_scheme},
+    {Scheme::kVoxel, "voxel", "geodesic voxel",
+     "each vertex bound to the bones nearest to it through the voxelised solid of the mesh, with the falloff of "
+     "geodesic voxel binding (Dionne and de Lasa 2013)",
+     SchemeWork::kGlobalSolve, true, voxel_scheme},
 }};
 
 }  // namespace
