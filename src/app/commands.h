@@ -27,7 +27,8 @@ struct WeightsArgs {
   std::string source;
   rig::Scheme scheme = rig::Scheme::kTwoBone;
   rig::Candidates candidates = rig::Candidates::kBones;
-  std::string output;  // JSON file, "-" or a stream (see app/output_file.h); never one of the inputs
+  rig::SchemeSettings settings;  // the solving schemes' (--max-influences, --prune, --voxel-*)
+  std::string output;            // JSON file, "-" or a stream (see app/output_file.h); never one of the inputs
 };
 
 // `rigscope weights`: writes every vertex's weights under one scheme as JSON.
@@ -37,6 +38,7 @@ struct CompareArgs {
   std::string source;
   std::string scheme = "all";  // a row name of rig/schemes.h, or "all": every computed scheme
   rig::Candidates candidates = rig::Candidates::kBones;
+  rig::SchemeSettings settings;
   bool json = false;
 };
 
@@ -52,6 +54,7 @@ struct RenderArgs {
   int width = 800, height = 600;
   rig::Scheme scheme = rig::Scheme::kAuthored;
   rig::Candidates candidates = rig::Candidates::kBones;
+  rig::SchemeSettings settings;
   render::ViewMode view = render::ViewMode::kShaded;
   rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   std::string joint;        // selected joint by name ("" = none; heatmaps need one)

@@ -138,6 +138,7 @@ int run_compare(const CompareArgs& args) {
     session::WeightKey key;
     key.scheme = row.id;
     key.candidates = args.candidates;
+    key.settings = args.settings;
     session::WeightSet set;
     rig::SchemeProgress progress;
     {

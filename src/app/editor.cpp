@@ -302,6 +302,7 @@ void save_settings(const std::string& path, const std::vector<std::string>& inpu
 // The command line's initial selection, scheme, view, skinning method and hand pose, applied once
 // the first model is in. Returns "" or what is wrong with the pose file (the rest is applied).
 std::string apply_initial_state(const EditorArgs& args, EditorState* s) {
+  if (args.settings != s->session.requested().settings) session::switch_settings(s, args.settings);
   if (args.scheme != s->session.scheme()) switch_scheme(s, args.scheme);
   s->session.set_view_mode(args.view);
   s->session.set_skinning_method(args.skinning);

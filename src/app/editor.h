@@ -23,6 +23,7 @@ struct EditorArgs {
   std::string joint;  // selected joint by name ("" none)
   std::string pose;   // a hand pose file (app/pose_file.h) applied to the first model ("" none)
   rig::Scheme scheme = rig::Scheme::kAuthored;
+  rig::SchemeSettings settings;  // the solving schemes' settings at start
   render::ViewMode view = render::ViewMode::kShaded;
   rig::SkinningMethod skinning = rig::SkinningMethod::kLinearBlend;
   bool play = false;

@@ -75,7 +75,11 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
   if (const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
       current && current->vs_authored_known)
     vs_authored = {{"mean_l1", current->vs_authored.mean_l1},
-                   {"dominant_agreement", current->vs_authored.dominant_agreement}};
+                   {"dominant_agreement", current->vs_authored.dominant_agreement},
+                   {"share_l1_above_half", current->vs_authored.share_above_half},
+                   {"deformation_mean_percent", current->deformation.mean_percent},
+                   {"deformation_max_percent", current->deformation.max_percent},
+                   {"moved_over_1_percent", current->deformation.moved_over_1_percent}};
   // The weight worker: what it computes, and what the cache holds for the loaded rig.
   json cached = json::array();
   for (const std::shared_ptr<const session::WeightSet>& set : s.session.cache().sets())
@@ -119,6 +123,11 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
       {"clip", s.session.clip()},
       {"scheme", rig::to_string(s.session.scheme())},
       {"vs_authored", vs_authored},
+      {"settings",
+       {{"max_influences", s.session.requested().settings.max_influences},
+        {"prune", s.session.requested().settings.prune_below},
+        {"voxel_resolution", s.session.requested().settings.voxel_resolution},
+        {"voxel_smoothing", s.session.requested().settings.voxel_smoothing}}},
       {"view", render::to_string(s.session.view_mode())},
       {"skinning", rig::to_string(s.session.skinning_method())},
       {"show_help", s.show_help},

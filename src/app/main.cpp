@@ -95,6 +95,26 @@ void add_candidates(CLI::App* cmd, rig::Candidates* candidates) {
       ->default_str("bones");
 }
 
+// The solving schemes' settings (rig::SchemeSettings), each checked against its range.
+void add_settings(CLI::App* cmd, rig::SchemeSettings* settings, const std::string& prefix) {
+  cmd->add_option("--max-influences", settings->max_influences,
+                  prefix + "heat and voxel: most influences kept per vertex (1-8)")
+      ->check(CLI::Range(1, 8))
+      ->capture_default_str();
+  cmd->add_option("--prune", settings->prune_below,
+                  prefix + "heat and voxel: weights below this share of a vertex's sum are dropped (0-0.5)")
+      ->check(CLI::Range(0.0f, 0.5f))
+      ->capture_default_str();
+  cmd->add_option("--voxel-resolution", settings->voxel_resolution,
+                  prefix + "voxel: cells along the model's longest side (16-1024; 0 chooses from the model's size)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  cmd->add_option("--voxel-smoothing", settings->voxel_smoothing,
+                  prefix + "voxel: smoothing passes over the mesh's edges (0-16)")
+      ->check(CLI::Range(0, 16))
+      ->capture_default_str();
+}
+
 // The editor's options, on the top-level command (no subcommand opens the editor).
 void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* window_size) {
   editor->source = session::kDefaultSource;
@@ -111,6 +131,7 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   cli->add_option("--joint", editor->joint, "Editor: select this joint at start");
   cli->add_option("--pose", editor->pose, "Editor: apply this hand pose JSON (docs/EDITOR.md) at start");
   add_scheme(cli, &editor->scheme, "Editor, at start: ");
+  add_settings(cli, &editor->settings, "Editor, at start: ");
   add_view(cli, &editor->view, "Editor, at start: ");
   add_skinning(cli, &editor->skinning, "Editor, at start: ");
   cli->add_flag("--play", editor->play, "Editor: start playing");
@@ -141,6 +162,7 @@ CLI::App* add_weights_command(CLI::App* cli, app::WeightsArgs* weights) {
   add_source(cmd, &weights->source);
   add_scheme(cmd, &weights->scheme, "");
   add_candidates(cmd, &weights->candidates);
+  add_settings(cmd, &weights->settings, "");
   cmd->add_option("--output,-o", weights->output, "JSON file to write")->required();
   return cmd;
 }
@@ -154,6 +176,7 @@ CLI::App* add_render_command(CLI::App* cli, app::RenderArgs* render, std::string
   cmd->add_option("--resolution", *resolution, "Image size W,H in pixels")->capture_default_str();
   add_scheme(cmd, &render->scheme, "");
   add_candidates(cmd, &render->candidates);
+  add_settings(cmd, &render->settings, "");
   add_view(cmd, &render->view, "");
   add_skinning(cmd, &render->skinning, "");
   cmd->add_option("--joint", render->joint, "Selected joint (by name): the heatmap's joint, highlighted bones");
@@ -188,6 +211,7 @@ CLI::App* add_compare_command(CLI::App* cli, app::CompareArgs* compare) {
       ->transform(one_of(names))
       ->default_str("all");
   add_candidates(cmd, &compare->candidates);
+  add_settings(cmd, &compare->settings, "");
   cmd->add_flag("--json", compare->json, "Print JSON (docs/WEIGHTS.md) instead of text");
   return cmd;
 }

@@ -43,6 +43,7 @@ std::string prepare_session(const RenderArgs& args, RigSession* session, int* jo
   // Recorded before the load, computed once by reset (with a progress line for a slow scheme).
   session->set_scheme(args.scheme);
   session->set_candidates(args.candidates);
+  session->set_settings(args.settings);
   session->set_view_mode(args.view);
   session->set_dark_zero_weight(args.dark_zero);
   session->set_skinning_method(args.skinning);

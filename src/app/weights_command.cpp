@@ -21,6 +21,7 @@ int run_weights(const WeightsArgs& args) {
   session::WeightKey key;
   key.scheme = args.scheme;
   key.candidates = args.candidates;
+  key.settings = args.settings;
   session::WeightSet set;
   rig::SchemeScratch scratch;
   rig::SchemeProgress progress;

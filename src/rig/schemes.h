@@ -44,8 +44,10 @@ struct SchemeSettings {
   // voxel: cells along the longest side of the model's bounds (16..1024); 0 chooses it from the
   // model's size (rig/scheme_voxel.h says how).
   int voxel_resolution = 0;
-  // voxel: passes of smoothing over the mesh's edges after binding (0..16).
-  int voxel_smoothing = 2;
+  // voxel: passes of smoothing over the mesh's edges after binding (0..16). None by default: on
+  // the test models two passes brought the weights further from the authored ones on four of
+  // seven, rigged_simple by 0.056 in mean L1 (docs/WEIGHTS.md).
+  int voxel_smoothing = 0;
 
   bool operator==(const SchemeSettings& o) const {
     return max_influences == o.max_influences && prune_below == o.prune_below &&

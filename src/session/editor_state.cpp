@@ -97,6 +97,10 @@ void switch_candidates(EditorState* s, rig::Candidates candidates) {
   switched(s, s->session.set_candidates(candidates, RigSession::Compute::kAuto));
 }
 
+void switch_settings(EditorState* s, const rig::SchemeSettings& settings) {
+  switched(s, s->session.set_settings(rig::clamped(settings), RigSession::Compute::kAuto));
+}
+
 void poll_weights(EditorState* s) {
   const bool was_computing = s->session.computing();
   if (s->session.poll()) {

@@ -131,6 +131,10 @@ void switch_scheme(EditorState* state, rig::Scheme scheme);
 // Switches which joints the computed schemes may bind to, like switch_scheme.
 void switch_candidates(EditorState* state, rig::Candidates candidates);
 
+// Switches the solving schemes' settings (clamped to their ranges), like switch_scheme: the
+// scheme shown is recomputed under them when it reads them (heat, voxel), else only recorded.
+void switch_settings(EditorState* state, const rig::SchemeSettings& settings);
+
 // Once a frame: when the worker has finished the pending weights, shows them and refreshes what
 // derives from them as switch_scheme does. Allocates nothing when nothing finished.
 void poll_weights(EditorState* state);

@@ -34,7 +34,7 @@ inline Rect last_item_rect() {
 // narrowed, so a window made small and large again gets them back.
 struct LayoutSizes {
   float left = 0, right = 0, bottom = 0;
-  std::array<float, 2> left_split{0.36f, 0.76f}, right_split{0.47f, 0.77f};
+  std::array<float, 2> left_split{0.36f, 0.76f}, right_split{0.52f, 0.79f};
   bool left_open = true, right_open = true;
 };
 

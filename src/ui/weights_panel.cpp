@@ -1,5 +1,6 @@
 #include <algorithm>
 #include <cstdio>
+#include <cstring>
 #include <string>
 
 #include <imgui.h>
@@ -119,6 +120,90 @@ void progress_line(session::EditorState& s) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", notes.c_str());
 }
 
+// The solving schemes' settings (rig::SchemeSettings) on one line that wraps in a narrow column,
+// each field naming itself. A drag edits a copy; the session gets it when the drag ends, so one
+// drag is one computation.
+void settings_line(session::EditorState& s) {
+  static rig::SchemeSettings edited;
+  static bool editing = false;
+  if (!editing) edited = s.session.requested().settings;
+  bool active = false, done = false;
+  // The next field, as wide as `sample`, on this line when it fits.
+  const auto field = [&](const char* sample) {
+    const float width = ImGui::CalcTextSize(sample).x + 2.0f * ImGui::GetStyle().FramePadding.x;
+    same_line_if_fits(width);
+    ImGui::SetNextItemWidth(width);
+  };
+  const auto track = [&](const char* tip) {
+    active |= ImGui::IsItemActive();
+    done |= ImGui::IsItemDeactivatedAfterEdit();
+    if (ImGui::IsItemHovered())
+      ImGui::SetTooltip("%s; for the solving schemes (heat, voxel): drag, or double-click to type", tip);
+  };
+  ImGui::SetNextItemWidth(ImGui::CalcTextSize("max 8").x + 2.0f * ImGui::GetStyle().FramePadding.x);
+  ImGui::DragInt("##max", &edited.max_influences, 0.05f, 1, 8, "max %d", ImGuiSliderFlags_AlwaysClamp);
+  track("most influences kept per vertex, the largest, renormalised (--max-influences)");
+  field("prune 0.000");
+  ImGui::DragFloat("##prune", &edited.prune_below, 0.0005f, 0.0f, 0.5f, "prune %.3f", ImGuiSliderFlags_AlwaysClamp);
+  track("weights below this share of a vertex's sum are dropped (--prune)");
+  field("voxels 1024");
+  ImGui::DragInt("##voxels", &edited.voxel_resolution, 0.5f, 0, 1024,
+                 edited.voxel_resolution == 0 ? "voxels auto" : "voxels %d", ImGuiSliderFlags_AlwaysClamp);
+  track("voxel: cells along the model's longest side; auto chooses from its size (--voxel-resolution)");
+  field("smooth 16");
+  ImGui::DragInt("##smooth", &edited.voxel_smoothing, 0.05f, 0, 16, "smooth %d", ImGuiSliderFlags_AlwaysClamp);
+  track("voxel: smoothing passes over the mesh's edges after binding (--voxel-smoothing)");
+  editing = active;
+  if (done && edited != s.session.requested().settings) session::switch_settings(&s, edited);
+}
+
+// One line of text cut to the panel's width ("..."), the whole of it in the tooltip with `tip`.
+// Allocates nothing.
+void fitted_line(const char* text, const char* tip) {
+  char shown[256];
+  elide_to_width(text, ImGui::GetContentRegionAvail().x, shown, sizeof shown);
+  ImGui::TextUnformatted(shown);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", text, tip);
+}
+
+// The scheme shown against the file's weights: rigscope compare's figures, on three lines that
+// are there for every scheme (greyed when there is nothing to compare).
+void comparison_lines(const session::EditorState& s) {
+  const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
+  if (!current || !current->vs_authored_known) {
+    ImGui::TextDisabled(s.session.has_authored_weights() ? "vs authored: (the authored weights)"
+                                                         : "vs authored: none in the file");
+    ImGui::TextDisabled("deformed: -");
+    ImGui::TextDisabled("differs most: -");
+    return;
+  }
+  const rig::WeightDifference& d = current->vs_authored;
+  char line[256];
+  std::snprintf(line, sizeof line, "vs authored: L1 %.3f, dominant %.0f%%, %.0f%% > 0.5", d.mean_l1,
+                100.0 * d.dominant_agreement, 100.0 * d.share_above_half);
+  fitted_line(line,
+              "mean L1 distance to the file's weights over distinct positions (0 the same, 2 disjoint), the share of "
+              "positions with the same dominant joint and of those more than 0.5 apart; the 'difference to "
+              "authored' view paints it, A switches to the authored weights and back (docs/WEIGHTS.md)");
+  const rig::DeformationDifference& m = current->deformation;
+  std::snprintf(line, sizeof line, "deformed: %.2f%% mean, %.2f%% max, %zu > 1%%", m.mean_percent, m.max_percent,
+                m.moved_over_1_percent);
+  fitted_line(line,
+              "distance between the vertices skinned with these weights and with the file's over every clip at 30 "
+              "poses per second, in % of the model's height: mean, maximum, and the positions that move apart by "
+              "more than 1% at some pose");
+  char most[512] = "differs most:";
+  size_t used = std::strlen(most);
+  const rig::Skeleton& skeleton = s.session.rig().skeleton;
+  for (size_t k = 0; k < d.joints.size() && k < 5 && used < sizeof most; ++k) {
+    const int n = std::snprintf(most + used, sizeof most - used, "%s %s %.0f", k ? "," : "",
+                                skeleton.names[d.joints[k].joint].c_str(), d.joints[k].l1);
+    if (n < 0) break;
+    used += static_cast<size_t>(n);
+  }
+  fitted_line(most, "per joint, the L1 distance of its weight summed over the positions");
+}
+
 }  // namespace
 
 const WeightsPanelGeometry& weights_panel_geometry() {
@@ -169,21 +254,8 @@ void draw_weights_panel(session::EditorState& s) {
   } else {
     ImGui::Text("computed in %.2f ms, %zu vertices", s.session.last_compute_ms(), s.session.rig().vertex_count());
   }
-  // The current scheme against the file's weights (rigscope compare's first figures), on a line
-  // that is there for every scheme.
-  const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
-  if (current && current->vs_authored_known) {
-    const rig::WeightDifference& d = current->vs_authored;
-    ImGui::Text("vs authored: L1 %.3f, dominant %.0f%%", d.mean_l1, 100.0 * d.dominant_agreement);
-  } else {
-    ImGui::TextDisabled(s.session.has_authored_weights() ? "vs authored: (the authored weights)"
-                                                         : "vs authored: none in the file");
-  }
-  if (ImGui::IsItemHovered())
-    ImGui::SetTooltip(
-        "mean L1 distance to the file's weights over distinct positions (0 the same, 2 disjoint) and the share of "
-        "positions with the same dominant joint; the 'difference to authored' view paints it, A switches to the "
-        "authored weights and back, rigscope compare gives the rest (docs/WEIGHTS.md)");
+  settings_line(s);
+  comparison_lines(s);
 
   ImGui::Separator();
   const render::ViewModeInfo& view = render::view_mode_info(s.session.view_mode());

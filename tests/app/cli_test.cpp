@@ -207,6 +207,17 @@ TEST(Cli, CompareMeasuresEverySchemeAgainstTheAuthoredWeights) {
   const Outcome bad = rigscope("compare demo:arm --scheme linear");
   EXPECT_EQ(bad.exit_code, 2);
   EXPECT_EQ(count_lines(bad.err), 1) << bad.err;
+  // The solving schemes' settings change their weights: at most two influences, or smoothed.
+  for (const char* scheme : {"heat", "voxel"}) {
+    const nlohmann::json two = nlohmann::json::parse(
+        rigscope(std::string("compare demo:mannequin --json --max-influences 2 --scheme ") + scheme).out);
+    EXPECT_LE(two["schemes"][0]["weights"]["max_influences"].get<int>(), 2) << scheme;
+    EXPECT_TRUE(two["schemes"][0]["notes"].is_string()) << scheme;
+  }
+  const nlohmann::json plain = nlohmann::json::parse(rigscope("compare demo:mannequin --json --scheme voxel").out);
+  const nlohmann::json smooth =
+      nlohmann::json::parse(rigscope("compare demo:mannequin --json --scheme voxel --voxel-smoothing 4").out);
+  EXPECT_NE(plain["schemes"][0]["mean_l1"].get<double>(), smooth["schemes"][0]["mean_l1"].get<double>());
 }
 
 TEST(Cli, HelpListsTheSubcommands) {
@@ -221,8 +232,11 @@ TEST(Cli, HelpListsTheSubcommands) {
 }
 
 TEST(Cli, BadArgumentsExitTwoWithOneLine) {
-  for (const char* args : {"--no-such-flag", "weights demo:arm --scheme linear --output /tmp/x.json",
-                           "weights demo:arm", "inspect demo:arm --candidates some"}) {
+  for (const char* args :
+       {"--no-such-flag", "weights demo:arm --scheme linear --output /tmp/x.json", "weights demo:arm",
+        "inspect demo:arm --candidates some", "compare demo:arm --scheme heat --max-influences 9",
+        "weights demo:arm --scheme voxel --voxel-resolution 5000 --output /tmp/x.json",
+        "compare demo:arm --prune -1"}) {
     const Outcome r = rigscope(args);
     EXPECT_EQ(r.exit_code, 2) << args;
     EXPECT_EQ(count_lines(r.err), 1) << args << ": " << r.err;

@@ -599,7 +599,27 @@ TEST(EditorInput, TheWeightsPanelComparesTheSchemeWithTheAuthoredWeightsAsCompar
   EXPECT_NEAR(r["vs_authored"]["mean_l1"].get<double>(), c["schemes"][0]["mean_l1"].get<double>(), 1e-9);
   EXPECT_NEAR(r["vs_authored"]["dominant_agreement"].get<double>(), c["schemes"][0]["dominant_agreement"].get<double>(),
               1e-9);
+  EXPECT_NEAR(r["vs_authored"]["share_l1_above_half"].get<double>(),
+              c["schemes"][0]["share_l1_above_half"].get<double>(), 1e-9);
+  EXPECT_NEAR(r["vs_authored"]["deformation_mean_percent"].get<double>(),
+              c["schemes"][0]["deformation"]["mean_percent"].get<double>(), 1e-9);
+  EXPECT_NEAR(r["vs_authored"]["deformation_max_percent"].get<double>(),
+              c["schemes"][0]["deformation"]["max_percent"].get<double>(), 1e-9);
+  EXPECT_EQ(r["vs_authored"]["moved_over_1_percent"], c["schemes"][0]["deformation"]["moved_over_1_percent"]);
   EXPECT_TRUE(run_script("demo:mannequin", "", 3, "--scheme authored")["vs_authored"].is_null());
+  // The solving schemes' settings from the command line reach the editor and its weights: heat
+  // with one influence per vertex gives the figures compare gives for it.
+  const nlohmann::json h = run_script("demo:mannequin", "", 3, "--scheme heat --max-influences 1");
+  ASSERT_TRUE(h["vs_authored"].is_object()) << h.dump();
+  EXPECT_EQ(h["settings"]["max_influences"], 1);
+  ASSERT_EQ(std::system(("'" + std::string(RIGSCOPE_EXE) +
+                         "' compare demo:mannequin --scheme heat --max-influences 1 --json > '" + json + "'")
+                            .c_str()),
+            0);
+  std::ifstream again(json);
+  const nlohmann::json hc = nlohmann::json::parse(again);
+  EXPECT_EQ(hc["schemes"][0]["weights"]["max_influences"], 1);
+  EXPECT_NEAR(h["vs_authored"]["mean_l1"].get<double>(), hc["schemes"][0]["mean_l1"].get<double>(), 1e-9);
 }
 
 // The 4-influences view (issue 13.3): blue over the arm, whose vertices have at most 2
