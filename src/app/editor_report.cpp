@@ -123,6 +123,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
       {"clip", s.session.clip()},
       {"scheme", rig::to_string(s.session.scheme())},
       {"vs_authored", vs_authored},
+      {"four_influence_moved", s.session.four_influence_moved()},
       {"settings",
        {{"max_influences", s.session.requested().settings.max_influences},
         {"prune", s.session.requested().settings.prune_below},

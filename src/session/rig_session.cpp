@@ -151,8 +151,12 @@ const WeightSet* RigSession::cached(rig::Scheme scheme) const {
 }
 
 void RigSession::need_four_motion() {
-  if (color_options_.mode == render::ViewMode::kFourInfluences && four_motion_.empty())
+  if (color_options_.mode == render::ViewMode::kFourInfluences && four_motion_.empty()) {
     four_motion_ = rig::four_influence_motion(*rig_);
+    four_moved_ = 0;
+    for (const std::vector<float>& mesh : four_motion_)
+      for (float percent : mesh) four_moved_ += percent > 1.0f ? 1 : 0;
+  }
 }
 
 void RigSession::recolor() {

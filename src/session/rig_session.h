@@ -117,6 +117,10 @@ class RigSession {
   // Also computes the 4-influences view's values the first time that view is shown for a rig
   // (rig::four_influence_motion: every clip frame skinned twice; allocates).
   void set_view_mode(render::ViewMode mode);
+  // With the 4-influences view's values computed: how many vertices (over every mesh) keeping
+  // their 4 largest influences moves by more than 1% of the model's height at some clip frame;
+  // -1 before the view was first shown for this rig.
+  long four_influence_moved() const { return four_motion_.empty() ? -1 : static_cast<long>(four_moved_); }
   void set_heatmap_joint(int joint);
   void set_dark_zero_weight(bool dark);
   render::ViewMode view_mode() const { return color_options_.mode; }
@@ -218,6 +222,7 @@ class RigSession {
   // The 4-influences view's values (rig::four_influence_motion), computed when the view is first
   // shown after a load (it skins every clip frame twice); empty until then.
   std::vector<std::vector<float>> four_motion_;
+  size_t four_moved_ = 0;  // vertices of four_motion_ over 1%
   // Computes four_motion_ when the 4-influences view is the mode and it has not been yet.
   void need_four_motion();
   int heatmap_joint_ = -1;

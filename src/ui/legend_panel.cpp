@@ -140,6 +140,8 @@ void draw_legend_panel(session::EditorState& s) {
       static const float kTicks[3] = {0.0f, 0.5f, 1.0f};
       static const char* const kLabels[3] = {"0", "0.5%", "1%+ of height"};
       vertical_bar([](float t) { return render::motion_color(t); }, kTicks, kLabels, 3);
+      const long moved = s.session.four_influence_moved();
+      if (moved >= 0) ImGui::Text("%ld %s more than 1%%", moved, moved == 1 ? "vertex moves" : "vertices move");
       break;
     }
     case render::LegendKind::kNone:

@@ -12,6 +12,7 @@
 
 #include "rig/demo_rig.h"
 #include "rig/synthetic_rig.h"
+#include "rig/weight_compare.h"
 
 namespace {
 
@@ -94,6 +95,44 @@ namespace hand_pose {
 
 // Posing a joint by hand moves the vertices it and its descendants weight, and no others; the
 // bind pose ignores it; clearing it gives the clip's pose back.
+// The 4-influences view counts the vertices that keeping 4 influences moves by more than 1% of
+// the height: none on the demo arm (at most 2 per vertex), the vertices given 5 equal influences
+// on a copy of it (the dropped fifth moves them as the arm bends), unknown before the view is shown.
+TEST(RigSession, TheFourInfluencesViewCountsTheVerticesThatMoveMoreThanOnePercent) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  rig::Rig five = arm;
+  session::RigSession s;
+  s.reset(std::move(arm));
+  EXPECT_EQ(s.four_influence_moved(), -1);
+  s.set_view_mode(render::ViewMode::kFourInfluences);
+  EXPECT_EQ(s.four_influence_moved(), 0);
+  rig::Mesh& m = five.meshes[0];
+  rig::WeightsBuilder b;
+  const size_t spread = m.vertex_count() / 2;  // the first half get five joints each
+  for (uint32_t v = 0; v < m.vertex_count(); ++v) {
+    if (v < spread) {
+      for (uint32_t j = 0; j < 5; ++j) b.add(v, j, 0.2f);
+    } else {
+      for (const rig::Influence* i = m.authored.begin(v); i != m.authored.end(v); ++i) b.add(v, i->joint, i->weight);
+    }
+  }
+  m.authored = b.build(m.vertex_count());
+  std::vector<std::vector<float>> per_vertex;
+  rig::compare_deformation(five, rig::distinct_positions(five), {m.authored}, rig::Skinner::kEveryInfluence,
+                           {m.authored}, rig::Skinner::kTopFour, &per_vertex);
+  long expected = 0;
+  for (size_t v = 0; v < per_vertex[0].size(); ++v) {
+    expected += per_vertex[0][v] > 1.0f ? 1 : 0;
+    if (v >= spread) {
+      EXPECT_LT(per_vertex[0][v], 1e-3f) << v;  // rounding only
+    }
+  }
+  s.reset(std::move(five));
+  EXPECT_GT(expected, 0);
+  EXPECT_EQ(s.four_influence_moved(), expected);
+}
+
 TEST(RigSession, AHandRotationMovesOnlyTheJointsRegion) {
   session::RigSession s;
   rig::Rig r;
