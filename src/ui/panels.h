@@ -48,6 +48,9 @@ struct WeightsPanelGeometry {
   Rect statistics;
   Rect progress;
   Rect cancel;
+  // The line the progress bar and its cancel button (right-aligned) take while weights are
+  // computed, and the notes otherwise: in place either way.
+  Rect progress_line;
 };
 const WeightsPanelGeometry& weights_panel_geometry();
 // The picked vertex's weights under each scheme side by side, with the distance to each joint.

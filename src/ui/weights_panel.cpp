@@ -91,6 +91,8 @@ void statistics(const session::EditorState& s) {
 // fallback and how many vertices took it), or nothing. One line of the same height either way.
 void progress_line(session::EditorState& s) {
   g_geometry.progress = g_geometry.cancel = Rect{};
+  const ImVec2 at = ImGui::GetCursorScreenPos();
+  g_geometry.progress_line = Rect{at.x, at.y, ImGui::GetContentRegionAvail().x, ImGui::GetFrameHeight()};
   if (s.session.computing()) {
     const char* cancel = "cancel";
     const float button = ImGui::CalcTextSize(cancel).x + 2.0f * ImGui::GetStyle().FramePadding.x;

@@ -409,3 +409,25 @@ TEST(Cli, NamesThatAreNotUtf8PrintAsReplacementCharacters) {
 }
 
 }  // namespace
+
+namespace {
+
+// Issue 13 point 7: a slow scheme shows a progress line on stderr when it is a terminal (here a
+// pseudo-terminal from util-linux's `script`), redrawn in place and ended once; when stderr is a
+// file there is none.
+TEST(Cli, ASlowSchemeShowsAProgressLineOnlyOnATerminal) {
+  const std::string json = testing::TempDir() + "/rigscope_progress_" + std::to_string(getpid()) + ".json";
+  const std::string command =
+      cli::quote(RIGSCOPE_EXE) + " weights synthetic:20000x65 --scheme heat -o " + cli::quote(json);
+  const cli::Outcome piped = cli::run(command);
+  ASSERT_EQ(piped.exit_code, 0) << piped.err;
+  EXPECT_EQ(piped.err, "");
+  if (cli::run("command -v script").exit_code != 0) GTEST_SKIP() << "no `script` to make a terminal";
+  const cli::Outcome tty = cli::run("script -qec " + cli::quote(command) + " /dev/null");
+  ASSERT_EQ(tty.exit_code, 0) << tty.out;
+  EXPECT_NE(tty.out.find("\rcomputing heat weights"), std::string::npos) << tty.out;
+  EXPECT_NE(tty.out.find("100%"), std::string::npos) << tty.out;
+  EXPECT_EQ(cli::count_lines(tty.out), 1) << tty.out;  // redrawn with carriage returns, one newline
+}
+
+}  // namespace

@@ -1298,6 +1298,27 @@ TEST(EditorWeights, AComputationOnTheWorkerIsShownAndASwitchBackComesFromTheCach
   EXPECT_TRUE(r["vs_authored"].is_object());  // its figures came with it
 }
 
+// Issue 13 point 7, clicked as a user would: heat on a 200,000-vertex rig solves on the worker
+// for seconds; the cancel button at the right end of the Weights panel's progress line stops it,
+// and the editor keeps the weights it showed (the file's), with only those in the cache.
+TEST(EditorWeights, TheCancelButtonStopsASolveAndKeepsTheWeightsShown) {
+  const nlohmann::json idle = run_script("demo:arm", "", 3);
+  ASSERT_TRUE(idle.is_object());
+  const ui::Rect line = rect_of(idle["weights_controls"]["progress_line"]);
+  ASSERT_GT(line.width, 40.0f);
+  const std::string click = at(line.x + line.width - 12.0f, line.y + 0.5f * line.height);
+  const nlohmann::json r =
+      run_script("synthetic:200000x65", "4 move " + click + "\n6 click left\n", 10, "--scheme heat");
+  ASSERT_TRUE(r.is_object());
+  const nlohmann::json& job = r["weights_job"];
+  EXPECT_EQ(job["cancelled"], 1) << job.dump();
+  EXPECT_TRUE(job["running"].is_null()) << job.dump();
+  EXPECT_EQ(r["scheme"], "authored");
+  ASSERT_EQ(job["cached"].size(), 1u) << job.dump();
+  EXPECT_EQ(job["cached"][0]["scheme"], "authored");
+  EXPECT_NE(r["status"].get<std::string>().find("cancelled"), std::string::npos) << r["status"];
+}
+
 namespace render {
 // gtest's name for a row in failure messages.
 void PrintTo(const ViewModeInfo& row, std::ostream* os) {
