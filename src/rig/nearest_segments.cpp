@@ -221,10 +221,14 @@ __attribute__((target("avx2,fma"))) void avx2_range(const glm::vec3* p, size_t c
     load8(p + v + 8, &b);
     glm::vec3 lo = p[v], hi = p[v];
     for (size_t k = v + 1; k < v + 16; ++k) lo = glm::min(lo, p[k]), hi = glm::max(hi, p[k]);
-    // m1, m2: per lane the smallest and second smallest seed distance.
+    // m1, m2: per lane the smallest and second smallest seed distance; the seeds' distances are
+    // kept for their turn in index order below.
+    __m256 seed_a[3], seed_b[3];
     __m256 m1a = _mm256_set1_ps(kInf), m2a = m1a, m1b = m1a, m2b = m1a;
     for (int k = 0; k < seeds.count; ++k) {
       candidate8(&a, &b, c, u, seeds.at[k]);
+      seed_a[k] = a.d;
+      seed_b[k] = b.d;
       m2a = _mm256_min_ps(m2a, _mm256_max_ps(m1a, a.d));
       m1a = _mm256_min_ps(m1a, a.d);
       m2b = _mm256_min_ps(m2b, _mm256_max_ps(m1b, b.d));
@@ -234,7 +238,14 @@ __attribute__((target("avx2,fma"))) void avx2_range(const glm::vec3* p, size_t c
     const size_t kept = scalar_survivors(lo, hi, boxes, n, bound, list);
     for (size_t k = 0; k < kept; ++k) {
       const uint32_t i = list[k];
-      candidate8(&a, &b, c, u, i);
+      int seed = -1;
+      for (int q = 0; q < seeds.count; ++q) seed = seeds.at[q] == i ? q : seed;
+      if (seed >= 0) {
+        a.d = seed_a[seed];
+        b.d = seed_b[seed];
+      } else {
+        candidate8(&a, &b, c, u, i);
+      }
       const __m256 index = _mm256_set1_ps(static_cast<float>(i));
       update8(&a, index, two);
       update8(&b, index, two);
@@ -342,7 +353,7 @@ __attribute__((target("avx512f,fma"))) size_t avx512_survivors(const glm::vec3& 
     const __m512 g = _mm512_add_ps(_mm512_add_ps(_mm512_mul_ps(gx, gx), _mm512_mul_ps(gy, gy)), _mm512_mul_ps(gz, gz));
     // The padding past the n candidates never survives, even against an infinite bound.
     const __mmask16 real = static_cast<__mmask16>(n - i >= 16 ? 0xFFFFu : (1u << (n - i)) - 1u);
-    const __mmask16 keep = _mm512_cmp_ps_mask(g, limit, _CMP_LE_OQ) & real;
+    const __mmask16 keep = _mm512_cmp_ps_mask(g, limit, _CMP_NGT_UQ) & real;  // NaN keeps
     _mm512_mask_compressstoreu_epi32(list + kept, keep, index);
     kept += static_cast<size_t>(__builtin_popcount(keep));
     index = _mm512_add_epi32(index, step);
@@ -363,11 +374,21 @@ __attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, siz
     Lanes16 a, b;
     load16(p + v, &a);
     load16(p + v + 16, &b);
-    glm::vec3 lo = p[v], hi = p[v];
-    for (size_t k = v + 1; k < v + 32; ++k) lo = glm::min(lo, p[k]), hi = glm::max(hi, p[k]);
+    // The block's box from the lanes (a NaN coordinate only makes the box, and so the skipping,
+    // useless for the block: see survivors).
+    const glm::vec3 lo(std::min(_mm512_reduce_min_ps(a.x), _mm512_reduce_min_ps(b.x)),
+                       std::min(_mm512_reduce_min_ps(a.y), _mm512_reduce_min_ps(b.y)),
+                       std::min(_mm512_reduce_min_ps(a.z), _mm512_reduce_min_ps(b.z)));
+    const glm::vec3 hi(std::max(_mm512_reduce_max_ps(a.x), _mm512_reduce_max_ps(b.x)),
+                       std::max(_mm512_reduce_max_ps(a.y), _mm512_reduce_max_ps(b.y)),
+                       std::max(_mm512_reduce_max_ps(a.z), _mm512_reduce_max_ps(b.z)));
+    // The seeds' distances, kept for their turn in index order below.
+    __m512 seed_a[3], seed_b[3];
     __m512 m1a = _mm512_set1_ps(kInf), m2a = m1a, m1b = m1a, m2b = m1a;
     for (int k = 0; k < seeds.count; ++k) {
       candidate16(&a, &b, c, u, seeds.at[k]);
+      seed_a[k] = a.d;
+      seed_b[k] = b.d;
       m2a = _mm512_min_ps(m2a, _mm512_max_ps(m1a, a.d));
       m1a = _mm512_min_ps(m1a, a.d);
       m2b = _mm512_min_ps(m2b, _mm512_max_ps(m1b, b.d));
@@ -378,7 +399,14 @@ __attribute__((target("avx512f,fma"))) void avx512_range(const glm::vec3* p, siz
     const size_t kept = avx512_survivors(lo, hi, boxes, n, bound, list);
     for (size_t k = 0; k < kept; ++k) {
       const uint32_t i = list[k];
-      candidate16(&a, &b, c, u, i);
+      int seed = -1;
+      for (int q = 0; q < seeds.count; ++q) seed = seeds.at[q] == i ? q : seed;
+      if (seed >= 0) {
+        a.d = seed_a[seed];
+        b.d = seed_b[seed];
+      } else {
+        candidate16(&a, &b, c, u, i);
+      }
       const __m512 index = _mm512_set1_ps(static_cast<float>(i));
       update16(&a, index, two);
       update16(&b, index, two);

@@ -157,6 +157,8 @@ TEST(SegmentSchemes, SkippingCandidatesPerBlockChangesNoResult) {
         for (int z = -1; z <= 2; ++z) grid.push_back(0.5f * glm::vec3(x, y, z));
     grid.insert(grid.end(), 40, glm::vec3(1.0f, 1.0f, 0.0f));
     grid.push_back(glm::vec3(1e6f, -1e6f, 3.0f));
+    // A NaN at the start of blocks of 32 and of 16 (where the block's box is taken from).
+    grid[0] = grid[32] = grid[48] = glm::vec3(NAN, 0.0f, 0.0f);
     shuffled = grid;
     for (size_t k = 0; k < shuffled.size(); ++k) std::swap(shuffled[k], shuffled[(k * 7919) % shuffled.size()]);
     for (const std::vector<glm::vec3>* p : {&grid, &shuffled})
