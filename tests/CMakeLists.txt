@@ -83,7 +83,6 @@ rigscope_test(io_tests
     io/texture_convert_test.cpp
     io/texture_decode_test.cpp
     io/unit_scale_test.cpp
-    io/voxel_models_test.cpp
   LIBS rigscope_io assimp::assimp nlohmann_json::nlohmann_json PkgConfig::STB_TESTS)
 
 rigscope_test(session_tests

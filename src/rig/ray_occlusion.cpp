@@ -61,15 +61,14 @@ bool RayOcclusion::build(const glm::vec3* points, size_t point_count, const uint
     error_ = "the ray tracer (Embree) could not start";
     return false;
   }
-  size_t kept = 0;
-  for (size_t t = 0; t < triangle_count; ++t) {
-    const uint32_t* tri = indices + 3 * t;
-    if (tri[0] >= point_count || tri[1] >= point_count || tri[2] >= point_count) continue;
+  // A triangle Embree is given: corners in range and finite, some area.
+  const auto usable = [&](const uint32_t* tri) {
+    if (tri[0] >= point_count || tri[1] >= point_count || tri[2] >= point_count) return false;
     const glm::vec3 &a = points[tri[0]], &b = points[tri[1]], &c = points[tri[2]];
-    if (!finite(a) || !finite(b) || !finite(c)) continue;
-    if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) continue;
-    ++kept;
-  }
+    return finite(a) && finite(b) && finite(c) && glm::length(glm::cross(b - a, c - a)) > 0.0f;
+  };
+  size_t kept = 0;
+  for (size_t t = 0; t < triangle_count; ++t) kept += usable(indices + 3 * t) ? 1 : 0;
   auto impl = std::make_unique<Impl>();
   impl->scene = rtcNewScene(device);
   if (kept > 0) {
@@ -92,10 +91,8 @@ bool RayOcclusion::build(const glm::vec3* points, size_t point_count, const uint
     size_t k = 0;
     for (size_t t = 0; t < triangle_count; ++t) {
       const uint32_t* tri = indices + 3 * t;
-      if (tri[0] >= point_count || tri[1] >= point_count || tri[2] >= point_count) continue;
+      if (!usable(tri)) continue;
       const glm::vec3 &a = points[tri[0]], &b = points[tri[1]], &c = points[tri[2]];
-      if (!finite(a) || !finite(b) || !finite(c)) continue;
-      if (!(glm::length(glm::cross(b - a, c - a)) > 0.0f)) continue;
       if (facing != 0) impl->fronts.push_back(static_cast<float>(facing) * glm::cross(b - a, c - a));
       triangles[3 * k] = tri[0];
       triangles[3 * k + 1] = tri[1];

@@ -1,5 +1,5 @@
 // Every computed scheme on every real skinned model: each vertex's weights are finite, in (0, 1],
-// on candidate joints and sum to 1 (or it has none, only where the scheme has no candidate).
+// on candidate joints and sum to 1, and no solving scheme fell back for a whole mesh.
 
 #include <algorithm>
 #include <cmath>
@@ -28,6 +28,8 @@ TEST_P(SchemesOnModels, EveryComputedSchemeGivesWeightsSummingToOne) {
       rig::VertexWeights w;
       ASSERT_TRUE(rig::compute_weights(row.id, m, candidates, &scratch, &w));
       ASSERT_EQ(w.vertex_count(), m.vertex_count()) << row.name;
+      EXPECT_EQ(scratch.notes.find("every vertex"), std::string::npos)
+          << row.name << " on " << m.name << ": " << scratch.notes;
       for (size_t v = 0; v < w.vertex_count(); ++v) {
         float sum = 0.0f;
         for (const rig::Influence* i = w.begin(v); i != w.end(v); ++i) {
