@@ -115,6 +115,7 @@ rigscope_test(app_tests
   SOURCES
     app/atomic_file_test.cpp
     app/cli_test.cpp
+    app/export_scheme_test.cpp
     app/input_queue_test.cpp
     app/input_script_test.cpp
     app/output_cli_test.cpp
@@ -123,6 +124,7 @@ rigscope_test(app_tests
     app/rig_json_test.cpp
     app/shortcuts_test.cpp
     app/temp_files_test.cpp
+    io/rig_compare.cpp
     io/test_models.cpp
     render/render_unit_test.cpp
     render/rotate_gizmo_test.cpp

@@ -76,9 +76,14 @@ struct ExportArgs {
   std::string source;
   std::string output;
   std::string format;  // Assimp export id; "" = from the output's extension
+  // The weights written: the file's own (kAuthored), or a computed scheme's over `candidates`
+  // under `settings` in their place (issue 14), the skeleton and clips kept.
+  rig::Scheme scheme = rig::Scheme::kAuthored;
+  rig::Candidates candidates = rig::Candidates::kBones;
+  rig::SchemeSettings settings;
 };
 
-// `rigscope export`: writes the rig (joints, meshes with authored weights, clips) through
+// `rigscope export`: writes the rig (joints, meshes with authored or computed weights, clips) through
 // Assimp's exporters into memory, then every file of the format through app::write_output (all
 // parts or none). Exit 2 with one line when the format is unknown, the output is one of the
 // inputs, or the write fails.

@@ -3,8 +3,11 @@
 
 #include "app/commands.h"
 #include "app/output_file.h"
+#include "app/progress_line.h"
 #include "io/export.h"
+#include "rig/candidates.h"
 #include "session/rig_source.h"
+#include "session/weight_set.h"
 
 namespace app {
 
@@ -20,8 +23,28 @@ int run_export(const ExportArgs& args) {
   }
   if (const std::string refused = refuse_input_overwrite(args.output, {args.source}); !refused.empty())
     return fail(refused);
-  const io::LoadResult loaded = load_source(args.source);
+  io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
+  if (args.scheme != rig::Scheme::kAuthored) {
+    // The computed weights take the authored ones' place; the exporter then cuts them as it
+    // cuts any (glTF's 4 per vertex, renormalised) and says how many vertices lost one.
+    rig::Rig& r = *loaded.rig;
+    const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
+    session::WeightKey key;
+    key.scheme = args.scheme;
+    key.candidates = args.candidates;
+    key.settings = args.settings;
+    session::WeightSet set;
+    rig::SchemeScratch scratch;
+    rig::SchemeProgress progress;
+    {
+      ProgressLine line(args.scheme, &progress);
+      session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
+    }
+    for (size_t m = 0; m < r.meshes.size(); ++m) r.meshes[m].authored = std::move(set.weights[m]);
+    if (!set.notes.empty())
+      std::fprintf(stderr, "rigscope: note: %s: %s\n", rig::to_string(args.scheme), set.notes.c_str());
+  }
   std::vector<io::ExportedFile> exported;
   std::vector<std::string> notes;
   if (const std::string error = io::export_rig(*loaded.rig, args.output, format, &exported, &notes); !error.empty())

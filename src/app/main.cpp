@@ -223,6 +223,9 @@ CLI::App* add_export_command(CLI::App* cli, app::ExportArgs* exporting) {
   add_source(cmd, &exporting->source);
   cmd->add_option("--output,-o", exporting->output, "File to write")->required();
   cmd->add_option("--format", exporting->format, "Assimp export id (default: from the extension)");
+  add_scheme(cmd, &exporting->scheme, "Weights to write: ");
+  add_candidates(cmd, &exporting->candidates);
+  add_settings(cmd, &exporting->settings, "");
   return cmd;
 }
 
