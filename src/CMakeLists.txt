@@ -169,6 +169,7 @@ add_library(rigscope_app STATIC
   app/editor.cpp
   app/editor_report.cpp
   app/export_command.cpp
+  app/export_file.cpp
   app/gl_context.cpp
   app/input_queue.cpp
   app/input_script.cpp

@@ -191,6 +191,7 @@ rigscope_render_test(CesiumTexture.*)
 rigscope_render_test(RenderFacing.*)
 rigscope_render_test(RenderDifference.*)
 rigscope_render_test(EditorWeights.*)
+rigscope_render_test(EditorExport.*)
 # The pose controls' buttons lie right of x = 1280 in a 1400-pixel window: a screen wider than it.
 add_test(NAME render.EditorPose.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorPose.*)

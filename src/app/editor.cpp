@@ -18,6 +18,7 @@
 #include <imgui_impl_opengl3.h>
 
 #include "app/editor_report.h"
+#include "app/export_file.h"
 #include "app/gl_context.h"
 #include "app/input_queue.h"
 #include "app/input_script.h"
@@ -343,6 +344,31 @@ void do_pose_file_action(EditorState* s) {
   }
 }
 
+// The Open panel's Export, asked for in this frame's panels: the model with the weights shown
+// (the scheme's in place of the file's) written to the export field's path; the outcome is the
+// Scene panel's status (with what the format cut) or error line. Copies the rig once per click.
+void do_export_action(EditorState* s) {
+  if (!s->export_requested) return;
+  s->export_requested = false;
+  if (!s->session.loaded()) return;
+  const rig::Rig& shown = s->session.rig();
+  const bool computed = rig::scheme_info(s->session.scheme()).work != rig::SchemeWork::kFile;
+  rig::Rig copy;
+  if (computed) {
+    copy = shown;
+    for (size_t m = 0; m < copy.meshes.size(); ++m) copy.meshes[m].authored = s->session.weights()[m];
+  }
+  std::vector<std::string> notes;
+  const std::string error = export_rig_file(computed ? copy : shown, s->export_path, "", shown.source_files, &notes);
+  if (!error.empty()) {
+    s->error = "cannot export: " + error;
+    return;
+  }
+  s->status = "exported '" + s->export_path + "' with the " + rig::to_string(s->session.scheme()) + " weights";
+  for (const std::string& note : notes) s->status += "; " + note;
+  s->error.clear();
+}
+
 // Median and worst of the recorded frames after the first 10 (warm-up).
 void print_timing(std::vector<double> own, std::vector<double> submit, std::vector<double> total) {
   const size_t skip = std::min<size_t>(10, own.size());
@@ -637,6 +663,7 @@ void gui(Run& r) {
   ui::draw_splitters();
   ui::draw_help_panel(s, r.editor->help.data(), r.editor->help.size());
   do_pose_file_action(&s);
+  do_export_action(&s);
   ImGui::Render();
   r.ui_done = glfwGetTime();
 }

@@ -2,6 +2,7 @@
 #include <iostream>
 
 #include "app/commands.h"
+#include "app/export_file.h"
 #include "app/output_file.h"
 #include "app/progress_line.h"
 #include "io/export.h"
@@ -14,8 +15,7 @@ namespace app {
 using session::load_source;
 
 int run_export(const ExportArgs& args) {
-  const std::string format = args.format.empty() ? io::export_format_for(args.output) : args.format;
-  if (format.empty()) {
+  if (args.format.empty() && io::export_format_for(args.output).empty()) {
     std::fprintf(stderr,
                  "rigscope: cannot tell the format of '%s': use .glb, .gltf, .dae, .fbx or .assbin, or --format\n",
                  args.output.c_str());
@@ -45,13 +45,11 @@ int run_export(const ExportArgs& args) {
     if (!set.notes.empty())
       std::fprintf(stderr, "rigscope: note: %s: %s\n", rig::to_string(args.scheme), set.notes.c_str());
   }
-  std::vector<io::ExportedFile> exported;
   std::vector<std::string> notes;
-  if (const std::string error = io::export_rig(*loaded.rig, args.output, format, &exported, &notes); !error.empty())
-    return fail("cannot export to '" + args.output + "': " + error);
-  std::vector<FilePart> parts;
-  for (io::ExportedFile& f : exported) parts.push_back({std::move(f.path), std::move(f.bytes)});
-  if (const std::string error = write_output(parts, loaded.rig->source_files); !error.empty()) return fail(error);
+  if (const std::string error =
+          export_rig_file(*loaded.rig, args.output, args.format, loaded.rig->source_files, &notes);
+      !error.empty())
+    return fail(error);
   // What the format could not hold as given (names made unique, influences cut), after the write.
   for (const std::string& note : notes) std::fprintf(stderr, "rigscope: note: %s\n", note.c_str());
   if (args.output != "-") std::cout << args.output << "\n";

@@ -28,14 +28,29 @@ void apply_load_result(EditorState* s, io::LoadResult result, const std::string&
   all_joint_rows(s->session.rig().skeleton, &s->joint_rows);
   refresh_weighted_vertices(s);
   s->pose_path = pose_file_name(source);
+  s->export_path = export_file_name(source);
   s->error.clear();
   s->status = "loaded '" + source + "'";
 }
 
-std::string pose_file_name(const std::string& source) {
+namespace {
+
+// The model's file name without its extension, ':' as '_' ("demo:arm" -> "demo_arm"); `fallback`
+// when that is empty.
+std::string file_stem(const std::string& source, const char* fallback) {
   std::string stem = std::filesystem::path(source).stem().string();
   std::replace(stem.begin(), stem.end(), ':', '_');
-  return (stem.empty() ? std::string("pose") : stem) + ".pose.json";
+  return stem.empty() ? std::string(fallback) : stem;
+}
+
+}  // namespace
+
+std::string pose_file_name(const std::string& source) {
+  return file_stem(source, "pose") + ".pose.json";
+}
+
+std::string export_file_name(const std::string& source) {
+  return file_stem(source, "model") + "_export.glb";
 }
 
 void request_load(EditorState* s, const std::string& source) {

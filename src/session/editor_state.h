@@ -62,6 +62,13 @@ struct EditorState {
   std::string pose_path;
   PoseFileAction pose_file_action = PoseFileAction::kNone;
 
+  // The export (issue 14): the path in the Open panel's export field (set on load to
+  // MODEL_STEM_export.glb in the current folder; its extension picks the format) and whether its
+  // button asked to write the model with the weights shown, done by the editor loop after the
+  // panels (through app::write_output, never over the model's files).
+  std::string export_path;
+  bool export_requested = false;
+
   // The selection: the picked vertex (set by pick_vertex) and the selected joint, which only
   // select_joint changes so that the heatmap, gizmos, inspector and skeleton tree agree.
   PickedVertex picked;
@@ -104,6 +111,10 @@ void apply_load_result(EditorState* state, io::LoadResult result, const std::str
 // The default name of `source`'s hand pose file: the model's file name without its extension (a
 // demo's or synthetic rig's name with ':' as '_') and ".pose.json", e.g. "cesium_man.pose.json".
 std::string pose_file_name(const std::string& source);
+
+// The default name of `source`'s export: the stem as pose_file_name takes it and "_export.glb",
+// e.g. "cesium_man_export.glb".
+std::string export_file_name(const std::string& source);
 
 // Starts loading `source` in the background (a drop or the File panel): while another load is
 // running nothing starts and `status` says so; the current rig stays either way.

@@ -44,7 +44,13 @@ FilePanel& file_panel() {
   return panel;
 }
 
+FilePanelGeometry g_geometry;
+
 }  // namespace
+
+const FilePanelGeometry& file_panel_geometry() {
+  return g_geometry;
+}
 
 void draw_file_panel(session::EditorState& s) {
   FilePanel& p = file_panel();
@@ -54,6 +60,23 @@ void draw_file_panel(session::EditorState& s) {
   const bool enter = ImGui::InputText("##path", &p.path, ImGuiInputTextFlags_EnterReturnsTrue);
   ImGui::SameLine();
   if ((ImGui::Button("Open") || enter) && !p.path.empty()) session::request_load(&s, p.path);
+  // The export: the model with the weights shown, to the path in the field (its extension picks
+  // the format). The button waits for a computation to finish, so the weights written are those
+  // on screen.
+  ImGui::BeginDisabled(!s.session.loaded() || s.session.computing());
+  ImGui::SetNextItemWidth(-60.0f);
+  ImGui::InputText("##export", &s.export_path);
+  g_geometry.export_path = last_item_rect();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip("where Export writes: .glb, .gltf, .dae, .fbx or .assbin");
+  ImGui::SameLine();
+  if (ImGui::Button("Export") && !s.export_path.empty()) s.export_requested = true;
+  g_geometry.export_button = last_item_rect();
+  if (ImGui::IsItemHovered(ImGuiHoveredFlags_AllowWhenDisabled))
+    ImGui::SetTooltip(
+        "write the model with the weights shown (the scheme's in place of the file's, cut to what the format "
+        "holds), its skeleton and clips; never over the model's own files");
+  ImGui::EndDisabled();
   if (p.demos.empty())
     for (const std::string& name : rig::demo_rig_names()) p.demos.push_back("demo:" + name);
   // One button per demo, as many to a line as the column holds.

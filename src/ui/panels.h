@@ -21,6 +21,11 @@ namespace ui {
 void draw_scene_panel(session::EditorState& state);
 // A folder browser and a path field that start a background load.
 void draw_file_panel(session::EditorState& state);
+// Where draw_file_panel drew the export field and button in the last frame (window pixels).
+struct FilePanelGeometry {
+  Rect export_path, export_button;
+};
+const FilePanelGeometry& file_panel_geometry();
 // Scheme switch, candidate joints, view mode and per-scheme statistics.
 void draw_weights_panel(session::EditorState& state);
 // The joint tree with a search filter; selecting here selects everywhere.

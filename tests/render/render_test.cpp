@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/load.h"
 #include "render/bounds.h"
 #include "render/picking.h"
 #include "render/rotate_gizmo.h"
@@ -1317,6 +1318,61 @@ TEST(EditorWeights, TheCancelButtonStopsASolveAndKeepsTheWeightsShown) {
   ASSERT_EQ(job["cached"].size(), 1u) << job.dump();
   EXPECT_EQ(job["cached"][0]["scheme"], "authored");
   EXPECT_NE(r["status"].get<std::string>().find("cancelled"), std::string::npos) << r["status"];
+}
+
+// Issue 14 point 2 in the editor: the Open panel's Export button, clicked at its place, writes the
+// model (default name MODEL_export.glb in the current folder) with the weights shown, here the
+// two-segment scheme's; the file loads back with those weights (4 per vertex at most).
+TEST(EditorExport, TheExportButtonWritesTheModelWithTheWeightsShown) {
+  const std::string dir = testing::TempDir() + "/rigscope_editor_export_" + std::to_string(getpid());
+  std::filesystem::remove_all(dir);
+  std::filesystem::create_directories(dir);
+  auto run = [&](const std::string& script, int frames) {
+    std::ofstream(dir + "/script.txt", std::ios::trunc) << script;
+    std::filesystem::remove(dir + "/report.json");
+    const auto [code, err] = run_with_stderr("cd '" + dir + "' && '" + std::string(RIGSCOPE_EXE) +
+                                             "' demo:mannequin --window-size 1400,900 --scheme two-segment --script "
+                                             "script.txt --report report.json --frames=" +
+                                             std::to_string(frames));
+    EXPECT_EQ(code, 0) << err;
+    std::ifstream in(dir + "/report.json");
+    return in ? nlohmann::json::parse(in) : nlohmann::json();
+  };
+  const nlohmann::json start = run("", 3);
+  ASSERT_TRUE(start.is_object());
+  EXPECT_EQ(start["export_path"], "demo_mannequin_export.glb");
+  const ui::Rect button = rect_of(start["export_controls"]["button"]);
+  ASSERT_GT(button.width, 0.0f);
+  EXPECT_FALSE(std::filesystem::exists(dir + "/demo_mannequin_export.glb"));
+  const nlohmann::json done =
+      run("1 move " + at(button.x + button.width / 2, button.y + button.height / 2) + "\n2 click left\n", 5);
+  ASSERT_TRUE(done.is_object());
+  EXPECT_NE(done["status"].get<std::string>().find("exported 'demo_mannequin_export.glb' with the two-segment weights"),
+            std::string::npos)
+      << done["status"];
+  const io::LoadResult back = io::load_rig(dir + "/demo_mannequin_export.glb");
+  ASSERT_TRUE(back.ok()) << back.error;
+  const io::LoadResult original = session::load_source("demo:mannequin");
+  ASSERT_TRUE(original.ok());
+  const rig::CandidateSet c = rig::make_candidates(original.rig->skeleton, rig::Candidates::kBones);
+  const rig::Mesh& m = original.rig->meshes[0];
+  const rig::VertexWeights expected = rig::compute_weights(rig::Scheme::kTwoSegment, m, c);
+  const rig::Mesh& b = back.rig->meshes[0];
+  ASSERT_EQ(b.indices.size(), m.indices.size());
+  size_t checked = 0;
+  for (size_t k = 0; k < m.indices.size(); k += 17, ++checked) {
+    const uint32_t va = m.indices[k], vb = b.indices[k];
+    ASSERT_EQ(expected.count(va), b.authored.count(vb)) << "corner " << k;
+    for (const rig::Influence* i = expected.begin(va); i != expected.end(va); ++i) {
+      const std::string& name = original.rig->skeleton.names[i->joint];
+      float found = -1.0f;
+      for (const rig::Influence* j = b.authored.begin(vb); j != b.authored.end(vb); ++j)
+        if (back.rig->skeleton.names[j->joint] == name) found = j->weight;
+      EXPECT_NEAR(found, i->weight, 1e-5f) << "corner " << k << " joint " << name;
+    }
+  }
+  EXPECT_GT(checked, 10u);
+  std::filesystem::remove_all(dir);
 }
 
 namespace render {
