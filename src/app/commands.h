@@ -18,6 +18,9 @@ struct InspectArgs {
   std::string source;  // file path or demo:NAME
   bool json = false;
   rig::Candidates candidates = rig::Candidates::kBones;
+  // Also compute the solving schemes (heat, voxel: seconds on a large mesh); without it their
+  // rows say they were not computed.
+  bool solve = false;
 };
 
 // `rigscope inspect`: prints the report of the rig as text or JSON to stdout.

@@ -27,10 +27,12 @@ int fail(const std::string& message) {
 int run_inspect(const InspectArgs& args) {
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
-  // Every scheme, as the report lists them; a slow one with its progress line on a terminal.
+  // Every per-vertex scheme and the file's, and the solving ones with --solve (a slow one with its
+  // progress line on a terminal); the others' rows say they were not computed.
   InspectReport report = make_inspect_report(*loaded.rig, args.candidates, false);
   const std::shared_ptr<const session::AuthoredReference> reference = session::make_authored_reference(*loaded.rig);
   for (const rig::SchemeInfo& scheme : rig::schemes()) {
+    if (scheme.work == rig::SchemeWork::kGlobalSolve && !args.solve) continue;
     rig::SchemeProgress progress;
     ProgressLine line(scheme.id, &progress);
     session::compute_scheme_report(&report, scheme.id, reference.get(), &progress);

@@ -153,6 +153,8 @@ CLI::App* add_inspect_command(CLI::App* cli, app::InspectArgs* inspect) {
   add_source(cmd, &inspect->source);
   cmd->add_flag("--json", inspect->json, "Print JSON instead of text");
   add_candidates(cmd, &inspect->candidates);
+  cmd->add_flag("--solve", inspect->solve,
+                "Also compute the solving schemes (heat, voxel), which can take seconds on a large mesh");
   return cmd;
 }
 

@@ -63,6 +63,7 @@ json to_json(const InspectReport& report) {
     js["label"] = row.label;
     js["work"] = rig::to_string(row.work);
     js["slow"] = row.slow;
+    js["computed"] = sr.computed;  // false: a solving scheme inspect was not asked to --solve
     // Against the file's authored weights (rigscope compare's first figures), when it has any.
     if (sr.vs_authored_known)
       js["vs_authored"] = {{"mean_l1", sr.vs_authored.mean_l1},

@@ -100,6 +100,11 @@ std::string format_text(const InspectReport& report) {
     << rig::counted(report.candidate_count, "joint", "joints") << "):\n";
   for (const SchemeReport& sr : report.schemes) {
     const rig::WeightStats& st = sr.stats;
+    if (!sr.computed) {
+      o << "  " << rig::to_string(sr.scheme) << ": not computed (a solve: inspect --solve, or compare --scheme "
+        << rig::to_string(sr.scheme) << ")\n";
+      continue;
+    }
     o << "  " << rig::to_string(sr.scheme) << ": max influences " << st.max_influences << ", >4: " << st.over_four
       << ", sum off 1: " << st.sum_off << ", outside [0,1]: " << st.out_of_range << ", unweighted: " << st.unweighted;
     if (rig::scheme_info(sr.scheme).work != rig::SchemeWork::kFile)

@@ -431,3 +431,24 @@ TEST(Cli, ASlowSchemeShowsAProgressLineOnlyOnATerminal) {
 }
 
 }  // namespace
+
+namespace {
+
+// inspect computes the file's and the per-vertex schemes; the solving ones (seconds on a large
+// mesh) only with --solve, their rows saying so otherwise.
+TEST(Cli, InspectSolvesHeatAndVoxelOnlyWhenAsked) {
+  const nlohmann::json plain = nlohmann::json::parse(rigscope("inspect demo:mannequin --json").out);
+  const nlohmann::json solved = nlohmann::json::parse(rigscope("inspect demo:mannequin --json --solve").out);
+  for (const rig::SchemeInfo& row : rig::schemes()) {
+    const bool solve = row.work == rig::SchemeWork::kGlobalSolve;
+    EXPECT_EQ(plain["schemes"][row.name]["computed"], !solve) << row.name;
+    EXPECT_EQ(solved["schemes"][row.name]["computed"], true) << row.name;
+    if (row.work != rig::SchemeWork::kFile) {
+      EXPECT_TRUE(solved["schemes"][row.name]["vs_authored"].is_object()) << row.name;
+    }
+  }
+  EXPECT_NE(rigscope("inspect demo:mannequin").out.find("heat: not computed (a solve: inspect --solve"),
+            std::string::npos);
+}
+
+}  // namespace
