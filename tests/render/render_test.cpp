@@ -1229,11 +1229,15 @@ TEST(EditorFiles, TheOpenPanelOpensEveryDemoRig) {
       if (area > 100) boxes.push_back({float(x0), float(y0), float(x1 - x0 + 1), float(y1 - y0 + 1)});
     }
   const std::vector<std::string> demos = rig::demo_rig_names();
-  // The path field's "Open" button comes first, then the demos in the table's order.
-  ASSERT_EQ(boxes.size(), demos.size() + 1) << "buttons found in the Open panel";
+  // The path field's "Open" button comes first, the export field's "Export" next, then the
+  // demos in the table's order.
+  ASSERT_EQ(boxes.size(), demos.size() + 2) << "buttons found in the Open panel";
   for (const ui::Rect& b : boxes) EXPECT_LE(b.x + b.width, open.x + open.width) << "a button is cut";
+  const ui::Rect export_button = rect_of(r["export_controls"]["button"]);
+  EXPECT_NEAR(boxes[1].x, export_button.x, 2.0f);
+  EXPECT_NEAR(boxes[1].y, export_button.y, 2.0f);
   for (size_t i = 0; i < demos.size(); ++i) {
-    const ui::Rect& b = boxes[i + 1];
+    const ui::Rect& b = boxes[i + 2];
     const nlohmann::json opened =
         run_script("synthetic:200x3", "1 move " + at(b.x + b.width / 2, b.y + b.height / 2) + "\n2 click left\n", 40,
                    "--window-size 1280,720");
