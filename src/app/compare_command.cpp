@@ -119,7 +119,6 @@ int run_compare(const CompareArgs& args) {
   const io::LoadResult loaded = session::load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
-  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
   const bool authored = rig::has_authored_weights(r);
   std::vector<rig::VertexWeights> file;
   rig::WeightStats authored_stats;
@@ -130,22 +129,11 @@ int run_compare(const CompareArgs& args) {
   const std::shared_ptr<const session::AuthoredReference> reference = session::make_authored_reference(r);
   const std::vector<std::vector<uint32_t>> distinct = reference ? reference->distinct : rig::distinct_positions(r);
   std::vector<SchemeResult> results;
-  rig::SchemeScratch scratch;
   for (const rig::SchemeInfo& row : rig::schemes()) {
     if (all ? row.work == rig::SchemeWork::kFile : row.id != only) continue;
     SchemeResult s;
     s.row = &row;
-    session::WeightKey key;
-    key.scheme = row.id;
-    key.candidates = args.candidates;
-    key.settings = args.settings;
-    session::WeightSet set;
-    rig::SchemeProgress progress;
-    {
-      ProgressLine line(row.id, &progress);
-      session::compute_weight_set(session::WeightInputs::of(r, candidates, reference.get()), key, &scratch, &progress,
-                                  &set);
-    }
+    const session::WeightSet set = compute_with_progress(r, {row.id, args.candidates, args.settings}, reference.get());
     s.ms = set.report.compute_ms;
     s.stats = set.report.stats;
     s.notes = set.notes;

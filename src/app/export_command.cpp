@@ -29,18 +29,7 @@ int run_export(const ExportArgs& args) {
     // The computed weights take the authored ones' place; the exporter then cuts them as it
     // cuts any (glTF's 4 per vertex, renormalised) and says how many vertices lost one.
     rig::Rig& r = *loaded.rig;
-    const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
-    session::WeightKey key;
-    key.scheme = args.scheme;
-    key.candidates = args.candidates;
-    key.settings = args.settings;
-    session::WeightSet set;
-    rig::SchemeScratch scratch;
-    rig::SchemeProgress progress;
-    {
-      ProgressLine line(args.scheme, &progress);
-      session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
-    }
+    session::WeightSet set = compute_with_progress(r, {args.scheme, args.candidates, args.settings}, nullptr);
     for (size_t m = 0; m < r.meshes.size(); ++m) r.meshes[m].authored = std::move(set.weights[m]);
     if (!set.notes.empty())
       std::fprintf(stderr, "rigscope: note: %s: %s\n", rig::to_string(args.scheme), set.notes.c_str());

@@ -44,4 +44,15 @@ void ProgressLine::finish() {
   std::fflush(stderr);
 }
 
+session::WeightSet compute_with_progress(const rig::Rig& rig, const session::WeightKey& key,
+                                         const session::AuthoredReference* reference) {
+  const rig::CandidateSet candidates = rig::make_candidates(rig.skeleton, key.candidates);
+  session::WeightSet set;
+  rig::SchemeScratch scratch;
+  rig::SchemeProgress progress;
+  ProgressLine line(key.scheme, &progress);
+  session::compute_weight_set(session::WeightInputs::of(rig, candidates, reference), key, &scratch, &progress, &set);
+  return set;
+}
+
 }  // namespace app

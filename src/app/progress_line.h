@@ -9,7 +9,9 @@
 #include <string>
 #include <thread>
 
+#include "rig/rig.h"
 #include "rig/schemes.h"
+#include "session/weight_set.h"
 
 namespace app {
 
@@ -39,5 +41,11 @@ class ProgressLine {
   bool stop_ = false;  // guarded by mutex_
   std::thread thread_;
 };
+
+// A command's computation of `key`'s weights over every mesh of `rig` (compared with `reference`'s
+// authored weights when not null), with the progress line above while it runs. Allocates; the
+// command line cannot cancel it, so it always completes.
+session::WeightSet compute_with_progress(const rig::Rig& rig, const session::WeightKey& key,
+                                         const session::AuthoredReference* reference);
 
 }  // namespace app

@@ -17,18 +17,7 @@ int run_weights(const WeightsArgs& args) {
   const io::LoadResult loaded = load_source(args.source);
   if (!loaded.ok()) return report_load_failure(args.source, loaded.error);
   const rig::Rig& r = *loaded.rig;
-  const rig::CandidateSet candidates = rig::make_candidates(r.skeleton, args.candidates);
-  session::WeightKey key;
-  key.scheme = args.scheme;
-  key.candidates = args.candidates;
-  key.settings = args.settings;
-  session::WeightSet set;
-  rig::SchemeScratch scratch;
-  rig::SchemeProgress progress;
-  {
-    ProgressLine line(args.scheme, &progress);
-    session::compute_weight_set(session::WeightInputs::of(r, candidates, nullptr), key, &scratch, &progress, &set);
-  }
+  const session::WeightSet set = compute_with_progress(r, {args.scheme, args.candidates, args.settings}, nullptr);
   std::string text = weights_json_text(r, args.scheme, args.candidates, set.weights);
   text += '\n';
   if (const std::string error = write_output(args.output, text, r.source_files); !error.empty()) return fail(error);
