@@ -40,6 +40,7 @@ add_library(rigscope_rig STATIC
   rig/voxel_geodesic.cpp
   rig/voxel_grid.cpp
   rig/voxel_shells.cpp
+  rig/voxel_smoothing.cpp
   rig/weight_stats.cpp
   rig/weight_compare.cpp
   rig/weights.cpp

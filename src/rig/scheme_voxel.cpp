@@ -16,13 +16,15 @@
 #include "rig/voxel_geodesic.h"
 #include "rig/voxel_grid.h"
 #include "rig/voxel_shells.h"
+#include "rig/voxel_slots.h"
+#include "rig/voxel_smoothing.h"
 #include "rig/weld.h"
 
 namespace rig {
 
 namespace {
 
-constexpr uint32_t kNone = UINT32_MAX;
+constexpr uint32_t kNone = kNoSlot;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
 bool finite(const glm::vec3& p) {
@@ -34,24 +36,6 @@ float falloff(float d) {
   d = std::max(d, kVoxelMinDistance);
   const float f = (1.0f - kVoxelFalloff) * d + kVoxelFalloff * d * d;
   return 1.0f / (f * f);
-}
-
-// The order of a vertex's slots: larger weight first, then the lower candidate; a total order,
-// so that the kept influences do not depend on which thread offered which bone first.
-bool before(float w, uint32_t c, const Influence& slot) {
-  return w > slot.weight || (w == slot.weight && c < slot.joint);
-}
-
-// Offers (candidate c, weight w > 0) to the k slots of a vertex, kept in `before` order; empty
-// slots hold weight 0 and candidate kNone.
-void offer(Influence* slots, int k, uint32_t c, float w) {
-  if (!before(w, c, slots[k - 1])) return;
-  int i = k - 1;
-  while (i > 0 && before(w, c, slots[i - 1])) {
-    slots[i] = slots[i - 1];
-    --i;
-  }
-  slots[i] = {c, w};
 }
 
 float segment_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& axis) {
@@ -400,7 +384,7 @@ bool VoxelBinding::solve() {
           const uint32_t cell = vertex_cell_[u];
           if (cell == kNone || !shells_.allows(u, j)) continue;
           const float d = distance[cell] + vertex_offset_[u];
-          if (d < kInf) offer(&w.slots[u * k_], k_, static_cast<uint32_t>(j), falloff(d));
+          if (d < kInf) offer_to_slots(&w.slots[u * k_], k_, static_cast<uint32_t>(j), falloff(d));
         }
         report(0.15f + 0.75f * static_cast<float>(++done) / static_cast<float>(n));
         if (cancelled()) stop = true;
@@ -413,7 +397,7 @@ bool VoxelBinding::solve() {
     const Influence* other = workers[t].slots.data();
     for (size_t u = 0; u < distinct_; ++u) {
       for (int i = 0; i < k_ && other[u * k_ + i].joint != kNone; ++i) {
-        offer(&slots_[u * k_], k_, other[u * k_ + i].joint, other[u * k_ + i].weight);
+        offer_to_slots(&slots_[u * k_], k_, other[u * k_ + i].joint, other[u * k_ + i].weight);
       }
     }
   }
@@ -452,97 +436,9 @@ void VoxelBinding::normalise() {
   }
 }
 
-// settings_.voxel_smoothing passes: each distinct position's weights move towards the mean of its
-// neighbours' over the welded mesh's edges (by at most a half, see `reach`), the k_ largest kept, renormalised.
 bool VoxelBinding::smooth() {
-  const int passes = settings_.voxel_smoothing;
-  if (passes <= 0 || triangles_.empty()) return true;
-  // The welded edges, each vertex's neighbours sorted and unique.
-  std::vector<uint32_t> first(distinct_ + 1, 0), next;
-  const size_t triangle_count = triangles_.size() / 3;
-  const auto each_edge = [&](auto&& f) {
-    for (size_t t = 0; t < triangle_count; ++t) {
-      const uint32_t* v = &triangles_[3 * t];
-      if (v[0] == kNone || v[1] == kNone || v[2] == kNone) continue;
-      for (int e = 0; e < 3; ++e) {
-        const uint32_t a = v[e], b = v[(e + 1) % 3];
-        if (a == b) continue;
-        f(a, b);
-        f(b, a);
-      }
-    }
-  };
-  each_edge([&](uint32_t a, uint32_t) { ++first[a + 1]; });
-  for (size_t u = 0; u < distinct_; ++u) first[u + 1] += first[u];
-  next.resize(first[distinct_]);
-  {
-    std::vector<uint32_t> fill(first.begin(), first.end() - 1);
-    each_edge([&](uint32_t a, uint32_t b) { next[fill[a]++] = b; });
-  }
-  std::vector<uint32_t> row_end(distinct_);
-  for (size_t u = 0; u < distinct_; ++u) {
-    uint32_t* b = next.data() + first[u];
-    std::sort(b, next.data() + first[u + 1]);
-    row_end[u] = static_cast<uint32_t>(std::unique(b, next.data() + first[u + 1]) - next.data());
-  }
-  // The share of the neighbours: a half where the edges are at most two cells long, less where
-  // they are longer. Smoothing is there to take out the voxels' staircase, which a long edge
-  // averages out by itself; on a coarse mesh one ring of neighbours reaches far across a bone.
-  std::vector<float> reach(distinct_, 0.0f);
-  for (size_t u = 0; u < distinct_; ++u) {
-    float length = 0.0f;
-    for (uint32_t e = first[u]; e < row_end[u]; ++e) length += glm::length(q_[next[e]] - q_[u]);
-    const uint32_t n = row_end[u] - first[u];
-    if (n > 0 && length > 0.0f) reach[u] = 0.5f * std::min(1.0f, 2.0f * cell_ * static_cast<float>(n) / length);
-  }
-  std::vector<Influence> other(slots_.size());
-  std::vector<uint8_t> other_used(distinct_);
-  const size_t n = c_.joints.size();
-  for (int pass = 0; pass < passes; ++pass) {
-    if (cancelled()) return false;
-    parallel_for(distinct_, 2048, [&](size_t begin, size_t end) {
-      std::vector<float> sum(n, 0.0f);
-      std::vector<uint32_t> touched;
-      touched.reserve(n);
-      const auto add = [&](size_t u, float share) {
-        for (int i = 0; i < used_[u]; ++i) {
-          const Influence& f = slots_[u * k_ + i];
-          if (sum[f.joint] == 0.0f) touched.push_back(f.joint);
-          sum[f.joint] += share * f.weight;
-        }
-      };
-      for (size_t u = begin; u < end; ++u) {
-        Influence* dst = &other[u * k_];
-        if (used_[u] == 0) {
-          other_used[u] = 0;
-          for (int i = 0; i < k_; ++i) dst[i] = {kNone, 0.0f};
-          continue;
-        }
-        size_t neighbours = 0;
-        for (uint32_t e = first[u]; e < row_end[u]; ++e) neighbours += used_[next[e]] > 0;
-        touched.clear();
-        const float lambda = neighbours > 0 ? reach[u] : 0.0f;
-        add(u, 1.0f - lambda);
-        for (uint32_t e = first[u]; e < row_end[u]; ++e) {
-          if (used_[next[e]] > 0) add(next[e], lambda / static_cast<float>(neighbours));
-        }
-        for (int i = 0; i < k_; ++i) dst[i] = {kNone, 0.0f};
-        for (uint32_t j : touched) {
-          if (sum[j] > 0.0f) offer(dst, k_, j, sum[j]);
-          sum[j] = 0.0f;
-        }
-        float total = 0.0f;
-        int m = 0;
-        while (m < k_ && dst[m].joint != kNone) total += dst[m++].weight;
-        for (int i = 0; i < m; ++i) dst[i].weight /= total;
-        other_used[u] = static_cast<uint8_t>(m);
-      }
-    });
-    slots_.swap(other);
-    used_.swap(other_used);
-    report(0.9f + 0.1f * static_cast<float>(pass + 1) / static_cast<float>(passes));
-  }
-  return true;
+  return smooth_slots(triangles_, q_, cell_, c_.joints.size(), k_, settings_.voxel_smoothing, progress_, &slots_,
+                      &used_);
 }
 
 void VoxelBinding::emit() {
