@@ -249,7 +249,8 @@ set_tests_properties(editor.allocation PROPERTIES TIMEOUT 180 RESOURCE_LOCK xvfb
 
 # Issue 5's sweep: inspect and render every file of assimp-testmodels and ../shared/models, and a
 # seeded mutation corpus (truncated and byte-flipped copies) of the skinned models of the core
-# issue (the list of tests/io/test_models.cpp), each within 20 s, exit 0 or one line and exit 2.
+# issue (the list of tests/io/test_models.cpp), each within 20 s, exit 0 or one line and exit 2;
+# on those models and their mutants also inspect --solve (heat and voxel).
 set(sweep_models "/usr/share/assimp/models")
 foreach(m X/Testwuson.X X/BCN_Epileptic.X X/anim_test.x FBX/animation_with_skeleton.fbx FBX/huesitos.fbx
           glTF2/simple_skin/simple_skin.gltf MD5/SimpleCube.md5mesh SMD/WusonSMD.smd)

@@ -1,6 +1,8 @@
 #!/usr/bin/python3
 """Runs `rigscope inspect --json` and `rigscope render` on every model file it is given (every file
-under the given folders) and on a mutation corpus it makes itself, and checks what issue 5 asks:
+under the given folders) and on a mutation corpus it makes itself, and `rigscope inspect --solve`
+(the solving schemes, heat and voxel, too) on the mutated models and their mutants, and checks
+what issue 5 asks:
 each run exits 0, or exits 2 with one stderr line naming the file; none dies by a signal or takes
 more than the time limit; no inspect report holds a NaN or an infinity. Render runs need a display
 (run the script under xvfb-run).
@@ -87,11 +89,11 @@ def check(kind, cmd, path, limit):
         return None
     if run.returncode != 0:
         return "%s %s: exit %d: %s" % (kind, path, run.returncode, err[:300])
-    if kind == "inspect":
+    if kind in ("inspect", "solve"):
         try:
             json.loads(run.stdout.decode("utf-8", "replace"), parse_constant=reject_constant)
         except ValueError as e:
-            return "inspect %s: bad report: %s" % (path, e)
+            return "%s %s: bad report: %s" % (kind, path, e)
     return None
 
 
@@ -106,10 +108,14 @@ def main():
     ap.add_argument("folders", nargs="*")
     args = ap.parse_args()
 
-    files = files_under(args.folders) + mutation_corpus(args.mutate, os.path.join(args.work, "mutants"))
+    mutants = mutation_corpus(args.mutate, os.path.join(args.work, "mutants"))
+    files = files_under(args.folders) + mutants
+    solved = set(args.mutate) | set(mutants)
     jobs = []
     for path in files:
         jobs.append(("inspect", [args.rigscope, "inspect", path, "--json"], path))
+        if path in solved:
+            jobs.append(("solve", [args.rigscope, "inspect", path, "--json", "--solve"], path))
         if not args.no_render:
             # One output name per file: the two workers must not write the same PNG.
             out = os.path.join(args.work, "render-%d.png" % len(jobs))
