@@ -891,13 +891,21 @@ std::string longest_bone_name(const rig::Rig& rig) {
 // A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frame 3 (after the
 // camera has framed the model): the last click that lands on the mesh picks its vertex.
 std::string click_grid(const ui::Rect& view) {
-  std::string script;
+  // From the centre outwards: the editor takes one click a frame, so a short run handles the
+  // first few, and the centre is where every framed model is (a grid from the corner left a thin
+  // character unpicked in a slow, sanitized run).
+  std::vector<std::pair<int, int>> order;
   for (int i = -4; i <= 4; ++i)
-    for (int k = -4; k <= 4; ++k)
-      script += "3 move " +
-                at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
-                   view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
-                "\n3 click left\n";
+    for (int k = -4; k <= 4; ++k) order.push_back({i, k});
+  std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
+    return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
+  });
+  std::string script;
+  for (const auto& [i, k] : order)
+    script += "3 move " +
+              at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
+                 view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
+              "\n3 click left\n";
   return script;
 }
 
