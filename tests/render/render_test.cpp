@@ -891,9 +891,9 @@ std::string longest_bone_name(const rig::Rig& rig) {
 // A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frame 3 (after the
 // camera has framed the model): the last click that lands on the mesh picks its vertex.
 std::string click_grid(const ui::Rect& view) {
-  // From the centre outwards: the editor takes one click a frame, so a short run handles the
-  // first few, and the centre is where every framed model is (a grid from the corner left a thin
-  // character unpicked in a slow, sanitized run).
+  // From the centre outwards, where every framed model is, so that the first click is the
+  // likeliest hit (a sanitized run once ended with no vertex picked on BCN_Epileptic at 1280 x
+  // 720 with the grid taken from its corner; why is not found).
   std::vector<std::pair<int, int>> order;
   for (int i = -4; i <= 4; ++i)
     for (int k = -4; k <= 4; ++k) order.push_back({i, k});
