@@ -7,6 +7,7 @@
 #include <glm/geometric.hpp>
 
 #include "rig/parallel_for.h"
+#include "rig/point_bounds.h"
 
 namespace rig {
 
@@ -38,10 +39,6 @@ Nearest nearest_on_candidate(const glm::vec3& p, const CandidateSet& c, size_t i
   return best;
 }
 
-bool finite(const glm::vec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 }  // namespace
 
 void attach_to_bones(const glm::vec3* points, const glm::vec3* normals, size_t count, const CandidateSet& c,
@@ -57,7 +54,7 @@ void attach_to_bones(const glm::vec3* points, const glm::vec3* normals, size_t c
     for (size_t v = begin; v < end; ++v) {
       BoneAttachment a;
       const glm::vec3 p = points[v];
-      if (!finite(p)) {
+      if (!is_finite(p)) {
         out[v] = a;
         continue;
       }

@@ -9,12 +9,25 @@
 
 namespace rig {
 
+// Whether every coordinate of `p` is finite (no NaN, no infinity).
+inline bool is_finite(const glm::vec3& p) {
+  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
+}
+
+// The point of the segment from `a` to `a + axis` nearest `p` (`a` itself for a segment of
+// length 0); any units.
+inline glm::vec3 closest_on_segment(const glm::vec3& p, const glm::vec3& a, const glm::vec3& axis) {
+  const float len2 = glm::dot(axis, axis);
+  const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, axis) / len2, 0.0f, 1.0f) : 0.0f;
+  return a + t * axis;
+}
+
 struct PointBounds {
   glm::vec3 lo{INFINITY}, hi{-INFINITY};
 
   // Grows the box to hold `p`; a point with a coordinate that is not finite is left out.
   void add(const glm::vec3& p) {
-    if (!std::isfinite(p.x) || !std::isfinite(p.y) || !std::isfinite(p.z)) return;
+    if (!is_finite(p)) return;
     lo = glm::min(lo, p);
     hi = glm::max(hi, p);
   }

@@ -1,5 +1,7 @@
 #include "rig/ray_occlusion.h"
 
+#include "rig/point_bounds.h"
+
 #include <cmath>
 #include <limits>
 #include <vector>
@@ -15,10 +17,6 @@ namespace {
 RTCDevice shared_device() {
   static RTCDevice device = rtcNewDevice(nullptr);
   return device;
-}
-
-bool finite(const glm::vec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
 }
 
 }  // namespace
@@ -65,7 +63,7 @@ bool RayOcclusion::build(const glm::vec3* points, size_t point_count, const uint
   const auto usable = [&](const uint32_t* tri) {
     if (tri[0] >= point_count || tri[1] >= point_count || tri[2] >= point_count) return false;
     const glm::vec3 &a = points[tri[0]], &b = points[tri[1]], &c = points[tri[2]];
-    return finite(a) && finite(b) && finite(c) && glm::length(glm::cross(b - a, c - a)) > 0.0f;
+    return is_finite(a) && is_finite(b) && is_finite(c) && glm::length(glm::cross(b - a, c - a)) > 0.0f;
   };
   size_t kept = 0;
   for (size_t t = 0; t < triangle_count; ++t) kept += usable(indices + 3 * t) ? 1 : 0;
@@ -83,7 +81,7 @@ bool RayOcclusion::build(const glm::vec3* points, size_t point_count, const uint
       return false;
     }
     for (size_t i = 0; i < point_count; ++i) {
-      const glm::vec3 p = finite(points[i]) ? points[i] : glm::vec3(0.0f);
+      const glm::vec3 p = is_finite(points[i]) ? points[i] : glm::vec3(0.0f);
       vertices[3 * i] = p.x;
       vertices[3 * i + 1] = p.y;
       vertices[3 * i + 2] = p.z;

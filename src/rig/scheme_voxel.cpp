@@ -27,21 +27,11 @@ namespace {
 constexpr uint32_t kNone = kNoSlot;
 constexpr float kInf = std::numeric_limits<float>::infinity();
 
-bool finite(const glm::vec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
-
 // The paper's falloff (see kVoxelFalloff), d in units of the model's longest side.
 float falloff(float d) {
   d = std::max(d, kVoxelMinDistance);
   const float f = (1.0f - kVoxelFalloff) * d + kVoxelFalloff * d * d;
   return 1.0f / (f * f);
-}
-
-float segment_distance(const glm::vec3& p, const glm::vec3& a, const glm::vec3& axis) {
-  const float len2 = glm::dot(axis, axis);
-  const float t = len2 > 0.0f ? std::clamp(glm::dot(p - a, axis) / len2, 0.0f, 1.0f) : 0.0f;
-  return glm::length(p - (a + t * axis));
 }
 
 // One binding: every buffer of the computation, sized to the mesh once.
@@ -137,7 +127,7 @@ void VoxelBinding::weld() {
   q_.resize(distinct_);
   for (size_t u = 0; u < distinct_; ++u) {
     const glm::vec3 p = in_.positions[first_vertex_[u]];
-    q_[u] = finite(p) ? glm::vec3((glm::dvec3(p) - lo_) * scale_) : glm::vec3(NAN);
+    q_[u] = is_finite(p) ? glm::vec3((glm::dvec3(p) - lo_) * scale_) : glm::vec3(NAN);
   }
   triangles_.clear();
   if (in_.mesh) {
@@ -160,7 +150,7 @@ bool VoxelBinding::voxelize() {
   resolution_ = asked_resolution_;
   glm::vec3 hi(0.0f);
   for (const glm::vec3& p : q_) {
-    if (finite(p)) hi = glm::max(hi, p);
+    if (is_finite(p)) hi = glm::max(hi, p);
   }
   const bool chosen = settings_.voxel_resolution <= 0;
   const size_t budget = chosen ? kVoxelDefaultCells : kVoxelMaxCells;
@@ -210,7 +200,7 @@ void VoxelBinding::place_vertices() {
   vertex_cell_.assign(distinct_, kNone);
   vertex_offset_.assign(distinct_, 0.0f);
   for (size_t u = 0; u < distinct_; ++u) {
-    if (!finite(q_[u])) continue;
+    if (!is_finite(q_[u])) continue;
     const glm::ivec3 c = grid_.cell_of(q_[u]);
     const int32_t own = solid_.id_of[grid_.index(c.x, c.y, c.z)];
     if (own >= 0) {
@@ -259,7 +249,7 @@ void VoxelBinding::rasterize_bones() {
     segment_first_[j + 1] = static_cast<uint32_t>(segment_a_.size());
     for (uint32_t s = segment_first_[j]; s < segment_first_[j + 1]; ++s) {
       const glm::vec3 a = segment_a_[s], axis = segment_axis_[s];
-      if (!finite(a) || !finite(axis)) continue;
+      if (!is_finite(a) || !is_finite(axis)) continue;
       // Samples half a cell apart: every cell the segment crosses gets one.
       const float steps = std::min(std::ceil(glm::length(axis) / (0.5f * grid_.cell)), 1e5f);
       for (int k = 0, last = static_cast<int>(steps); k <= last; ++k) {
@@ -287,7 +277,7 @@ void VoxelBinding::rasterize_bones() {
 float VoxelBinding::bone_distance(size_t j, const glm::vec3& p) const {
   float d = kInf;
   for (uint32_t s = segment_first_[j]; s < segment_first_[j + 1]; ++s) {
-    d = std::min(d, segment_distance(p, segment_a_[s], segment_axis_[s]));
+    d = std::min(d, glm::length(p - closest_on_segment(p, segment_a_[s], segment_axis_[s])));
   }
   return d;
 }
@@ -409,7 +399,7 @@ void VoxelBinding::fall_back(uint32_t u) {
   Influence* s = &slots_[u * k_];
   for (int i = 0; i < k_; ++i) s[i] = {kNone, 0.0f};
   const glm::vec3 p = in_.positions[first_vertex_[u]];
-  if (!finite(p)) return;
+  if (!is_finite(p)) return;
   NearestPair pair{};
   nearest_segments_serial(&p, 1, c_, false, &pair);
   s[0] = {pair.first, 1.0f};
@@ -419,7 +409,7 @@ void VoxelBinding::normalise() {
   used_.assign(distinct_, 0);
   for (size_t u = 0; u < distinct_; ++u) {
     Influence* s = &slots_[u * k_];
-    if (!finite(in_.positions[first_vertex_[u]])) {
+    if (!is_finite(in_.positions[first_vertex_[u]])) {
       ++not_finite_;
       for (int i = 0; i < k_; ++i) s[i] = {kNone, 0.0f};
       continue;

@@ -1,5 +1,7 @@
 #include "rig/voxel_grid.h"
 
+#include "rig/point_bounds.h"
+
 #include <algorithm>
 #include <cmath>
 
@@ -10,10 +12,6 @@ namespace rig {
 namespace {
 
 constexpr float kGrow = 1e-4f;  // of a cell's edge: a surface on a cell face marks both sides
-
-bool finite(const glm::vec3& p) {
-  return std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z);
-}
 
 // The interval of the three corners' projections on `axis` lies farther than the cube's
 // projected radius from the cube's centre (at the origin): `axis` separates them.
@@ -95,7 +93,7 @@ bool mark_surface(const glm::vec3* positions, size_t count, const uint32_t* indi
     const uint32_t i0 = indices[3 * t], i1 = indices[3 * t + 1], i2 = indices[3 * t + 2];
     if (i0 >= count || i1 >= count || i2 >= count) continue;
     const glm::vec3 a = positions[i0], b = positions[i1], c = positions[i2];
-    if (!finite(a) || !finite(b) || !finite(c)) continue;
+    if (!is_finite(a) || !is_finite(b) || !is_finite(c)) continue;
     ++marked;
     const glm::vec3 lo = (glm::min(a, glm::min(b, c)) - grid->origin) / cell - kGrow;
     const glm::vec3 hi = (glm::max(a, glm::max(b, c)) - grid->origin) / cell + kGrow;
@@ -165,7 +163,7 @@ size_t fill_by_votes(const glm::vec3* positions, size_t count, const uint32_t* i
     const size_t t = triangles ? triangles[n] : n;
     for (int k = 0; k < 3; ++k) {
       const uint32_t i = indices[3 * t + k];
-      if (i >= count || !finite(positions[i])) return false;
+      if (i >= count || !is_finite(positions[i])) return false;
       p[k] = positions[i];
     }
     return true;
