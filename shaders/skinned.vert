@@ -1,9 +1,10 @@
 #version 330 core
 // The skinned mesh: each vertex posed by up to 4 influences through skin(), which the skinning
 // method's file defines (the row's shader_file in rig/skinning_methods.cpp, compiled after this
-// one). Skinning matrices (model x inverse bind, one per joint) come from a texture buffer,
-// three RGBA32F texels per joint holding the rows of its affine 3x4 part, so the joint count
-// has no fixed limit.
+// one). The pose's per-joint palette (rig::SkinningPalette) comes from a texture buffer of
+// RGBA32F texels, as many per joint as the method reads (linear blend: the three rows of the
+// skinning matrix's affine 3x4 part; dual quaternions: four), so the joint count has no fixed
+// limit.
 
 layout(location = 0) in vec3 a_position;  // bind pose, model space
 layout(location = 1) in vec3 a_normal;

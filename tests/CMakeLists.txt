@@ -30,6 +30,7 @@ rigscope_test(rig_tests
     rig/cotangent_laplacian_test.cpp
     rig/demo_rig_test.cpp
     rig/denormals_test.cpp
+    rig/dual_quaternion_test.cpp
     rig/euler_test.cpp
     rig/facing_test.cpp
     rig/influence_prune_test.cpp
@@ -50,6 +51,7 @@ rigscope_test(rig_tests
     rig/scheme_voxel_test.cpp
     rig/schemes_test.cpp
     rig/skeleton_test.cpp
+    rig/skinning_dual_quaternion_test.cpp
     rig/skinning_methods_test.cpp
     rig/skinning_test.cpp
     rig/synthetic_rig_test.cpp
@@ -139,7 +141,7 @@ set_source_files_properties(rig/pose_alloc_test.cpp PROPERTIES COMPILE_OPTIONS -
 # Render tests draw with the real executable under a virtual X server (Mesa llvmpipe). Each is
 # one line: rigscope_render_test(Suite.Test) runs that GoogleTest case under xvfb-run.
 find_program(RIGSCOPE_XVFB_RUN xvfb-run REQUIRED)
-add_executable(render_tests render/render_test.cpp render/texture_render_test.cpp)
+add_executable(render_tests render/render_test.cpp render/skinning_gpu_test.cpp render/texture_render_test.cpp)
 target_include_directories(render_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
 target_link_libraries(render_tests PRIVATE rigscope_app PkgConfig::STB_TESTS GTest::gtest GTest::gtest_main
   rigscope_warnings)
@@ -192,6 +194,8 @@ rigscope_render_test(RenderFacing.*)
 rigscope_render_test(RenderDifference.*)
 rigscope_render_test(EditorWeights.*)
 rigscope_render_test(EditorExport.*)
+rigscope_render_test(SkinningGpu.*)
+rigscope_render_test(RenderSkinning.*)
 # The pose controls' buttons lie right of x = 1280 in a 1400-pixel window: a screen wider than it.
 add_test(NAME render.EditorPose.*
   COMMAND ${RIGSCOPE_XVFB_RUN} -a -s "-screen 0 1800x1200x24" $<TARGET_FILE:render_tests> --gtest_filter=EditorPose.*)

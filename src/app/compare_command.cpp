@@ -1,3 +1,4 @@
+#include <array>
 #include <cstdio>
 #include <string>
 #include <vector>
@@ -26,7 +27,8 @@ struct SchemeResult {
   double ms = 0.0;  // computing the weights of every mesh
   rig::WeightStats stats;
   rig::WeightDifference weights;
-  rig::DeformationDifference deformation;
+  // Per skinning method (indexed by rig::SkinningMethod), with authored weights.
+  std::array<rig::DeformationDifference, rig::kSkinningMethodCount> deformation;
   std::string notes;  // what the scheme had to say (a fallback and how many vertices took it)
 };
 
@@ -59,7 +61,11 @@ std::string report_json(const rig::Rig& r, const CompareArgs& args, bool authore
       row["dominant_agreement"] = s.weights.dominant_agreement;
       row["share_l1_above_half"] = s.weights.share_above_half;
       row["joints"] = joints;
-      row["deformation"] = deformation_json(s.deformation);
+      row["deformation"] = deformation_json(s.deformation[0]);  // linear blend, as before there were methods
+      json by_method = json::object();
+      for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
+        by_method[method.name] = deformation_json(s.deformation[static_cast<size_t>(method.id)]);
+      row["deformation_by_skinning"] = by_method;
     }
     schemes.push_back(row);
   }
@@ -87,13 +93,20 @@ void print_text(const rig::Rig& r, bool authored, size_t positions, const std::v
       std::printf("%-12s %8.2f %14u %10zu\n", s.row->name, s.ms, s.stats.max_influences, s.stats.unweighted);
     return;
   }
-  std::printf("against the authored weights (L1 0 identical, 2 disjoint; deformation in %% of the height):\n");
-  std::printf("%-12s %8s %8s %9s %9s %15s %11s\n", "scheme", "ms", "mean L1", "dominant", "L1 > 0.5", "deform mean/max",
-              "moved > 1%");
-  for (const SchemeResult& s : results)
-    std::printf("%-12s %8.2f %8.3f %8.1f%% %8.1f%% %7.2f / %-6.2f %11zu\n", s.row->name, s.ms, s.weights.mean_l1,
-                100.0 * s.weights.dominant_agreement, 100.0 * s.weights.share_above_half, s.deformation.mean_percent,
-                s.deformation.max_percent, s.deformation.moved_over_1_percent);
+  std::printf(
+      "against the authored weights (L1 0 identical, 2 disjoint; deformation in %% of the height, both skinned by "
+      "each method):\n");
+  std::printf("%-12s %8s %8s %9s %9s", "scheme", "ms", "mean L1", "dominant", "L1 > 0.5");
+  for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
+    std::printf(" %11s mean/max %6s > 1%%", method.name, "moved");
+  std::printf("\n");
+  for (const SchemeResult& s : results) {
+    std::printf("%-12s %8.2f %8.3f %8.1f%% %8.1f%%", s.row->name, s.ms, s.weights.mean_l1,
+                100.0 * s.weights.dominant_agreement, 100.0 * s.weights.share_above_half);
+    for (const rig::DeformationDifference& d : s.deformation)
+      std::printf(" %8.2f / %-8.2f %12zu", d.mean_percent, d.max_percent, d.moved_over_1_percent);
+    std::printf("\n");
+  }
   for (const SchemeResult& s : results)
     if (!s.notes.empty()) std::printf("  %s: %s\n", s.row->name, s.notes.c_str());
   for (const SchemeResult& s : results) {
@@ -142,8 +155,9 @@ int run_compare(const CompareArgs& args) {
       s.deformation = set.report.deformation;
     } else if (authored) {  // the file's own weights, which the session never compares with themselves
       s.weights = rig::compare_weights(r, distinct, set.weights, file);
-      s.deformation =
-          rig::compare_deformation(r, distinct, set.weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour);
+      for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
+        s.deformation[static_cast<size_t>(method.id)] = rig::compare_deformation(
+            r, distinct, set.weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour, nullptr, method.id);
     }
     results.push_back(std::move(s));
   }

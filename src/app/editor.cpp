@@ -690,7 +690,6 @@ void display(Run& r) {
   options.wireframe = s.wireframe;
   options.textured = render::view_mode_info(s.session.view_mode()).textured;
   options.selected_joint = s.selected_joint();
-  options.skinning_method = s.session.skinning_method();
   options.deforming = s.session.deforming().data();
   options.deforming_only = s.deforming_only;
   options.cpu_skinned = e.cpu_skinning;
@@ -699,7 +698,7 @@ void display(Run& r) {
   if (current_gizmo(e, &gizmo)) render::build_rotate_gizmo(gizmo, e.gizmo_hot, &e.gizmo_lines);
   options.overlay_lines = &e.gizmo_lines;
   if (s.session.loaded()) {
-    e.renderer.draw(s.session.rig().skeleton, s.session.pose().skinning(), s.session.pose().model(), options);
+    e.renderer.draw(s.session.rig().skeleton, s.session.palette(), s.session.pose().model(), options);
   } else {
     glClearColor(options.background.r, options.background.g, options.background.b, 1.0f);
     glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);

@@ -73,13 +73,16 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
   // The Weights panel's line: the current scheme against the authored weights, when known.
   json vs_authored;
   if (const session::SchemeReport* current = s.session.scheme_report(s.session.scheme());
-      current && current->vs_authored_known)
+      current && current->vs_authored_known) {
+    const rig::DeformationDifference& d = current->deformation[static_cast<size_t>(s.session.skinning_method())];
     vs_authored = {{"mean_l1", current->vs_authored.mean_l1},
                    {"dominant_agreement", current->vs_authored.dominant_agreement},
                    {"share_l1_above_half", current->vs_authored.share_above_half},
-                   {"deformation_mean_percent", current->deformation.mean_percent},
-                   {"deformation_max_percent", current->deformation.max_percent},
-                   {"moved_over_1_percent", current->deformation.moved_over_1_percent}};
+                   {"deformation_skinning", rig::to_string(s.session.skinning_method())},
+                   {"deformation_mean_percent", d.mean_percent},
+                   {"deformation_max_percent", d.max_percent},
+                   {"moved_over_1_percent", d.moved_over_1_percent}};
+  }
   // The weight worker: what it computes, and what the cache holds for the loaded rig.
   json cached = json::array();
   for (const std::shared_ptr<const session::WeightSet>& set : s.session.cache().sets())
@@ -136,6 +139,10 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
         {"voxel_smoothing", s.session.requested().settings.voxel_smoothing}}},
       {"view", render::to_string(s.session.view_mode())},
       {"skinning", rig::to_string(s.session.skinning_method())},
+      // The Weights panel's warning (joints with non-uniform scale or shear, dual quaternions
+      // only) and the lbs-dqs view's legend line.
+      {"non_uniform_joints", s.session.palette().non_uniform_joints()},
+      {"skinning_gap_max_percent", s.session.skinning_gap_max()},
       {"show_help", s.show_help},
       {"bind_pose", s.bind_pose},
       {"hand_pose", hand},

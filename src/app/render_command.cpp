@@ -92,11 +92,10 @@ std::string draw_png(const RenderArgs& args, const RigSession& session, int join
   options.wireframe = args.wireframe;
   options.textured = render::view_mode_info(session.view_mode()).textured;
   options.selected_joint = joint;  // --joint: the heatmap's joint is also the highlighted bone
-  options.skinning_method = session.skinning_method();
   options.deforming = session.deforming().data();
   options.deforming_only = args.deforming_only;
   target.bind();
-  renderer.draw(rig.skeleton, session.pose().skinning(), session.pose().model(), options);
+  renderer.draw(rig.skeleton, session.palette(), session.pose().model(), options);
   std::vector<uint8_t> pixels;
   target.read_rgba(&pixels);
   if (!render::encode_png(args.width, args.height, pixels, png)) return "cannot encode '" + args.output + "'";
@@ -120,6 +119,10 @@ int run_render(const RenderArgs& args) {
   if (!args.pose.empty()) inputs.push_back(args.pose);
   if (const std::string written = write_output(args.output, png, inputs); !written.empty()) return fail(written);
   if (args.output != "-") std::cout << args.output << "\n";
+  if (const int stretched = session.palette().non_uniform_joints(); stretched > 0)
+    std::cerr << "rigscope: warning: " << stretched << (stretched == 1 ? " joint has" : " joints have")
+              << " non-uniform scale or shear at this pose: dual quaternion skinning applies it linearly, as linear "
+                 "blend does\n";
   return kExitOk;
 }
 

@@ -2,6 +2,8 @@
 
 #include <GLFW/glfw3.h>
 
+#include "rig/skinning_methods.h"
+
 namespace app {
 
 namespace {
@@ -50,6 +52,10 @@ void top_view(EditorState* s) {
 void toggle_authored(EditorState* s) {
   session::toggle_authored(s);
 }
+void next_skinning_method(EditorState* s) {
+  const size_t next = (static_cast<size_t>(s->session.skinning_method()) + 1) % rig::kSkinningMethodCount;
+  s->session.set_skinning_method(rig::skinning_methods()[next].id);
+}
 void toggle_bind_pose(EditorState* s) {
   s->bind_pose = !s->bind_pose;
 }
@@ -81,6 +87,7 @@ const std::array<Shortcut, kShortcutCount> kShortcuts = {{
     {GLFW_KEY_B, -1, 0, false, "B", "show the bind pose or the clip's pose", toggle_bind_pose},
     {GLFW_KEY_A, -1, 0, false, "A", "switch between the authored weights and the last computed scheme",
      toggle_authored},
+    {GLFW_KEY_Q, -1, 0, false, "Q", "switch skinning: linear blend / dual quaternion", next_skinning_method},
     {GLFW_KEY_F1, -1, 0, false, "F1", "this help", toggle_help},
 }};
 

@@ -19,7 +19,7 @@ struct Shortcut {
   void (*run)(session::EditorState* state) = nullptr;
 };
 
-inline constexpr size_t kShortcutCount = 19;
+inline constexpr size_t kShortcutCount = 20;
 
 // The table, most specific first (Shift+Right before Right).
 const std::array<Shortcut, kShortcutCount>& shortcuts();

@@ -19,8 +19,11 @@ void JointTexture::create(int joints) {
   rows_.assign(static_cast<size_t>(capacity_) * 3, glm::vec4(0.0f));
   for (int j = 0; j < capacity_; ++j)
     for (int r = 0; r < 3; ++r) rows_[static_cast<size_t>(j) * 3 + r][r] = 1.0f;  // identity
+  // Room for the largest palette, four texels per joint; the identity matrices' rows at first.
+  std::vector<glm::vec4> initial(static_cast<size_t>(capacity_) * 4, glm::vec4(0.0f));
+  std::copy(rows_.begin(), rows_.end(), initial.begin());
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
-  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(rows_.size() * sizeof(glm::vec4)), rows_.data(),
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(initial.size() * sizeof(glm::vec4)), initial.data(),
                GL_DYNAMIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, texture_);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_);
@@ -38,6 +41,15 @@ void JointTexture::upload(const glm::mat4* matrices, int count) {
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
   glBufferSubData(GL_TEXTURE_BUFFER, 0, static_cast<GLsizeiptr>(static_cast<size_t>(count) * 3 * sizeof(glm::vec4)),
                   rows_.data());
+  glBindBuffer(GL_TEXTURE_BUFFER, 0);
+}
+
+void JointTexture::upload(const rig::DualQuatJoint* joints, int count) {
+  count = std::min(count, capacity_);
+  if (!buffer_ || count <= 0) return;
+  glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
+  glBufferSubData(GL_TEXTURE_BUFFER, 0,
+                  static_cast<GLsizeiptr>(static_cast<size_t>(count) * sizeof(rig::DualQuatJoint)), joints);
   glBindBuffer(GL_TEXTURE_BUFFER, 0);
 }
 

@@ -7,28 +7,34 @@
 #include <glm/glm.hpp>
 
 #include "render/flat_geometry.h"
+#include "rig/dual_quaternion.h"
 
 namespace render {
 
-// Skinning matrices as a GL_RGBA32F texture buffer, three texels per joint (the rows of the
-// affine 3x4 part: skinning ignores the bottom row, as the CPU skinner does): no fixed joint limit.
+// A pose's skinning palette (rig::SkinningPalette) as a GL_RGBA32F texture buffer: no fixed joint
+// limit. Linear blend reads three texels per joint (the rows of the affine 3x4 part of each
+// skinning matrix: skinning ignores the bottom row, as the CPU skinner does), dual quaternions
+// four (rig::DualQuatJoint as it lies in memory).
 class JointTexture {
  public:
   JointTexture() = default;
   ~JointTexture();
   JointTexture(const JointTexture&) = delete;
   JointTexture& operator=(const JointTexture&) = delete;
-  // Sizes the buffer for `joints` matrices (at least one). Allocates; call per load.
+  // Sizes the buffer for `joints` joints (at least one) of any palette, identity at first.
+  // Allocates; call per load.
   void create(int joints);
   // Uploads the rows of `count` matrices (at most the created size). No allocation.
   void upload(const glm::mat4* matrices, int count);
+  // Uploads `count` dual quaternion joints (at most the created size). No allocation.
+  void upload(const rig::DualQuatJoint* joints, int count);
   // Binds the texture to texture unit `unit`.
   void bind(int unit) const;
 
  private:
   unsigned buffer_ = 0, texture_ = 0;
   int capacity_ = 0;
-  std::vector<glm::vec4> rows_;  // three per joint, reused by every upload
+  std::vector<glm::vec4> rows_;  // three per joint, reused by every upload of matrices
 };
 
 // A growable vertex buffer of FlatVertex for lines and triangles; it only reallocates when a

@@ -67,7 +67,7 @@ void SceneRenderer::set_colors(size_t mesh, const std::vector<glm::u8vec4>& colo
   if (mesh < meshes_.size()) meshes_[mesh].set_colors(colors);
 }
 
-void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning,
+void SceneRenderer::draw(const rig::Skeleton& skeleton, const rig::SkinningPalette& palette,
                          const std::vector<glm::mat4>& model, const DrawOptions& o) {
   const glm::mat4 vp = o.projection * o.view;
   glClearColor(o.background.r, o.background.g, o.background.b, 1.0f);
@@ -82,25 +82,26 @@ void SceneRenderer::draw(const rig::Skeleton& skeleton, const std::vector<glm::m
     grid_.draw(GL_LINES);
   }
 
-  const rig::SkinningMethodInfo& method = rig::skinning_method_info(o.skinning_method);
+  const rig::SkinningMethodInfo& method = rig::skinning_method_info(palette.method());
   const MeshProgram& p = mesh_programs_[static_cast<size_t>(method.id)];
   switch (method.palette) {
     case rig::JointPalette::kSkinningMatrices:
-      joints_.upload(skinning.data(), static_cast<int>(skinning.size()));
+      joints_.upload(palette.matrices(), palette.joint_count());
+      break;
+    case rig::JointPalette::kDualQuaternions:
+      joints_.upload(palette.dual_quaternions(), palette.joint_count());
       break;
   }
   glUseProgram(p.program.id());
   glUniformMatrix4fv(p.u_vp, 1, GL_FALSE, &vp[0][0]);
   joints_.bind(0);
   glUniform1i(p.u_skinning, 0);
-  glUniform1i(p.u_skin, skinning.empty() || o.cpu_skinned ? 0 : 1);
+  glUniform1i(p.u_skin, palette.joint_count() == 0 || o.cpu_skinned ? 0 : 1);
   glUniform3fv(p.u_light, 1, &o.light_dir[0]);
   glUniform1i(p.u_flat, 0);
   glUniform1i(p.u_base_color, 1);  // texture unit 1; the skinning matrices take unit 0
   // A joint that mirrors (negative scale) turns its triangles' winding over: then no side is culled.
-  const bool mirrored = !skinning.empty() && std::any_of(skinning.begin(), skinning.end(), [](const glm::mat4& m) {
-    return glm::determinant(glm::mat3(m)) < 0.0f;
-  });
+  const bool mirrored = palette.mirrored();
   for (size_t i = 0; i < meshes_.size(); ++i) {
     const GpuMesh& m = meshes_[i];
     const bool textured = o.textured && m.texture() >= 0 && static_cast<size_t>(m.texture()) < textures_.size();

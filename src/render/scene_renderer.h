@@ -20,6 +20,7 @@
 #include "rig/facing.h"
 #include "rig/rig.h"
 #include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
 
 namespace render {
 
@@ -36,7 +37,6 @@ struct DrawOptions {
   int selected_joint = -1;
   const uint8_t* deforming = nullptr;  // per joint of the drawn skeleton: non-zero when it weights a vertex
   bool deforming_only = false;         // bones: leave out the joints that weight no vertex
-  rig::SkinningMethod skinning_method = rig::SkinningMethod::kLinearBlend;
   // The meshes hold posed positions skinned on the CPU (set_posed): the shader skins nothing.
   bool cpu_skinned = false;
   // Lines drawn over everything, last (the rotation gizmo); null or empty: none.
@@ -64,9 +64,10 @@ class SceneRenderer {
   // Replaces one mesh's packed weights or colours (one entry per vertex).
   void set_weights(size_t mesh, const rig::PackedWeights& weights);
   void set_colors(size_t mesh, const std::vector<glm::u8vec4>& colors);
-  // Draws into the bound framebuffer (viewport set by the caller) with options.skinning_method's
-  // program. `skinning` and `model` hold one matrix per joint of `skeleton`, from the same pose.
-  void draw(const rig::Skeleton& skeleton, const std::vector<glm::mat4>& skinning, const std::vector<glm::mat4>& model,
+  // Draws into the bound framebuffer (viewport set by the caller) with the program of the
+  // palette's skinning method. `palette` is built from, and `model` holds one matrix per joint of
+  // `skeleton` of, the same pose.
+  void draw(const rig::Skeleton& skeleton, const rig::SkinningPalette& palette, const std::vector<glm::mat4>& model,
             const DrawOptions& options);
 
   // The bind-pose bounds of every mesh (or of the joints when there is no mesh).

@@ -18,6 +18,8 @@ const std::array<ViewModeInfo, kViewModeCount> kViewModes = {{
      difference_colors},
     {ViewMode::kFourInfluences, "four-influences", "motion lost to 4 influences", LegendKind::kMotionRamp, false, false,
      four_influence_colors},
+    {ViewMode::kSkinningGap, "lbs-dqs", "linear blend vs dual quaternion", LegendKind::kGapRamp, false, false,
+     skinning_gap_colors},
 }};
 
 }  // namespace

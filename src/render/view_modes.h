@@ -16,8 +16,17 @@
 namespace render {
 
 // A view's id: its row in view_modes(), in table order.
-enum class ViewMode : uint8_t { kShaded, kHeatmap, kDominant, kInfluences, kWeightSum, kDifference, kFourInfluences };
-inline constexpr size_t kViewModeCount = 7;
+enum class ViewMode : uint8_t {
+  kShaded,
+  kHeatmap,
+  kDominant,
+  kInfluences,
+  kWeightSum,
+  kDifference,
+  kFourInfluences,
+  kSkinningGap
+};
+inline constexpr size_t kViewModeCount = 8;
 
 // What the viewport's legend shows for a view (ui/legend_panel.cpp draws it).
 enum class LegendKind : uint8_t {
@@ -28,6 +37,7 @@ enum class LegendKind : uint8_t {
   kErrorRamp,      // the weight-sum error's bar, 0 to 0.1 and more
   kDistanceRamp,   // the difference view's bar: L1 distance 0 (the same) to 2 (disjoint)
   kMotionRamp,     // the 4-influences view's bar: 0 to 1% of the model's height and more
+  kGapRamp,        // the linear blend vs dual quaternion view's bar: 0 to 2% of the height and more
 };
 
 // Options of the colour pass.
@@ -45,6 +55,10 @@ struct ColorOptions {
   // authored influences moves it over the clips, in percent of the model's height
   // (rig::four_influence_motion); null paints every vertex as 0.
   const float* motion = nullptr;
+  // lbs-dqs: per vertex of the weights coloured, the distance between its linear blend and dual
+  // quaternion positions at the current pose, in percent of the model's height
+  // (rig::skinning_gap); null paints every vertex as 0.
+  const float* gap = nullptr;
 };
 
 // Writes one RGBA8 colour per vertex of `weights` to `out` (weights.vertex_count() entries,

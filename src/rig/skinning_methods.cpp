@@ -1,15 +1,33 @@
 #include "rig/skinning_methods.h"
 
 #include "rig/skinning.h"
+#include "rig/skinning_dual_quaternion.h"
+#include "rig/skinning_palette.h"
 
 namespace rig {
 
 namespace {
 
+void skin_linear_blend_row(const SkinningPalette& palette, const PackedWeights& weights, const glm::vec3* positions,
+                           const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals) {
+  skin_packed(palette.matrices(), weights, positions, normals, count, out_positions, out_normals);
+}
+
+void skin_dual_quaternion_row(const SkinningPalette& palette, const PackedWeights& weights, const glm::vec3* positions,
+                              const glm::vec3* normals, size_t count, glm::vec3* out_positions,
+                              glm::vec3* out_normals) {
+  skin_dual_quaternion(palette.dual_quaternions(), weights, positions, normals, count, out_positions, out_normals);
+}
+
 const std::array<SkinningMethodInfo, kSkinningMethodCount> kMethods = {{
     {SkinningMethod::kLinearBlend, "lbs", "linear blend",
-     "blends the joints' matrices by weight (linear blend skinning)", JointPalette::kSkinningMatrices,
-     "skin_linear_blend.glsl", skin_packed},
+     "blends the joints' matrices by weight (linear blend skinning): fast, but loses volume where a joint twists "
+     "or bends far",
+     JointPalette::kSkinningMatrices, "skin_linear_blend.glsl", skin_linear_blend_row},
+    {SkinningMethod::kDualQuaternion, "dqs", "dual quaternion",
+     "blends the joints' rigid motions as dual quaternions (Kavan et al. 2008), scale and shear linearly before "
+     "them: keeps volume at twists and bends, may bulge at them",
+     JointPalette::kDualQuaternions, "skin_dual_quaternion.glsl", skin_dual_quaternion_row},
 }};
 
 }  // namespace

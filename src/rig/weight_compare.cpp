@@ -7,6 +7,7 @@
 #include "rig/point_bounds.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "rig/skinning_palette.h"
 #include "rig/weight_distance.h"
 #include "rig/weld.h"
 
@@ -28,6 +29,20 @@ std::vector<uint32_t> mesh_positions(const Mesh& mesh) {
   return out;
 }
 
+// Skins mesh `m` into `out` with `weights` (and their packed form) as `how` says.
+void skin(const Rig& rig, const Mesh& m, const SkinningPalette& palette, const VertexWeights& weights,
+          const PackedWeights& packed, Skinner how, std::vector<glm::vec3>* out) {
+  out->resize(m.vertex_count());
+  if (how == Skinner::kTopFour)
+    skinning_method_info(palette.method())
+        .skin(palette, packed, m.positions.data(), nullptr, m.vertex_count(), out->data(), nullptr);
+  else
+    skin_linear_blend(palette.matrices(), rig.skeleton.joint_count(), weights, m.positions.data(), nullptr,
+                      m.vertex_count(), out->data(), nullptr);
+}
+
+}  // namespace
+
 double model_height(const Rig& rig) {
   PointBounds box;
   for (const Mesh& m : rig.meshes)
@@ -35,19 +50,6 @@ double model_height(const Rig& rig) {
   const double side = box.longest_side();
   return side > 0.0 && std::isfinite(side) ? side : 1.0;
 }
-
-// Skins mesh `m` into `out` with `weights` (and their packed form) as `how` says.
-void skin(const Rig& rig, const Mesh& m, const glm::mat4* skinning, const VertexWeights& weights,
-          const PackedWeights& packed, Skinner how, std::vector<glm::vec3>* out) {
-  out->resize(m.vertex_count());
-  if (how == Skinner::kTopFour)
-    skin_packed(skinning, packed, m.positions.data(), nullptr, m.vertex_count(), out->data(), nullptr);
-  else
-    skin_linear_blend(skinning, rig.skeleton.joint_count(), weights, m.positions.data(), nullptr, m.vertex_count(),
-                      out->data(), nullptr);
-}
-
-}  // namespace
 
 bool has_authored_weights(const Rig& rig) {
   for (int j = 0; j < rig.skeleton.joint_count(); ++j)
@@ -128,7 +130,7 @@ size_t comparison_frames(const Rig& rig) {
 DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
                                           const std::vector<VertexWeights>& a, Skinner skin_a,
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
-                                          std::vector<std::vector<float>>* per_vertex) {
+                                          std::vector<std::vector<float>>* per_vertex, SkinningMethod method) {
   DeformationDifference out;
   out.height = model_height(rig);
   const size_t meshes = std::min({rig.meshes.size(), positions.size(), a.size(), b.size()});
@@ -148,12 +150,14 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<std:
   double sum = 0.0, max = 0.0;
   size_t counted = 0;
   const double one_percent = 0.01 * out.height;
+  SkinningPalette palette;
   auto measure = [&](const Pose& pose) {
     ++out.frames;
+    palette.build(method, pose.skinning().data(), rig.skeleton.joint_count());
     for (size_t m = 0; m < meshes; ++m) {
       const Mesh& mesh = rig.meshes[m];
-      skin(rig, mesh, pose.skinning().data(), a[m], packed_a[m], skin_a, &posed_a);
-      skin(rig, mesh, pose.skinning().data(), b[m], packed_b[m], skin_b, &posed_b);
+      skin(rig, mesh, palette, a[m], packed_a[m], skin_a, &posed_a);
+      skin(rig, mesh, palette, b[m], packed_b[m], skin_b, &posed_b);
       if (per_vertex) {
         float* largest = (*per_vertex)[m].data();
         for (size_t v = 0; v < mesh.vertex_count(); ++v) {

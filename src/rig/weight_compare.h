@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "rig/rig.h"
+#include "rig/skinning_methods.h"
 #include "rig/weights.h"
 
 namespace rig {
@@ -48,8 +49,8 @@ WeightDifference compare_weights(const Rig& rig, const std::vector<std::vector<u
                                  const std::vector<VertexWeights>& a, const std::vector<VertexWeights>& b);
 
 // How a set of weights is skinned for compare_deformation: as the editor draws it, the 4 largest
-// renormalised (rig::pack_weights, rig::skin_packed: the product's fast kernel), or with every
-// influence (rig::skin_linear_blend).
+// renormalised (rig::pack_weights and the skinning method's CPU path: for linear blend the
+// product's fast kernel), or with every influence by linear blend (rig::skin_linear_blend).
 enum class Skinner : uint8_t { kTopFour, kEveryInfluence };
 
 // The posed positions compared, at every frame of every clip at 30 per second (from 0 to the
@@ -68,15 +69,21 @@ struct DeformationDifference {
 size_t comparison_frames(const Rig& rig);
 
 // Skins every mesh of `rig` with `a` (by `skin_a`) and with `b` (by `skin_b`) in each pose and
-// measures the distances between the two at `positions` (distinct_positions(rig)). Every joint of
-// `a` and `b` must be below the skeleton's joint count. Allocates; O(frames x vertices x
-// influences). A position that is not finite in either pose is left out of that frame.
-// With `per_vertex`, also writes per mesh, for every vertex (not only one per position), its
-// largest distance over the poses in percent of the height.
+// measures the distances between the two at `positions` (distinct_positions(rig)); Skinner::kTopFour
+// skins with `method` (rig/skinning_methods.h). Every joint of `a` and `b` must be below the
+// skeleton's joint count. Allocates; O(frames x vertices x influences). A position that is not
+// finite in either pose is left out of that frame. With `per_vertex`, also writes per mesh, for
+// every vertex (not only one per position), its largest distance over the poses in percent of
+// the height.
 DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
                                           const std::vector<VertexWeights>& a, Skinner skin_a,
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
-                                          std::vector<std::vector<float>>* per_vertex = nullptr);
+                                          std::vector<std::vector<float>>* per_vertex = nullptr,
+                                          SkinningMethod method = SkinningMethod::kLinearBlend);
+
+// The model's height as the comparisons measure it: the longest side of its meshes' bind-pose
+// bounding box, in model units; 1 when it has no finite extent. O(vertices), no allocation.
+double model_height(const Rig& rig);
 
 // The "4 influences" preview: per mesh and vertex, how far (in percent of the height, the
 // largest over every clip's frames) the file's weights skinned with every influence and with

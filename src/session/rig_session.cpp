@@ -5,6 +5,7 @@
 
 #include "render/region_colors.h"
 #include "rig/deforming.h"
+#include "rig/skinning_gap.h"
 #include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
 
@@ -26,6 +27,17 @@ void RigSession::reset(rig::Rig r, Compute compute, rig::SchemeProgress* progres
   if (heatmap_joint_ >= rig.skeleton.joint_count()) heatmap_joint_ = -1;
   clip_ = rig.clips.empty() ? -1 : 0;
   pose_.reset(rig.skeleton, current_clip());
+  palette_.build(skinning_method_, pose_.skinning().data(), rig.skeleton.joint_count());
+  height_ = rig::model_height(rig);
+  gap_.assign(rig.meshes.size(), {});
+  size_t largest = 0;
+  for (size_t m = 0; m < rig.meshes.size(); ++m) {
+    gap_[m].assign(rig.meshes[m].vertex_count(), 0.0f);
+    largest = std::max(largest, rig.meshes[m].vertex_count());
+  }
+  gap_scratch_a_.resize(largest);
+  gap_scratch_b_.resize(largest);
+  gap_max_ = 0.0f;
   colors_.assign(rig.meshes.size(), {});
   four_motion_.clear();
   need_four_motion();
@@ -173,10 +185,23 @@ void RigSession::recolor() {
   }
   color_options_.selected_joint = painted;
   color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
+  const bool gap = color_options_.mode == render::ViewMode::kSkinningGap;
+  gap_max_ = 0.0f;
+  if (gap) {
+    const int joints = rig_->skeleton.joint_count();
+    gap_palettes_[0].build(rig::SkinningMethod::kLinearBlend, pose_.skinning().data(), joints);
+    gap_palettes_[1].build(rig::SkinningMethod::kDualQuaternion, pose_.skinning().data(), joints);
+  }
   for (size_t m = 0; m < rig_->meshes.size(); ++m) {
-    color_options_.material = glm::vec3(rig_->meshes[m].color);
-    color_options_.reference = &rig_->meshes[m].authored;
+    const rig::Mesh& mesh = rig_->meshes[m];
+    color_options_.material = glm::vec3(mesh.color);
+    color_options_.reference = &mesh.authored;
     color_options_.motion = m < four_motion_.size() ? four_motion_[m].data() : nullptr;
+    color_options_.gap = m < gap_.size() && gap_[m].size() == mesh.vertex_count() ? gap_[m].data() : nullptr;
+    if (gap && color_options_.gap && gap_scratch_a_.size() >= mesh.vertex_count())
+      gap_max_ = std::max(gap_max_, rig::skinning_gap(gap_palettes_[0], gap_palettes_[1], shown_->packed[m],
+                                                      mesh.positions.data(), mesh.vertex_count(), height_,
+                                                      gap_scratch_a_.data(), gap_scratch_b_.data(), gap_[m].data()));
     render::vertex_colors(shown_->weights[m], color_options_, &colors_[m]);
   }
   ++colors_version_;
@@ -209,13 +234,24 @@ void RigSession::set_dark_zero_weight(bool dark) {
 void RigSession::set_clip(int clip) {
   clip_ = (clip >= 0 && clip < static_cast<int>(rig_->clips.size())) ? clip : -1;
   pose_.reset(rig_->skeleton, current_clip());
+  pose_changed();
+}
+
+void RigSession::set_skinning_method(rig::SkinningMethod method) {
+  skinning_method_ = method;
+  palette_.build(method, pose_.skinning().data(), loaded_ ? rig_->skeleton.joint_count() : 0);
+}
+
+void RigSession::pose_changed() {
+  palette_.build(skinning_method_, pose_.skinning().data(), loaded_ ? rig_->skeleton.joint_count() : 0);
+  if (loaded_ && color_options_.mode == render::ViewMode::kSkinningGap) recolor();
 }
 
 bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const {
   if (!loaded_ || mesh >= rig_->meshes.size()) return false;
   const rig::Mesh& m = rig_->meshes[mesh];
-  rig::skinning_method_info(skinning_method_)
-      .skin(pose_.skinning().data(), shown_->packed[mesh], m.positions.data(), out_normals ? m.normals.data() : nullptr,
+  rig::skinning_method_info(palette_.method())
+      .skin(palette_, shown_->packed[mesh], m.positions.data(), out_normals ? m.normals.data() : nullptr,
             m.vertex_count(), out_positions, out_normals);
   return true;
 }
@@ -224,6 +260,7 @@ bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
   bool ok = true;
   if (bind_pose) {
     pose_.evaluate_bind(rig_->skeleton);
+    pose_changed();
     return true;  // the bind pose is the file's, never posed by hand
   }
   if (const rig::Clip* c = current_clip()) {
@@ -236,6 +273,7 @@ bool RigSession::evaluate(float time_s, bool loop, bool bind_pose) {
     pose_.evaluate_rest(rig_->skeleton);
   }
   if (hand_count_ > 0) pose_.apply_hand_rotations(rig_->skeleton, hand_posed_.data(), hand_rotations_.data());
+  pose_changed();
   return ok;
 }
 

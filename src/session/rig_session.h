@@ -6,6 +6,7 @@
 // and the headless renderer; no GL, so it is tested without a window. What the user selected is
 // editor state (session::EditorState); the session only knows which joint the heatmap paints.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -19,6 +20,7 @@
 #include "rig/rig.h"
 #include "rig/schemes.h"
 #include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
 #include "session/weight_cache.h"
 #include "session/weight_job.h"
 #include "session/weight_set.h"
@@ -141,13 +143,20 @@ class RigSession {
   bool dark_zero_weight() const { return color_options_.dark_zero_weight; }
 
   // The skinning method the renderer draws with and skin_mesh uses (a row of
-  // rig::skinning_methods()). Changes no weights or colours.
-  void set_skinning_method(rig::SkinningMethod method) { skinning_method_ = method; }
+  // rig::skinning_methods()); rebuilds the palette. Changes no weights or colours.
+  void set_skinning_method(rig::SkinningMethod method);
   rig::SkinningMethod skinning_method() const { return skinning_method_; }
+  // The current skinning method's palette at the last evaluated pose (rebuilt by evaluate(),
+  // reset(), set_clip() and set_skinning_method()): what the renderer uploads and skin_mesh reads.
+  const rig::SkinningPalette& palette() const { return palette_; }
+  // The lbs-dqs view's largest distance between the two methods at the last evaluated pose, in
+  // percent of the model's height; 0 in other views.
+  float skinning_gap_max() const { return gap_max_; }
 
   // Writes mesh `mesh`'s posed positions (and normals, when out_normals is not null) at the last
   // evaluated pose to the arrays, which hold the mesh's vertex count: the current skinning
-  // method's CPU path over the packed top-4 weights, so they land where the GPU draws them.
+  // method's CPU path over the packed top-4 weights and palette(), so they land where the GPU
+  // draws them.
   // Returns false, writing nothing, for a mesh index outside the rig. Allocates nothing.
   bool skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const;
 
@@ -169,9 +178,10 @@ class RigSession {
   int clip() const { return clip_; }
   const rig::Clip* current_clip() const { return clip_ >= 0 ? &rig_->clips[static_cast<size_t>(clip_)] : nullptr; }
   // Poses the rig: the bind pose, or the current clip at time_s in seconds (looped or clamped),
-  // or the rest pose when there is no clip, and returns true. Returns false, leaving the rest
-  // pose, only if the pose refused the clip as not the one it was reset for, which reset() and
-  // set_clip() rule out (a bug in the session). Allocates nothing.
+  // or the rest pose when there is no clip, and returns true; rebuilds the palette (and in the
+  // lbs-dqs view the colours). Returns false, leaving the rest pose, only if the pose refused the
+  // clip as not the one it was reset for, which reset() and set_clip() rule out (a bug in the
+  // session). Allocates nothing.
   bool evaluate(float time_s, bool loop, bool bind_pose);
   const rig::Pose& pose() const { return pose_; }
 
@@ -196,6 +206,8 @@ class RigSession {
   void adopt(std::shared_ptr<const WeightSet> set, const WeightKey& key);
   void cancel_job();
   void recolor();
+  // Rebuilds palette_ from pose_, and in the lbs-dqs view the gap and the colours.
+  void pose_changed();
 
   std::shared_ptr<const rig::Rig> rig_ = std::make_shared<const rig::Rig>();
   bool loaded_ = false;
@@ -213,6 +225,14 @@ class RigSession {
   render::ColorOptions color_options_;
   int clip_ = -1;
   rig::Pose pose_;
+  rig::SkinningPalette palette_;
+  // The lbs-dqs view: both methods' palettes, per mesh the gap (rig::skinning_gap), posed scratch
+  // for the largest mesh, the model's height; sized by reset().
+  std::array<rig::SkinningPalette, 2> gap_palettes_;
+  std::vector<std::vector<float>> gap_;
+  std::vector<glm::vec3> gap_scratch_a_, gap_scratch_b_;
+  float gap_max_ = 0.0f;
+  double height_ = 1.0;
   rig::SchemeScratch scratch_;
   std::vector<uint8_t> deforming_;
   std::vector<uint8_t> hand_posed_;

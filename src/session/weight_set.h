@@ -5,6 +5,7 @@
 // worker (session/weight_job.h) for a slow one, by `rigscope inspect` for every scheme; kept in
 // the session's cache (session/weight_cache.h) so that switching back is instant.
 
+#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -14,6 +15,7 @@
 #include "rig/packed_weights.h"
 #include "rig/rig.h"
 #include "rig/schemes.h"
+#include "rig/skinning_methods.h"
 #include "rig/weight_compare.h"
 #include "rig/weight_stats.h"
 
@@ -47,9 +49,10 @@ struct SchemeReport {
   // Against the file's authored weights (rig/weight_compare.h), when it has any (vs_authored_known).
   bool vs_authored_known = false;
   rig::WeightDifference vs_authored;
-  // With vs_authored: the posed distance to the file's weights over every clip frame
-  // (rig::compare_deformation, both as the GPU keeps them: the 4 largest renormalised).
-  rig::DeformationDifference deformation;
+  // With vs_authored: per skinning method (indexed by rig::SkinningMethod), the posed distance to
+  // the file's weights over every clip frame (rig::compare_deformation, both as the GPU keeps
+  // them: the 4 largest renormalised) with both skinned by that method.
+  std::array<rig::DeformationDifference, rig::kSkinningMethodCount> deformation;
 };
 
 // A finished computation. Immutable once made; shared between the cache, the session showing it

@@ -144,6 +144,14 @@ void draw_legend_panel(session::EditorState& s) {
       if (moved >= 0) ImGui::Text("%ld %s more than 1%%", moved, moved == 1 ? "vertex moves" : "vertices move");
       break;
     }
+    case render::LegendKind::kGapRamp: {
+      ImGui::TextUnformatted("linear blend to dual quaternion");
+      static const float kTicks[3] = {0.0f, 0.5f, 1.0f};
+      static const char* const kLabels[3] = {"0 same", "1%", "2%+ of height"};
+      vertical_bar([](float t) { return render::gap_color(2.0f * t); }, kTicks, kLabels, 3);
+      ImGui::Text("largest here: %.2f%% of the height", s.session.skinning_gap_max());
+      break;
+    }
     case render::LegendKind::kNone:
       break;
   }

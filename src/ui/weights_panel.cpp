@@ -168,6 +168,31 @@ void fitted_line(const char* text, const char* tip) {
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s\n%s", text, tip);
 }
 
+// One line under the skinning methods, there for every method so nothing below moves: under dual
+// quaternions the joints with non-uniform scale or shear at this pose (a warning: they are
+// applied linearly, as linear blend does), greyed otherwise.
+void scale_line(const session::EditorState& s) {
+  const char* tip =
+      "dual quaternions blend rotations and translations; each joint's scale and shear is split off and "
+      "blended linearly before them (Kavan et al. 2008), so a joint that scales non-uniformly deforms there as "
+      "under linear blend";
+  char line[160];
+  const int stretched = s.session.palette().non_uniform_joints();
+  if (s.session.skinning_method() != rig::SkinningMethod::kDualQuaternion) {
+    ImGui::TextDisabled("scale: blended with the rotation");
+  } else if (stretched == 0) {
+    ImGui::TextDisabled("scale: no joint non-uniform at this pose");
+  } else {
+    std::snprintf(line, sizeof line, "%d %s non-uniform scale: applied linearly", stretched,
+                  stretched == 1 ? "joint has" : "joints have");
+    ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));  // the warning amber
+    fitted_line(line, tip);
+    ImGui::PopStyleColor();
+    return;
+  }
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+}
+
 // The scheme shown against the file's weights: rigscope compare's figures, on three lines that
 // are there for every scheme (greyed when there is nothing to compare).
 void comparison_lines(const session::EditorState& s) {
@@ -187,13 +212,14 @@ void comparison_lines(const session::EditorState& s) {
               "mean L1 distance to the file's weights over distinct positions (0 the same, 2 disjoint), the share of "
               "positions with the same dominant joint and of those more than 0.5 apart; the 'difference to "
               "authored' view paints it, A switches to the authored weights and back (docs/WEIGHTS.md)");
-  const rig::DeformationDifference& m = current->deformation;
-  std::snprintf(line, sizeof line, "deformed: %.2f%% mean, %.2f%% max, %zu > 1%%", m.mean_percent, m.max_percent,
-                m.moved_over_1_percent);
+  const rig::SkinningMethod method = s.session.skinning_method();
+  const rig::DeformationDifference& m = current->deformation[static_cast<size_t>(method)];
+  std::snprintf(line, sizeof line, "deformed (%s): %.2f%% mean, %.2f%% max, %zu > 1%%", rig::to_string(method),
+                m.mean_percent, m.max_percent, m.moved_over_1_percent);
   fitted_line(line,
-              "distance between the vertices skinned with these weights and with the file's over every clip at 30 "
-              "poses per second, in % of the model's height: mean, maximum, and the positions that move apart by "
-              "more than 1% at some pose");
+              "distance between the vertices skinned with these weights and with the file's, both by the skinning "
+              "method chosen above, over every clip at 30 poses per second, in % of the model's height: mean, "
+              "maximum, and the positions that move apart by more than 1% at some pose");
   char most[512] = "differs most:";
   size_t used = std::strlen(most);
   const rig::Skeleton& skeleton = s.session.rig().skeleton;
@@ -244,8 +270,9 @@ void draw_weights_panel(session::EditorState& s) {
     same_line_if_fits(radio_width(method.label));
     if (ImGui::RadioButton(method.label, s.session.skinning_method() == method.id))
       s.session.set_skinning_method(method.id);
-    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--skinning=%s)", method.summary, method.name);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s (--skinning=%s, Q switches)", method.summary, method.name);
   }
+  scale_line(s);
   bool all = s.session.candidates() == rig::Candidates::kAllJoints;
   if (ImGui::Checkbox("bind to every joint", &all))
     session::switch_candidates(&s, all ? rig::Candidates::kAllJoints : rig::Candidates::kBones);

@@ -185,6 +185,10 @@ TEST(Cli, CompareMeasuresEverySchemeAgainstTheAuthoredWeights) {
     EXPECT_GT(s["mean_l1"].get<double>(), 0.0);
     EXPECT_LE(s["mean_l1"].get<double>(), 2.0);
     EXPECT_GE(s["deformation"]["max_percent"].get<double>(), s["deformation"]["mean_percent"].get<double>());
+    // Issue 14: the deformation under every skinning method; "deformation" is linear blend's.
+    ASSERT_EQ(s["deformation_by_skinning"].size(), rig::kSkinningMethodCount);
+    EXPECT_EQ(s["deformation_by_skinning"]["lbs"], s["deformation"]);
+    EXPECT_GT(s["deformation_by_skinning"]["dqs"]["max_percent"].get<double>(), 0.0);
   }
   EXPECT_TRUE(j["four_influences"].contains("deformation"));
   const nlohmann::json self = nlohmann::json::parse(rigscope("compare demo:mannequin --scheme authored --json").out);
@@ -192,6 +196,7 @@ TEST(Cli, CompareMeasuresEverySchemeAgainstTheAuthoredWeights) {
   EXPECT_EQ(self["schemes"][0]["mean_l1"].get<double>(), 0.0);
   EXPECT_EQ(self["schemes"][0]["dominant_agreement"].get<double>(), 1.0);
   EXPECT_EQ(self["schemes"][0]["deformation"]["max_percent"].get<double>(), 0.0);
+  EXPECT_EQ(self["schemes"][0]["deformation_by_skinning"]["dqs"]["max_percent"].get<double>(), 0.0);
   const std::string box = std::string(RIGSCOPE_ASSIMP_MODELS) + "/OBJ/box.obj";
   if (test_models::available(box)) {
     const Outcome none = rigscope("compare " + quote(box));
@@ -254,7 +259,7 @@ TEST(Cli, NamedOptionsListTheirNamesAndIgnoreCase) {
   for (const std::string& n : names) listed += (listed.empty() ? "" : ", ") + n;
   const Outcome help = rigscope("render --help");
   EXPECT_NE(help.out.find("--scheme ENUM:{" + listed + "}=authored"), std::string::npos) << help.out;
-  EXPECT_NE(help.out.find("{difference, dominant, four-influences, heatmap, influences, shaded, weight-sum}"),
+  EXPECT_NE(help.out.find("{difference, dominant, four-influences, heatmap, influences, lbs-dqs, shaded, weight-sum}"),
             std::string::npos)
       << help.out;
   EXPECT_NE(help.out.find("{front, side, three-quarter, top}"), std::string::npos) << help.out;

@@ -7,6 +7,7 @@
 #include <GLFW/glfw3.h>
 #include <gtest/gtest.h>
 
+#include "rig/skinning_methods.h"
 #include "session/rig_source.h"
 
 namespace {
@@ -51,7 +52,12 @@ TEST(Shortcuts, ArrowsStepFramesAndKeysAndShiftTakesPrecedence) {
   EXPECT_TRUE(s.show_help);
   ASSERT_TRUE(app::run_shortcut(GLFW_KEY_ESCAPE, 0, false, &s));
   EXPECT_EQ(s.selected_joint(), -1);
-  EXPECT_FALSE(app::run_shortcut(GLFW_KEY_Q, 0, false, &s));
+  // Q cycles the skinning methods and comes back round.
+  for (size_t i = 1; i <= rig::kSkinningMethodCount; ++i) {
+    ASSERT_TRUE(app::run_shortcut(GLFW_KEY_Q, 0, false, &s));
+    EXPECT_EQ(s.session.skinning_method(), rig::skinning_methods()[i % rig::kSkinningMethodCount].id);
+  }
+  EXPECT_FALSE(app::run_shortcut(GLFW_KEY_W, 0, false, &s));
 }
 
 }  // namespace

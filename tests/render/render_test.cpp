@@ -21,6 +21,7 @@
 #include <glm/glm.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/export.h"
 #include "io/load.h"
 #include "render/bounds.h"
 #include "render/picking.h"
@@ -29,11 +30,14 @@
 #include "render/view_modes.h"
 #include "rig/deforming.h"
 #include "rig/demo_rig.h"
+#include "rig/dual_quaternion.h"
 #include "rig/packed_weights.h"
 #include "rig/pose.h"
 #include "rig/schemes.h"
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
+#include "rig/transform.h"
 #include "session/camera_view.h"
 #include "session/rig_source.h"
 #include "ui/layout.h"
@@ -888,8 +892,8 @@ std::string longest_bone_name(const rig::Rig& rig) {
   return name;
 }
 
-// A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frame 3 (after the
-// camera has framed the model): the last click that lands on the mesh picks its vertex.
+// A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frames 3 and 8 (after
+// the camera has framed the model): the last click that lands on the mesh picks its vertex.
 std::string click_grid(const ui::Rect& view) {
   // From the centre outwards, where every framed model is, so that the first click is the
   // likeliest hit (a sanitized run once ended with no vertex picked on BCN_Epileptic at 1280 x
@@ -900,12 +904,16 @@ std::string click_grid(const ui::Rect& view) {
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
+  // The grid twice, in frames 3 and 8: a sanitized run, many times slower, twice ended with no
+  // vertex picked (BCN_Epileptic, Testwuson, both at 1280 x 720); if something the first frames
+  // do late (the window's size, the framing) is the cause, the second pass still picks.
   std::string script;
-  for (const auto& [i, k] : order)
-    script += "3 move " +
-              at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
-                 view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
-              "\n3 click left\n";
+  for (const char* frame : {"3", "8"})
+    for (const auto& [i, k] : order)
+      script += std::string(frame) + " move " +
+                at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
+                   view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
+                "\n" + frame + " click left\n";
   return script;
 }
 
@@ -1268,7 +1276,9 @@ TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
   rig::pack_weights(m.authored, &packed);
   for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
     std::vector<glm::vec3> skinned(m.vertex_count());
-    method.skin(pose.skinning().data(), packed, m.positions.data(), nullptr, m.vertex_count(), skinned.data(), nullptr);
+    rig::SkinningPalette palette;
+    palette.build(method.id, pose.skinning().data(), r.skeleton.joint_count());
+    method.skin(palette, packed, m.positions.data(), nullptr, m.vertex_count(), skinned.data(), nullptr);
     const int size = 320;
     const Image img =
         render_source("demo:tentacle",
@@ -1282,6 +1292,48 @@ TEST(RenderTentacle, ThreeHundredJointsSkinOnTheGpuWhereTheCpuSaysTheyGo) {
     // Where the tip would be if joints past 255 were not skinned (left at the bind pose): empty.
     EXPECT_EQ(count_around(img, project(r, pose, glm::vec3(14.95f, 0, 0), size, size), 2, is_mesh), 0) << method.name;
   }
+}
+
+// Issue 14: a joint with non-uniform scale is counted in a warning under dual quaternions, which
+// apply scale linearly before the rigid blend. The demo arm, its elbow scaled (1, 1.6, 0.7) at rest
+// and no clip, exported and rendered: dqs warns on stderr and still writes the image, lbs says
+// nothing (it blends scale as it is).
+TEST(RenderSkinning, DualQuaternionsCountTheJointsWithNonUniformScaleInAWarning) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  arm.clips.clear();
+  const int elbow = 2;
+  arm.skeleton.rest_trs[elbow].scale = glm::vec3(1.0f, 1.6f, 0.7f);
+  arm.skeleton.rest_local[elbow] = rig::to_matrix(arm.skeleton.rest_trs[elbow]);
+  const std::string dir = testing::TempDir() + "/rigscope_scaled_" + std::to_string(getpid());
+  std::filesystem::create_directories(dir);
+  std::vector<io::ExportedFile> files;
+  ASSERT_EQ(io::export_rig(arm, dir + "/scaled.glb", "glb2", &files), "");
+  for (const io::ExportedFile& f : files) std::ofstream(f.path, std::ios::binary) << f.bytes;
+  // What the warning must count: the joints whose rest skinning matrix is not a similarity.
+  const io::LoadResult loaded = io::load_rig(dir + "/scaled.glb");
+  ASSERT_TRUE(loaded.ok()) << loaded.error;
+  rig::Pose pose;
+  pose.reset(loaded.rig->skeleton, nullptr);
+  pose.evaluate_rest(loaded.rig->skeleton);
+  int stretched = 0;
+  for (const glm::mat4& m : pose.skinning()) {
+    rig::DualQuatJoint j;
+    stretched += rig::split_skinning_matrix(m, &j) == rig::Stretch::kNonUniform ? 1 : 0;
+  }
+  ASSERT_GT(stretched, 0);
+  const std::string base = "'" + std::string(RIGSCOPE_EXE) + "' render '" + dir + "/scaled.glb' --output '" + dir;
+  const auto [dqs_code, dqs_err] = run_with_stderr(base + "/dqs.png' --skinning dqs");
+  EXPECT_EQ(dqs_code, 0) << dqs_err;
+  EXPECT_NE(dqs_err.find("warning: " + std::to_string(stretched) + (stretched == 1 ? " joint has" : " joints have") +
+                         " non-uniform scale"),
+            std::string::npos)
+      << dqs_err;
+  EXPECT_TRUE(std::filesystem::exists(dir + "/dqs.png"));
+  const auto [lbs_code, lbs_err] = run_with_stderr(base + "/lbs.png' --skinning lbs");
+  EXPECT_EQ(lbs_code, 0);
+  EXPECT_TRUE(lbs_err.empty()) << lbs_err;
+  std::filesystem::remove_all(dir);
 }
 
 // One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at

@@ -27,7 +27,7 @@ TEST(ViewModeTable, RowsAreInIdOrderWithUniqueNamesThatParseBack) {
     EXPECT_STREQ(render::to_string(row.id), row.name);
     EXPECT_EQ(std::string(row.name).find(' '), std::string::npos) << row.name;
     EXPECT_GT(std::string(row.label).size(), 0u);
-    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kMotionRamp));
+    EXPECT_LE(static_cast<int>(row.legend), static_cast<int>(render::LegendKind::kGapRamp));
     EXPECT_NE(row.color, nullptr);
     EXPECT_TRUE(names.insert(row.name).second) << row.name;
   }

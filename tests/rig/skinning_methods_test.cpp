@@ -11,6 +11,7 @@
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "rig/skinning_palette.h"
 #include "test_math.h"
 
 namespace {
@@ -50,14 +51,18 @@ TEST(SkinningMethodTable, EveryRowKeepsTheBindPoseAndMovesSingleInfluencesRigidl
     const size_t n = m.vertex_count();
     for (const rig::SkinningMethodInfo& row : rig::skinning_methods()) {
       std::vector<glm::vec3> p(n), normals(n);
+      rig::SkinningPalette palette;
       pose.evaluate_bind(r.skeleton);
-      row.skin(pose.skinning().data(), packed, m.positions.data(), m.normals.data(), n, p.data(), normals.data());
+      palette.build(row.id, pose.skinning().data(), r.skeleton.joint_count());
+      EXPECT_EQ(palette.method(), row.id);
+      row.skin(palette, packed, m.positions.data(), m.normals.data(), n, p.data(), normals.data());
       for (size_t v = 0; v < n; ++v) {
         ASSERT_TRUE(testing_math::near_vec3(p[v], m.positions[v], 1e-4f)) << row.name << " " << name << " " << v;
         ASSERT_TRUE(testing_math::near_vec3(normals[v], m.normals[v], 1e-4f)) << row.name << " " << name << " " << v;
       }
       pose.evaluate(r.skeleton, r.clips[0], 0.4f * r.clips[0].duration_s, true);
-      row.skin(pose.skinning().data(), packed, m.positions.data(), nullptr, n, p.data(), nullptr);
+      palette.build(row.id, pose.skinning().data(), r.skeleton.joint_count());
+      row.skin(palette, packed, m.positions.data(), nullptr, n, p.data(), nullptr);
       int rigid = 0;
       for (size_t v = 0; v < n; ++v) {
         if (packed.weights[v].x != 1.0f) continue;

@@ -382,3 +382,44 @@ TEST(RigSessionWorker, AComputationCancelledByItsProgressKeepsTheWeightsShown) {
 }
 
 }  // namespace worker
+
+// The lbs-dqs view: at each evaluated pose, per vertex the distance between the two methods'
+// positions in percent of the height, none in the bind pose; the session's palette follows the
+// chosen method.
+TEST(RigSession, TheLbsDqsViewPaintsTheGapAtEachPose) {
+  rig::Rig arm;
+  ASSERT_TRUE(rig::make_demo_rig("arm", &arm));
+  session::RigSession s;
+  s.reset(std::move(arm));
+  s.set_skinning_method(rig::SkinningMethod::kDualQuaternion);
+  EXPECT_EQ(s.palette().method(), rig::SkinningMethod::kDualQuaternion);
+  EXPECT_EQ(s.palette().joint_count(), s.rig().skeleton.joint_count());
+  s.set_view_mode(render::ViewMode::kSkinningGap);
+  ASSERT_TRUE(s.evaluate(0.0f, false, true));
+  EXPECT_LT(s.skinning_gap_max(), 1e-4f);
+  const rig::Mesh& m = s.rig().meshes[0];
+  const int joints = s.rig().skeleton.joint_count();
+  float most = 0.0f;
+  for (float share : {0.1f, 0.25f, 0.4f, 0.6f, 0.75f, 0.9f}) {
+    const uint64_t before = s.colors_version();
+    ASSERT_TRUE(s.evaluate(share * s.current_clip()->duration_s, false, false));
+    EXPECT_GT(s.colors_version(), before);  // recoloured for the new pose
+    // The same gap measured here from the pose.
+    rig::SkinningPalette lbs, dqs;
+    lbs.build(rig::SkinningMethod::kLinearBlend, s.pose().skinning().data(), joints);
+    dqs.build(rig::SkinningMethod::kDualQuaternion, s.pose().skinning().data(), joints);
+    std::vector<glm::vec3> a(m.vertex_count()), b(m.vertex_count());
+    rig::skinning_method_info(lbs.method())
+        .skin(lbs, s.packed()[0], m.positions.data(), nullptr, m.vertex_count(), a.data(), nullptr);
+    rig::skinning_method_info(dqs.method())
+        .skin(dqs, s.packed()[0], m.positions.data(), nullptr, m.vertex_count(), b.data(), nullptr);
+    float largest = 0.0f;
+    for (size_t v = 0; v < m.vertex_count(); ++v) largest = std::max(largest, glm::length(a[v] - b[v]));
+    const float percent = static_cast<float>(100.0 * largest / rig::model_height(s.rig()));
+    EXPECT_NEAR(s.skinning_gap_max(), percent, 1e-4f * percent + 1e-6f) << share;
+    most = std::max(most, percent);
+  }
+  EXPECT_GT(most, 0.1f);  // the arm's clip bends and twists: the methods part somewhere
+  s.set_view_mode(render::ViewMode::kShaded);
+  EXPECT_EQ(s.skinning_gap_max(), 0.0f);
+}
