@@ -1,5 +1,6 @@
 // (b) Pose evaluation per frame (sampling + local-to-model + skinning matrices), forward playback
-// at 60 fps and random scrubbing, against a tutorial-style animator.
+// at 60 fps and random scrubbing, against a tutorial-style animator; (i) the same on a rig whose
+// channels start late and end early, against the rig whose channels cover the clip.
 
 #include <benchmark/benchmark.h>
 
@@ -28,9 +29,9 @@ void set_counters(benchmark::State& state, int joints) {
                                                    benchmark::Counter::kIsRate | benchmark::Counter::kInvert);
 }
 
-void run_pose(benchmark::State& state, bool scrub) {
+void run_pose(benchmark::State& state, bool scrub, bool partial_keys = false) {
   const int joints = static_cast<int>(state.range(0));
-  const rig::Rig& r = bench::synthetic(2000, joints);
+  const rig::Rig& r = partial_keys ? bench::synthetic_partial_keys(2000, joints) : bench::synthetic(2000, joints);
   const rig::Clip& clip = r.clips[0];
   rig::Pose pose;
   pose.reset(r.skeleton, &clip);
@@ -82,6 +83,13 @@ void BM_PoseForward(benchmark::State& s) {
 void BM_PoseScrub(benchmark::State& s) {
   run_pose(s, true);
 }
+// Channels keyed over only part of the clip (issue 14 point 3): held before and after their keys.
+void BM_PoseForwardPartialKeys(benchmark::State& s) {
+  run_pose(s, false, true);
+}
+void BM_PoseScrubPartialKeys(benchmark::State& s) {
+  run_pose(s, true, true);
+}
 void BM_TutorialForward(benchmark::State& s) {
   run_tutorial(s, false);
 }
@@ -92,6 +100,8 @@ void BM_TutorialScrub(benchmark::State& s) {
 BENCHMARK(BM_PoseForward)->Apply(args);
 BENCHMARK(BM_PoseFiniteCheck)->Apply(args);
 BENCHMARK(BM_PoseScrub)->Apply(args);
+BENCHMARK(BM_PoseForwardPartialKeys)->Apply(args);
+BENCHMARK(BM_PoseScrubPartialKeys)->Apply(args);
 BENCHMARK(BM_TutorialForward)->Apply(args);
 BENCHMARK(BM_TutorialScrub)->Apply(args);
 

@@ -105,13 +105,20 @@ Rig make_synthetic_rig(const SyntheticRigSpec& spec) {
   for (int j = 0; j < n; ++j) {
     const glm::vec3 axis = glm::normalize(glm::vec3(rng.signed_unit(), rng.signed_unit(), rng.signed_unit() + 2.0f));
     const float amplitude = 0.2f + 0.6f * rng.uniform(), phase = glm::two_pi<float>() * rng.uniform();
+    // The keys of this joint: every 1/key_rate from its range's start to its end.
+    const float start_s = spec.late_start_s * static_cast<float>(j % 4) / 3.0f;
+    const float end_s = spec.clip_s - spec.early_end_s * static_cast<float>((j + 2) % 4) / 3.0f;
+    int k0 = 0, k1 = keys - 1;
+    if (spec.late_start_s > 0.0f || spec.early_end_s > 0.0f) {
+      k0 = std::clamp(static_cast<int>(std::ceil(start_s * spec.key_rate - 1e-3f)), 0, keys - 2);
+      k1 = std::clamp(static_cast<int>(std::floor(end_s * spec.key_rate + 1e-3f)), k0 + 1, keys - 1);
+    }
+    const uint32_t count = static_cast<uint32_t>(k1 - k0 + 1);
     JointChannels& jc = c.joints[static_cast<size_t>(j)];
-    jc.translation = {static_cast<uint32_t>(c.translation_times_s.size()), static_cast<uint32_t>(keys),
-                      Interpolation::kLinear};
-    jc.rotation = {static_cast<uint32_t>(c.rotation_times_s.size()), static_cast<uint32_t>(keys),
-                   Interpolation::kLinear};
-    jc.scale = {static_cast<uint32_t>(c.scale_times_s.size()), static_cast<uint32_t>(keys), Interpolation::kLinear};
-    for (int k = 0; k < keys; ++k) {
+    jc.translation = {static_cast<uint32_t>(c.translation_times_s.size()), count, Interpolation::kLinear};
+    jc.rotation = {static_cast<uint32_t>(c.rotation_times_s.size()), count, Interpolation::kLinear};
+    jc.scale = {static_cast<uint32_t>(c.scale_times_s.size()), count, Interpolation::kLinear};
+    for (int k = k0; k <= k1; ++k) {
       const float t = static_cast<float>(k) / spec.key_rate;
       const float wave = std::sin(glm::two_pi<float>() * t / spec.clip_s + phase);
       c.translation_times_s.push_back(t);
