@@ -33,6 +33,7 @@ rigscope_test(rig_tests
     rig/euler_test.cpp
     rig/facing_test.cpp
     rig/influence_prune_test.cpp
+    rig/key_timelines_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
     rig/nearest_segments_test.cpp
