@@ -3,6 +3,7 @@
 // general sampler and the four-joint fast path.
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 
 #include "rig/clip.h"
@@ -39,6 +40,15 @@ inline int linear_segment(const Track& track, const float* all_times, float t, u
   }
   if (!(t >= times[0] && t < times[n - 1])) return -1;
   return static_cast<int>(find_segment(times, n, t, UINT32_MAX - 1));
+}
+
+// Where kRepeat extrapolation looks a time up: t wrapped into the key range [first, first +
+// span) of a track (span > 0, both finite), the same arithmetic for the general sampler and the
+// lanes so that both find the same keys.
+inline float wrap_into_keys(float t, float first, float span) {
+  float u = std::fmod(t - first, span);
+  if (u < 0.0f) u += span;
+  return first + u;
 }
 
 }  // namespace rig

@@ -171,9 +171,7 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
   if (t < first || t > last) {
     const Extrapolation mode = t < first ? pre : post;
     if (mode == Extrapolation::kRepeat && span > 0.0f) {
-      float u = std::fmod(t - first, span);
-      if (u < 0.0f) u += span;
-      t = first + u;
+      t = wrap_into_keys(t, first, span);
     } else if (mode == Extrapolation::kLinear && track.interpolation != Interpolation::kStep) {
       extrapolate = true;
     } else {
@@ -272,19 +270,13 @@ void detail::sample_clip(const Clip& clip, const Skeleton& skeleton, float time_
                          std::vector<glm::mat4>* local) {
   const int n = skeleton.joint_count();
   glm::mat4* out = local->data();
-  auto general = [&](int j) {
-    out[j] = to_matrix(sample_joint(clip, skeleton, j, time_s, &cursor->translation[j], &cursor->rotation[j],
-                                    &cursor->scale[j], nullptr));
-  };
   for (int j = 0; j < n; ++j)
     if (!clip.joints[j].animated()) out[j] = skeleton.rest_local[j];
-  for (int32_t j : cursor->lanes.other_joints) general(j);
-  for (LaneGroup& g : cursor->lanes.groups) {
-    const unsigned outside = sample_lane_group(clip, time_s, &g, cursor->translation.data(), cursor->rotation.data(),
-                                               cursor->scale.data(), out);
-    for (int l = 0; l < 4; ++l)
-      if (outside & (1u << l)) general(g.joint[l]);
-  }
+  // Joints with a cubic-spline track; every other animated joint is in a lane group.
+  for (int32_t j : cursor->lanes.other_joints)
+    out[j] = to_matrix(sample_joint(clip, skeleton, j, time_s, &cursor->translation[j], &cursor->rotation[j],
+                                    &cursor->scale[j], nullptr));
+  for (LaneGroup& g : cursor->lanes.groups) sample_lane_group(clip, &cursor->lanes.timelines, time_s, &g, out);
 }
 
 JointProbe probe_joint(const Clip& clip, const Skeleton& skeleton, int joint, float time_s) {

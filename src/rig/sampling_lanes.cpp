@@ -1,6 +1,7 @@
 #include "rig/detail/sampling_lanes.h"
 
-#include <cfloat>
+#include <cmath>
+#include <limits>
 
 #include "rig/key_search.h"
 #include "rig/sampler.h"
@@ -15,46 +16,86 @@ namespace rig::detail {
 
 namespace {
 
-// A track the lanes can sample: linear with keys to blend, or a single value (or none).
+constexpr float kInf = std::numeric_limits<float>::infinity();
+
+// A track the lanes can sample: linear or step with keys to blend, or a single value (or none).
 bool lane_track(const Track& track) {
-  return track.count <= 1 || track.interpolation == Interpolation::kLinear;
+  return track.count <= 1 || track.interpolation != Interpolation::kCubicSpline;
 }
 
-// Holds `value` over the whole time line: the factor (t + FLT_MAX) / inf is 0, the blend gives a.
+// Caches one segment of a channel in a lane: valid over [lo, hi), blending a and b by
+// (t - t0) / dt.
+template <int N, class V>
+void set_segment(int channel, int lane, float lo, float hi, float t0, float dt, const V& va, const V& vb, LaneGroup* g,
+                 float (*a)[4], float (*b)[4]) {
+  g->lo[channel][lane] = lo;
+  g->hi[channel][lane] = hi;
+  g->t0[channel][lane] = t0;
+  g->dt[channel][lane] = dt;
+  const float *pa = &va.x, *pb = &vb.x;
+  for (int i = 0; i < N; ++i) a[i][lane] = pa[i], b[i][lane] = pb[i];
+}
+
+// Holds `value` over the whole time line: the factor (t - 0) / inf is 0, the blend gives a.
 template <int N, class V>
 void hold(const V& value, int channel, int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
-  g->t0[channel][lane] = -FLT_MAX;
-  g->t1[channel][lane] = FLT_MAX;
-  const float* p = &value.x;
-  for (int i = 0; i < N; ++i) a[i][lane] = b[i][lane] = p[i];
+  set_segment<N>(channel, lane, -kInf, kInf, 0.0f, kInf, value, value, g, a, b);
 }
 
-// Loads the segment of `track` that holds t into the lane; false when t is outside its key range.
+// Caches the segment of `track` (linear or step, two keys or more, times in `tl`) that holds the
+// lookup time u, whose last key at or before u is k (KeyTimelines::locate), with the general
+// sampler's cases: between keys, at the last key (the last segment's end), and before the first
+// or after the last key by the channel's extrapolation (kRepeat has wrapped u already; a repeat
+// over keys at one time holds, as in the general sampler).
 template <int N, class V>
-bool refill(const Track& track, const float* all_times, const V* all_values, float t, uint32_t* cursor, int channel,
-            int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
-  const int k = linear_segment(track, all_times, t, *cursor);
-  if (k < 0) return false;
-  *cursor = static_cast<uint32_t>(k);
-  const uint32_t i = track.first + static_cast<uint32_t>(k);
-  g->t0[channel][lane] = all_times[i];
-  g->t1[channel][lane] = all_times[i + 1];
-  const float *pa = &all_values[i].x, *pb = &all_values[i + 1].x;
-  for (int c = 0; c < N; ++c) a[c][lane] = pa[c], b[c][lane] = pb[c];
-  return true;
+void refill(const Track& track, const V* all_values, const KeyTimeline& tl, int32_t k, float u, Extrapolation pre,
+            Extrapolation post, int channel, int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
+  const float* times = tl.times_s;
+  const int32_t n = static_cast<int32_t>(tl.count);
+  const V* v = all_values + track.first;
+  const bool step = track.interpolation == Interpolation::kStep;
+  if (k >= 0 && k + 1 < n) {  // times[k] <= u < times[k + 1]: inside the keys
+    if (step) {
+      set_segment<N>(channel, lane, times[k], times[k + 1], 0.0f, kInf, v[k], v[k], g, a, b);
+    } else {
+      set_segment<N>(channel, lane, times[k], times[k + 1], times[k], times[k + 1] - times[k], v[k], v[k + 1], g, a, b);
+    }
+    return;
+  }
+  const float first = times[0], last = times[n - 1];
+  if (k < 0) {  // before the first key
+    const float dt = times[1] - first;
+    if (pre == Extrapolation::kLinear && !step && dt > 0.0f) {
+      set_segment<N>(channel, lane, -kInf, first, first, dt, v[0], v[1], g, a, b);
+    } else {
+      set_segment<N>(channel, lane, -kInf, first, 0.0f, kInf, v[0], v[0], g, a, b);
+    }
+    return;
+  }
+  // At or after the last key. At it exactly the general sampler blends the last segment by 1;
+  // keys at one time (dt 0) give the last key, as holding it does.
+  const float after = std::nextafter(last, kInf);
+  const float dt = last - times[n - 2];
+  const bool blend = !step && dt > 0.0f && (u == last || post == Extrapolation::kLinear);
+  const float lo = u == last ? last : after, hi = u == last ? after : kInf;
+  if (blend) {
+    set_segment<N>(channel, lane, lo, hi, times[n - 2], dt, v[n - 2], v[n - 1], g, a, b);
+  } else {
+    set_segment<N>(channel, lane, lo, hi, 0.0f, kInf, v[n - 1], v[n - 1], g, a, b);
+  }
 }
 
-// Lanes (bits) of live joints whose cached segment of `channel` does not hold t.
-unsigned stale_lanes(const LaneGroup& g, int channel, float t, unsigned live) {
+// Lanes (bits) of live joints whose cached segment of `channel` does not hold their time tc.
+unsigned stale_lanes(const LaneGroup& g, int channel, const float* tc, unsigned live) {
 #if defined(__SSE2__)
-  const __m128 tv = _mm_set1_ps(t);
+  const __m128 tv = _mm_load_ps(tc);
   const __m128 inside =
-      _mm_and_ps(_mm_cmpge_ps(tv, _mm_load_ps(g.t0[channel])), _mm_cmplt_ps(tv, _mm_load_ps(g.t1[channel])));
+      _mm_and_ps(_mm_cmpge_ps(tv, _mm_load_ps(g.lo[channel])), _mm_cmplt_ps(tv, _mm_load_ps(g.hi[channel])));
   return ~static_cast<unsigned>(_mm_movemask_ps(inside)) & live;
 #else
   unsigned stale = 0;
   for (int l = 0; l < 4; ++l)
-    if (!(t >= g.t0[channel][l] && t < g.t1[channel][l])) stale |= 1u << l;
+    if (!(tc[l] >= g.lo[channel][l] && tc[l] < g.hi[channel][l])) stale |= 1u << l;
   return stale & live;
 #endif
 }
@@ -71,13 +112,13 @@ inline __m128 lerp(__m128 a, __m128 b, __m128 f) {
   return _mm_add_ps(a, _mm_mul_ps(_mm_sub_ps(b, a), f));
 }
 
-// Blends the four lanes and writes the live ones (`store`) as T * R * S matrices: the linear
-// blend of glm for vectors, the degree-8 slerp series of slerp_series.h for rotations (the exact
-// slerp for lanes a radian or more apart), glm::mat3_cast's layout for the rotation.
-void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* out) {
-  const __m128 t = _mm_set1_ps(time);
+// Blends the four lanes at their channel times tc and writes the live ones (`store`) as T * R * S
+// matrices: the linear blend of glm for vectors, the degree-8 slerp series of slerp_series.h for
+// rotations (the exact slerp for lanes a radian or more apart and for factors outside [0, 1],
+// linear extrapolation), glm::mat3_cast's layout for the rotation.
+void blend_and_store(const LaneGroup& g, const float (*tc)[4], unsigned store, glm::mat4* out) {
   __m128 f[3];
-  for (int c = 0; c < 3; ++c) f[c] = _mm_div_ps(_mm_sub_ps(t, row(g.t0[c])), _mm_sub_ps(row(g.t1[c]), row(g.t0[c])));
+  for (int c = 0; c < 3; ++c) f[c] = _mm_div_ps(_mm_sub_ps(row(tc[c]), row(g.t0[c])), row(g.dt[c]));
   const __m128 tx = lerp(row(g.translation_a[0]), row(g.translation_b[0]), f[0]);
   const __m128 ty = lerp(row(g.translation_a[1]), row(g.translation_b[1]), f[0]);
   const __m128 tz = lerp(row(g.translation_a[2]), row(g.translation_b[2]), f[0]);
@@ -95,7 +136,9 @@ void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* 
   const __m128 sign = _mm_and_ps(dot, _mm_castsi128_ps(_mm_set1_epi32(static_cast<int>(0x80000000u))));
   const __m128 x = _mm_xor_ps(dot, sign);  // |dot|; b is negated where dot < 0 through wb's sign
   // NaN compares false, so a NaN lane takes the exact slerp, which handles it.
-  const unsigned exact = static_cast<unsigned>(_mm_movemask_ps(_mm_cmpnge_ps(x, _mm_set1_ps(slerp_series::kMinDot))));
+  const __m128 outside_unit = _mm_or_ps(_mm_cmpnge_ps(fr, _mm_setzero_ps()), _mm_cmpnle_ps(fr, _mm_set1_ps(1.0f)));
+  const unsigned exact = static_cast<unsigned>(
+      _mm_movemask_ps(_mm_or_ps(_mm_cmpnge_ps(x, _mm_set1_ps(slerp_series::kMinDot)), outside_unit)));
   const bool long_series = _mm_movemask_ps(_mm_cmplt_ps(x, _mm_set1_ps(slerp_series::kShortSeriesMinDot))) != 0;
   const __m128 one = _mm_set1_ps(1.0f);
   const __m128 xm1 = _mm_sub_ps(x, one), d = _mm_sub_ps(one, fr);
@@ -159,11 +202,11 @@ void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* 
   }
 }
 #else
-void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* out) {
+void blend_and_store(const LaneGroup& g, const float (*tc)[4], unsigned store, glm::mat4* out) {
   for (int l = 0; l < 4; ++l) {
     if (!(store & (1u << l))) continue;
     float f[3];
-    for (int c = 0; c < 3; ++c) f[c] = (time - g.t0[c][l]) / (g.t1[c][l] - g.t0[c][l]);
+    for (int c = 0; c < 3; ++c) f[c] = (tc[c][l] - g.t0[c][l]) / g.dt[c][l];
     Transform tr;
     for (int c = 0; c < 3; ++c) {
       tr.translation[c] = g.translation_a[c][l] + (g.translation_b[c][l] - g.translation_a[c][l]) * f[0];
@@ -180,6 +223,7 @@ void blend_and_store(const LaneGroup& g, float time, unsigned store, glm::mat4* 
 void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
   groups.clear();
   other_joints.clear();
+  timelines.reset(clip);
   int lane = 4;
   for (int j = 0; j < static_cast<int>(clip.joints.size()); ++j) {
     const JointChannels& ch = clip.joints[j];
@@ -192,11 +236,17 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
       groups.emplace_back();
       LaneGroup& fresh = groups.back();
       for (int c = 0; c < 3; ++c)
-        for (int l = 0; l < 4; ++l) fresh.t0[c][l] = fresh.t1[c][l] = 0.0f;  // empty: every lane refills
+        for (int l = 0; l < 4; ++l) {
+          fresh.lo[c][l] = fresh.hi[c][l] = fresh.t0[c][l] = 0.0f;  // empty: every lane refills
+          fresh.dt[c][l] = kInf;
+          fresh.timeline[c][l] = -1;
+        }
       lane = 0;
     }
     LaneGroup& g = groups.back();
     g.joint[lane] = j;
+    for (int c = 0; c < 3; ++c) g.timeline[c][lane] = timelines.track_timeline[c][static_cast<size_t>(j)];
+    if (ch.pre == Extrapolation::kRepeat || ch.post == Extrapolation::kRepeat) g.repeat_lanes |= 1u << lane;
     // Channels without keys to blend hold their one value (or the rest component) for good.
     if (ch.translation.count <= 1)
       hold<3>(ch.translation.count ? clip.translation_values[ch.translation.first] : rest[j].translation, 0, lane, &g,
@@ -208,47 +258,58 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
       hold<3>(ch.scale.count ? clip.scale_values[ch.scale.first] : rest[j].scale, 2, lane, &g, g.scale_a, g.scale_b);
     ++lane;
   }
-  // The unused lanes of the last group blend zeros and are never stored.
+  // The unused lanes of the last group blend the identity and are never stored.
   if (!groups.empty()) {
     LaneGroup& last = groups.back();
     for (int l = lane; l < 4; ++l) {
-      for (int c = 0; c < 3; ++c) last.t0[c][l] = -FLT_MAX, last.t1[c][l] = FLT_MAX;
-      for (int c = 0; c < 4; ++c) last.rotation_a[c][l] = last.rotation_b[c][l] = c == 3 ? 1.0f : 0.0f;
-      for (int c = 0; c < 3; ++c) {
-        last.translation_a[c][l] = last.translation_b[c][l] = 0.0f;
-        last.scale_a[c][l] = last.scale_b[c][l] = 1.0f;
-      }
+      hold<3>(glm::vec3(0.0f), 0, l, &last, last.translation_a, last.translation_b);
+      hold<4>(glm::quat(1.0f, 0.0f, 0.0f, 0.0f), 1, l, &last, last.rotation_a, last.rotation_b);
+      hold<3>(glm::vec3(1.0f), 2, l, &last, last.scale_a, last.scale_b);
     }
   }
 }
 
-unsigned sample_lane_group(const Clip& clip, float t, LaneGroup* g, uint32_t* cursor_translation,
-                           uint32_t* cursor_rotation, uint32_t* cursor_scale, glm::mat4* out) {
+void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* g, glm::mat4* out) {
   unsigned live = 0;
   for (int l = 0; l < 4; ++l)
     if (g->joint[l] >= 0) live |= 1u << l;
-  unsigned general = 0;
-  for (int c = 0; c < 3; ++c) {
-    for (unsigned stale = stale_lanes(*g, c, t, live); stale != 0; stale &= stale - 1) {
-      const int l = __builtin_ctz(stale);
-      const int j = g->joint[l];
-      const JointChannels& ch = clip.joints[j];
-      bool ok;
-      if (c == 0) {
-        ok = refill<3>(ch.translation, clip.translation_times_s.data(), clip.translation_values.data(), t,
-                       &cursor_translation[j], 0, l, g, g->translation_a, g->translation_b);
-      } else if (c == 1) {
-        ok = refill<4>(ch.rotation, clip.rotation_times_s.data(), clip.rotation_values.data(), t, &cursor_rotation[j],
-                       1, l, g, g->rotation_a, g->rotation_b);
-      } else {
-        ok = refill<3>(ch.scale, clip.scale_times_s.data(), clip.scale_values.data(), t, &cursor_scale[j], 2, l, g,
-                       g->scale_a, g->scale_b);
-      }
-      if (!ok) general |= 1u << l;
+  // Each channel's lookup time per lane: t, except where kRepeat wraps it into the track's keys.
+  alignas(16) float tc[3][4];
+  for (int c = 0; c < 3; ++c)
+    for (int l = 0; l < 4; ++l) tc[c][l] = t;
+  for (unsigned wrap = g->repeat_lanes; wrap != 0; wrap &= wrap - 1) {
+    const int l = __builtin_ctz(wrap);
+    const JointChannels& ch = clip.joints[g->joint[l]];
+    for (int c = 0; c < 3; ++c) {
+      const int32_t id = g->timeline[c][l];
+      if (id < 0) continue;
+      const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
+      const float first = tl.times_s[0], last = tl.times_s[tl.count - 1];
+      if ((t < first || t > last) && (t < first ? ch.pre : ch.post) == Extrapolation::kRepeat && last - first > 0.0f)
+        tc[c][l] = wrap_into_keys(t, first, last - first);
     }
   }
-  blend_and_store(*g, t, live & ~general, out);
-  return general;
+  for (int c = 0; c < 3; ++c) {
+    for (unsigned stale = stale_lanes(*g, c, tc[c], live); stale != 0; stale &= stale - 1) {
+      const int l = __builtin_ctz(stale);
+      const int32_t id = g->timeline[c][l];
+      if (id < 0) continue;  // held for good: stale only for a time that is not finite
+      const float u = tc[c][l];
+      const int32_t k = timelines->locate(id, u);
+      const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
+      const JointChannels& ch = clip.joints[g->joint[l]];
+      if (c == 0) {
+        refill<3>(ch.translation, clip.translation_values.data(), tl, k, u, ch.pre, ch.post, 0, l, g, g->translation_a,
+                  g->translation_b);
+      } else if (c == 1) {
+        refill<4>(ch.rotation, clip.rotation_values.data(), tl, k, u, ch.pre, ch.post, 1, l, g, g->rotation_a,
+                  g->rotation_b);
+      } else {
+        refill<3>(ch.scale, clip.scale_values.data(), tl, k, u, ch.pre, ch.post, 2, l, g, g->scale_a, g->scale_b);
+      }
+    }
+  }
+  blend_and_store(*g, tc, live, out);
 }
 
 }  // namespace rig::detail
