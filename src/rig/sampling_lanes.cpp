@@ -1,7 +1,9 @@
 #include "rig/detail/sampling_lanes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <limits>
+#include <tuple>
 
 #include "rig/key_search.h"
 #include "rig/sampler.h"
@@ -42,46 +44,66 @@ void hold(const V& value, int channel, int lane, LaneGroup* g, float (*a)[4], fl
   set_segment<N>(channel, lane, -kInf, kInf, 0.0f, kInf, value, value, g, a, b);
 }
 
-// Caches the segment of `track` (linear or step, two keys or more, times in `tl`) that holds the
+// A segment of one track: valid over [lo, hi), blending keys ka and kb (within the track) by
+// (t - t0) / dt.
+struct Segment {
+  float lo, hi, t0, dt;
+  int32_t ka, kb;
+};
+
+// The segment of a linear or step track (two keys or more at the times of `tl`) that holds the
 // lookup time u, whose last key at or before u is k (KeyTimelines::locate), with the general
 // sampler's cases: between keys, at the last key (the last segment's end), and before the first
 // or after the last key by the channel's extrapolation (kRepeat has wrapped u already; a repeat
 // over keys at one time holds, as in the general sampler).
-template <int N, class V>
-void refill(const Track& track, const V* all_values, const KeyTimeline& tl, int32_t k, float u, Extrapolation pre,
-            Extrapolation post, int channel, int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
+inline Segment segment_of(const KeyTimeline& tl, int32_t k, float u, Extrapolation pre, Extrapolation post, bool step) {
   const float* times = tl.times_s;
   const int32_t n = static_cast<int32_t>(tl.count);
-  const V* v = all_values + track.first;
-  const bool step = track.interpolation == Interpolation::kStep;
   if (k >= 0 && k + 1 < n) {  // times[k] <= u < times[k + 1]: inside the keys
-    if (step) {
-      set_segment<N>(channel, lane, times[k], times[k + 1], 0.0f, kInf, v[k], v[k], g, a, b);
-    } else {
-      set_segment<N>(channel, lane, times[k], times[k + 1], times[k], times[k + 1] - times[k], v[k], v[k + 1], g, a, b);
-    }
-    return;
+    if (step) return {times[k], times[k + 1], 0.0f, kInf, k, k};
+    return {times[k], times[k + 1], times[k], times[k + 1] - times[k], k, k + 1};
   }
   const float first = times[0], last = times[n - 1];
   if (k < 0) {  // before the first key
     const float dt = times[1] - first;
-    if (pre == Extrapolation::kLinear && !step && dt > 0.0f) {
-      set_segment<N>(channel, lane, -kInf, first, first, dt, v[0], v[1], g, a, b);
-    } else {
-      set_segment<N>(channel, lane, -kInf, first, 0.0f, kInf, v[0], v[0], g, a, b);
-    }
-    return;
+    if (pre == Extrapolation::kLinear && !step && dt > 0.0f) return {-kInf, first, first, dt, 0, 1};
+    return {-kInf, first, 0.0f, kInf, 0, 0};
   }
   // At or after the last key. At it exactly the general sampler blends the last segment by 1;
   // keys at one time (dt 0) give the last key, as holding it does.
   const float after = std::nextafter(last, kInf);
   const float dt = last - times[n - 2];
-  const bool blend = !step && dt > 0.0f && (u == last || post == Extrapolation::kLinear);
   const float lo = u == last ? last : after, hi = u == last ? after : kInf;
-  if (blend) {
-    set_segment<N>(channel, lane, lo, hi, times[n - 2], dt, v[n - 2], v[n - 1], g, a, b);
-  } else {
-    set_segment<N>(channel, lane, lo, hi, 0.0f, kInf, v[n - 1], v[n - 1], g, a, b);
+  if (!step && dt > 0.0f && (u == last || post == Extrapolation::kLinear))
+    return {lo, hi, times[n - 2], dt, n - 2, n - 1};
+  return {lo, hi, 0.0f, kInf, n - 1, n - 1};
+}
+
+// Caches `seg` of the track whose keys are `v` in one lane.
+template <int N, class V>
+void refill(const V* v, const Segment& seg, int channel, int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
+  set_segment<N>(channel, lane, seg.lo, seg.hi, seg.t0, seg.dt, v[seg.ka], v[seg.kb], g, a, b);
+}
+
+// Caches `seg` in all four lanes, whose tracks share its timeline and cases (see
+// LaneGroup::shared_timeline), each from its own keys in `values`.
+template <int N, class V>
+void refill_shared(const V* values, const Segment& seg, int channel, LaneGroup* g, float (*a)[4], float (*b)[4]) {
+#if defined(__SSE2__)
+  _mm_store_ps(g->lo[channel], _mm_set1_ps(seg.lo));
+  _mm_store_ps(g->hi[channel], _mm_set1_ps(seg.hi));
+  _mm_store_ps(g->t0[channel], _mm_set1_ps(seg.t0));
+  _mm_store_ps(g->dt[channel], _mm_set1_ps(seg.dt));
+#else
+  for (int l = 0; l < 4; ++l) {
+    g->lo[channel][l] = seg.lo, g->hi[channel][l] = seg.hi;
+    g->t0[channel][l] = seg.t0, g->dt[channel][l] = seg.dt;
+  }
+#endif
+  for (int l = 0; l < 4; ++l) {
+    const V* v = values + g->value_first[channel][l];
+    const float *pa = &v[seg.ka].x, *pb = &v[seg.kb].x;
+    for (int i = 0; i < N; ++i) a[i][l] = pa[i], b[i][l] = pb[i];
   }
 }
 
@@ -224,14 +246,30 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
   groups.clear();
   other_joints.clear();
   timelines.reset(clip);
-  int lane = 4;
+  // The lane joints in the order of their tracks' timelines and cases, so that joints keyed at the
+  // same times share groups and refill four lanes from one lookup; joint order within equals.
+  std::vector<int32_t> lane_joints;
   for (int j = 0; j < static_cast<int>(clip.joints.size()); ++j) {
     const JointChannels& ch = clip.joints[j];
     if (!ch.animated()) continue;
     if (!lane_track(ch.translation) || !lane_track(ch.rotation) || !lane_track(ch.scale)) {
       other_joints.push_back(j);
-      continue;
+    } else {
+      lane_joints.push_back(j);
     }
+  }
+  auto signature = [&](int32_t j) {
+    const JointChannels& ch = clip.joints[static_cast<size_t>(j)];
+    const auto& map = timelines.track_timeline;
+    return std::make_tuple(map[0][static_cast<size_t>(j)], map[1][static_cast<size_t>(j)],
+                           map[2][static_cast<size_t>(j)], ch.translation.interpolation, ch.rotation.interpolation,
+                           ch.scale.interpolation, ch.pre, ch.post);
+  };
+  std::stable_sort(lane_joints.begin(), lane_joints.end(),
+                   [&](int32_t x, int32_t y) { return signature(x) < signature(y); });
+  int lane = 4;
+  for (int32_t j : lane_joints) {
+    const JointChannels& ch = clip.joints[static_cast<size_t>(j)];
     if (lane == 4) {
       groups.emplace_back();
       LaneGroup& fresh = groups.back();
@@ -240,12 +278,20 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
           fresh.lo[c][l] = fresh.hi[c][l] = fresh.t0[c][l] = 0.0f;  // empty: every lane refills
           fresh.dt[c][l] = kInf;
           fresh.timeline[c][l] = -1;
+          fresh.value_first[c][l] = 0;
         }
       lane = 0;
     }
     LaneGroup& g = groups.back();
     g.joint[lane] = j;
-    for (int c = 0; c < 3; ++c) g.timeline[c][lane] = timelines.track_timeline[c][static_cast<size_t>(j)];
+    for (int c = 0; c < 3; ++c) {
+      const Track& track = ch.track(static_cast<Channel>(c));
+      g.timeline[c][lane] = timelines.track_timeline[c][static_cast<size_t>(j)];
+      g.value_first[c][lane] = track.first;
+      if (track.interpolation == Interpolation::kStep) g.step_lanes[c] |= 1u << lane;
+    }
+    g.pre[lane] = ch.pre;
+    g.post[lane] = ch.post;
     if (ch.pre == Extrapolation::kRepeat || ch.post == Extrapolation::kRepeat) g.repeat_lanes |= 1u << lane;
     // Channels without keys to blend hold their one value (or the rest component) for good.
     if (ch.translation.count <= 1)
@@ -258,6 +304,17 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
       hold<3>(ch.scale.count ? clip.scale_values[ch.scale.first] : rest[j].scale, 2, lane, &g, g.scale_a, g.scale_b);
     ++lane;
   }
+  // A channel whose four lanes have one timeline, one interpolation and the same extrapolation
+  // finds one segment for all four (a repeat wraps their time alike).
+  for (LaneGroup& g : groups)
+    for (int c = 0; c < 3; ++c) {
+      const int32_t id = g.timeline[c][0];
+      const unsigned step = g.step_lanes[c];
+      bool shared = id >= 0 && (step == 0 || step == 0xFu);
+      for (int l = 1; l < 4; ++l)
+        shared = shared && g.timeline[c][l] == id && g.pre[l] == g.pre[0] && g.post[l] == g.post[0];
+      g.shared_timeline[c] = shared ? id : -1;
+    }
   // The unused lanes of the last group blend the identity and are never stored.
   if (!groups.empty()) {
     LaneGroup& last = groups.back();
@@ -279,33 +336,49 @@ void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneG
     for (int l = 0; l < 4; ++l) tc[c][l] = t;
   for (unsigned wrap = g->repeat_lanes; wrap != 0; wrap &= wrap - 1) {
     const int l = __builtin_ctz(wrap);
-    const JointChannels& ch = clip.joints[g->joint[l]];
     for (int c = 0; c < 3; ++c) {
       const int32_t id = g->timeline[c][l];
       if (id < 0) continue;
       const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
       const float first = tl.times_s[0], last = tl.times_s[tl.count - 1];
-      if ((t < first || t > last) && (t < first ? ch.pre : ch.post) == Extrapolation::kRepeat && last - first > 0.0f)
+      if ((t < first || t > last) && (t < first ? g->pre[l] : g->post[l]) == Extrapolation::kRepeat &&
+          last - first > 0.0f)
         tc[c][l] = wrap_into_keys(t, first, last - first);
     }
   }
   for (int c = 0; c < 3; ++c) {
-    for (unsigned stale = stale_lanes(*g, c, tc[c], live); stale != 0; stale &= stale - 1) {
+    unsigned stale = stale_lanes(*g, c, tc[c], live);
+    if (stale == 0) continue;
+    if (stale == 0xFu && g->shared_timeline[c] >= 0) {
+      const int32_t id = g->shared_timeline[c];
+      const float u = tc[c][0];
+      const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
+      const Segment seg =
+          segment_of(tl, timelines->locate(id, u), u, g->pre[0], g->post[0], (g->step_lanes[c] & 1u) != 0);
+      if (c == 0) {
+        refill_shared<3>(clip.translation_values.data(), seg, 0, g, g->translation_a, g->translation_b);
+      } else if (c == 1) {
+        refill_shared<4>(clip.rotation_values.data(), seg, 1, g, g->rotation_a, g->rotation_b);
+      } else {
+        refill_shared<3>(clip.scale_values.data(), seg, 2, g, g->scale_a, g->scale_b);
+      }
+      continue;
+    }
+    for (; stale != 0; stale &= stale - 1) {
       const int l = __builtin_ctz(stale);
       const int32_t id = g->timeline[c][l];
       if (id < 0) continue;  // held for good: stale only for a time that is not finite
       const float u = tc[c][l];
-      const int32_t k = timelines->locate(id, u);
       const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
-      const JointChannels& ch = clip.joints[g->joint[l]];
+      const Segment seg =
+          segment_of(tl, timelines->locate(id, u), u, g->pre[l], g->post[l], ((g->step_lanes[c] >> l) & 1u) != 0);
+      const uint32_t first = g->value_first[c][l];
       if (c == 0) {
-        refill<3>(ch.translation, clip.translation_values.data(), tl, k, u, ch.pre, ch.post, 0, l, g, g->translation_a,
-                  g->translation_b);
+        refill<3>(clip.translation_values.data() + first, seg, 0, l, g, g->translation_a, g->translation_b);
       } else if (c == 1) {
-        refill<4>(ch.rotation, clip.rotation_values.data(), tl, k, u, ch.pre, ch.post, 1, l, g, g->rotation_a,
-                  g->rotation_b);
+        refill<4>(clip.rotation_values.data() + first, seg, 1, l, g, g->rotation_a, g->rotation_b);
       } else {
-        refill<3>(ch.scale, clip.scale_values.data(), tl, k, u, ch.pre, ch.post, 2, l, g, g->scale_a, g->scale_b);
+        refill<3>(clip.scale_values.data() + first, seg, 2, l, g, g->scale_a, g->scale_b);
       }
     }
   }

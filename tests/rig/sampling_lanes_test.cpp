@@ -5,6 +5,7 @@
 
 #include "rig/detail/sampling_lanes.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <string>
@@ -135,10 +136,34 @@ TEST_F(MixedClip, JointsAreSortedIntoLanesAndTheGeneralSampler) {
   rig::detail::SamplingLanes lanes;
   lanes.reset(c, s.rest_trs.data());
   ASSERT_EQ(lanes.other_joints, std::vector<int32_t>{13});
-  ASSERT_EQ(lanes.groups.size(), 3u);  // joints 1 2 3 4 | 5 6 7 8 | 9 10 11 12
-  EXPECT_EQ(lanes.groups[0].joint[0], 1);
-  EXPECT_EQ(lanes.groups[2].joint[3], 12);
-  EXPECT_EQ(lanes.groups[2].repeat_lanes, 0b1010u);  // joints 10 and 12
+  ASSERT_EQ(lanes.groups.size(), 3u);
+  std::vector<int32_t> in_lanes;
+  unsigned repeating = 0;
+  for (const rig::detail::LaneGroup& g : lanes.groups)
+    for (int l = 0; l < 4; ++l) {
+      in_lanes.push_back(g.joint[l]);
+      if (g.repeat_lanes & (1u << l)) repeating |= 1u << g.joint[l];
+    }
+  std::sort(in_lanes.begin(), in_lanes.end());
+  EXPECT_EQ(in_lanes, (std::vector<int32_t>{1, 2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 12}));
+  EXPECT_EQ(repeating, (1u << 10) | (1u << 12));
+}
+
+// Joints keyed at the same times are grouped so that each channel of a group refills its four
+// lanes at once: on the synthetic rig whose joints' keys cover four different ranges (in turn
+// over the joints), every channel of every full group.
+TEST(SamplingLanes, JointsWithTheSameKeyTimesShareGroups) {
+  rig::SyntheticRigSpec spec;
+  spec.vertices = 200;
+  spec.joints = 64;
+  spec.late_start_s = spec.early_end_s = 0.5f;
+  const rig::Rig r = rig::make_synthetic_rig(spec);
+  rig::detail::SamplingLanes lanes;
+  lanes.reset(r.clips[0], r.skeleton.rest_trs.data());
+  ASSERT_EQ(lanes.groups.size(), 16u);
+  EXPECT_EQ(lanes.timelines.timelines.size(), 4u);  // one per key range, shared by all three channels
+  for (const rig::detail::LaneGroup& g : lanes.groups)
+    for (int c = 0; c < 3; ++c) EXPECT_GE(g.shared_timeline[c], 0);
 }
 
 TEST_F(MixedClip, LanesSampleLikeTheGeneralSampler) {

@@ -35,9 +35,18 @@ struct LaneGroup {
   alignas(16) float translation_a[3][4], translation_b[3][4];  // keys before/after, by component
   alignas(16) float rotation_a[4][4], rotation_b[4][4];        // quaternion x, y, z, w
   alignas(16) float scale_a[3][4], scale_b[3][4];
+  // What a refill needs of each lane's tracks, copied from the clip so that a refill reads only
+  // the group and the keys.
   int32_t timeline[3][4];               // KeyTimelines index per channel and lane, -1 when held for good
+  uint32_t value_first[3][4];           // the track's first key in the clip's value array
   int32_t joint[4] = {-1, -1, -1, -1};  // -1 for the unused lanes of the last group
+  Extrapolation pre[4], post[4];        // per lane, the joint's
+  unsigned step_lanes[3] = {0, 0, 0};   // per channel, the lanes whose track is a step track
   unsigned repeat_lanes = 0;            // lanes with a kRepeat extrapolation: their time wraps per track
+  // Per channel, the timeline all four lanes share when they share one, one interpolation and
+  // the same extrapolation, else -1: such a channel refills its four lanes from one lookup and one
+  // segment (reset() groups the joints so that most channels do).
+  int32_t shared_timeline[3] = {-1, -1, -1};
 };
 
 // The lane groups of one clip, the joints the general sampler takes instead, and the timelines
@@ -46,7 +55,8 @@ struct SamplingLanes {
   std::vector<LaneGroup> groups;
   std::vector<int32_t> other_joints;  // animated joints with a cubic-spline track
   KeyTimelines timelines;
-  // Sorts the animated joints of `clip` into lane groups and other_joints, with every segment
+  // Sorts the animated joints of `clip` into lane groups (joints whose tracks share timelines
+  // side by side) and other_joints, with every segment
   // empty and every single value filled from `clip` or, for channels without keys, `rest`
   // (one per joint), and indexes the clip's key times. `clip` must validate and stay in place
   // until the next reset. Allocates.
