@@ -4,8 +4,14 @@
 
 #include <benchmark/benchmark.h>
 
+#include <memory>
+#include <string>
+#include <vector>
+
 #include "baselines/tutorial_animator.h"
 #include "bench_rigs.h"
+#include "io/load.h"
+#include "io/test_models.h"
 #include "rig/pose.h"
 
 namespace {
@@ -96,6 +102,51 @@ void BM_TutorialForward(benchmark::State& s) {
 void BM_TutorialScrub(benchmark::State& s) {
   run_tutorial(s, true);
 }
+
+// Real models' first clips, forward and scrubbing: CesiumMan (issue 14's ozz comparison) and
+// a Collada character (FBX COLLADA exporter) whose 192 keyed channels all start after the clip's start.
+void run_model_pose(benchmark::State& state, std::string path, bool scrub) {
+  static std::vector<std::pair<std::string, std::unique_ptr<rig::Rig>>> loaded;
+  const rig::Rig* r = nullptr;
+  for (const auto& entry : loaded)
+    if (entry.first == path) r = entry.second.get();
+  if (!r) {
+    io::LoadResult result = io::load_rig(path);
+    if (!result.ok() || result.rig->clips.empty()) {
+      state.SkipWithError("the model did not load or has no clip");
+      return;
+    }
+    loaded.emplace_back(path, std::make_unique<rig::Rig>(std::move(*result.rig)));
+    r = loaded.back().second.get();
+  }
+  const rig::Clip& clip = r->clips[0];
+  rig::Pose pose;
+  pose.reset(r->skeleton, &clip);
+  float t = 0.0f;
+  uint32_t seed = 7;
+  for (auto _ : state) {
+    t = next_time(scrub, &seed, t, clip.duration_s);
+    pose.evaluate(r->skeleton, clip, t, true);
+    benchmark::DoNotOptimize(pose.skinning().data());
+    benchmark::ClobberMemory();
+  }
+  if (pose.refused_evaluations() != 0) state.SkipWithError("the pose refused the clip it was reset for");
+  set_counters(state, r->skeleton.joint_count());
+}
+
+const int kModelPoseRegistered = [] {
+  const std::vector<test_models::Model> models = {
+      {"shared_cesium_man", std::string(RIGSCOPE_SHARED_MODELS) + "/cesium_man.gltf"},
+      {"Collada_late_channels",
+       std::string(RIGSCOPE_ASSIMP_MODELS) + "/Collada/anims_with_full_rotations_between_keys.DAE"},
+      {"X_BCN_Epileptic", std::string(RIGSCOPE_ASSIMP_MODELS) + "/X/BCN_Epileptic.X"}};
+  for (const test_models::Model& m : models) {
+    if (!test_models::available(m)) continue;
+    benchmark::RegisterBenchmark(("BM_PoseForwardModel/" + m.label).c_str(), run_model_pose, m.path, false);
+    benchmark::RegisterBenchmark(("BM_PoseScrubModel/" + m.label).c_str(), run_model_pose, m.path, true);
+  }
+  return 0;
+}();
 
 BENCHMARK(BM_PoseForward)->Apply(args);
 BENCHMARK(BM_PoseFiniteCheck)->Apply(args);

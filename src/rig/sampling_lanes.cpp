@@ -85,22 +85,28 @@ void refill(const V* v, const Segment& seg, int channel, int lane, LaneGroup* g,
   set_segment<N>(channel, lane, seg.lo, seg.hi, seg.t0, seg.dt, v[seg.ka], v[seg.kb], g, a, b);
 }
 
-// Caches `seg` in all four lanes, whose tracks share its timeline and cases (see
-// LaneGroup::shared_timeline), each from its own keys in `values`.
+// Caches `seg` in the lanes of LaneGroup::shared_lanes, whose tracks share its timeline and
+// cases, each from its own keys in `values`.
 template <int N, class V>
 void refill_shared(const V* values, const Segment& seg, int channel, LaneGroup* g, float (*a)[4], float (*b)[4]) {
+  const unsigned lanes = g->shared_lanes[channel];
 #if defined(__SSE2__)
-  _mm_store_ps(g->lo[channel], _mm_set1_ps(seg.lo));
-  _mm_store_ps(g->hi[channel], _mm_set1_ps(seg.hi));
-  _mm_store_ps(g->t0[channel], _mm_set1_ps(seg.t0));
-  _mm_store_ps(g->dt[channel], _mm_set1_ps(seg.dt));
-#else
-  for (int l = 0; l < 4; ++l) {
-    g->lo[channel][l] = seg.lo, g->hi[channel][l] = seg.hi;
-    g->t0[channel][l] = seg.t0, g->dt[channel][l] = seg.dt;
-  }
+  if (lanes == 0xFu) {
+    _mm_store_ps(g->lo[channel], _mm_set1_ps(seg.lo));
+    _mm_store_ps(g->hi[channel], _mm_set1_ps(seg.hi));
+    _mm_store_ps(g->t0[channel], _mm_set1_ps(seg.t0));
+    _mm_store_ps(g->dt[channel], _mm_set1_ps(seg.dt));
+  } else
 #endif
+  {
+    for (int l = 0; l < 4; ++l) {
+      if (!((lanes >> l) & 1u)) continue;
+      g->lo[channel][l] = seg.lo, g->hi[channel][l] = seg.hi;
+      g->t0[channel][l] = seg.t0, g->dt[channel][l] = seg.dt;
+    }
+  }
   for (int l = 0; l < 4; ++l) {
+    if (!((g->shared_lanes[channel] >> l) & 1u)) continue;
     const V* v = values + g->value_first[channel][l];
     const float *pa = &v[seg.ka].x, *pb = &v[seg.kb].x;
     for (int i = 0; i < N; ++i) a[i][l] = pa[i], b[i][l] = pb[i];
@@ -304,16 +310,25 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
       hold<3>(ch.scale.count ? clip.scale_values[ch.scale.first] : rest[j].scale, 2, lane, &g, g.scale_a, g.scale_b);
     ++lane;
   }
-  // A channel whose four lanes have one timeline, one interpolation and the same extrapolation
-  // finds one segment for all four (a repeat wraps their time alike).
+  // A channel whose keyed lanes have one timeline, one interpolation and the same extrapolation
+  // finds one segment for all of them (a repeat wraps their time alike); its other lanes hold
+  // one value for good and are never refilled.
   for (LaneGroup& g : groups)
     for (int c = 0; c < 3; ++c) {
-      const int32_t id = g.timeline[c][0];
-      const unsigned step = g.step_lanes[c];
-      bool shared = id >= 0 && (step == 0 || step == 0xFu);
-      for (int l = 1; l < 4; ++l)
-        shared = shared && g.timeline[c][l] == id && g.pre[l] == g.pre[0] && g.post[l] == g.post[0];
-      g.shared_timeline[c] = shared ? id : -1;
+      int first = -1;
+      bool shared = true;
+      g.shared_lanes[c] = 0;
+      for (int l = 0; l < 4; ++l) {
+        if (g.timeline[c][l] < 0) continue;
+        g.shared_lanes[c] |= 1u << l;
+        if (first < 0) first = l;
+        shared = shared && g.timeline[c][l] == g.timeline[c][first] && g.pre[l] == g.pre[first] &&
+                 g.post[l] == g.post[first];
+      }
+      const unsigned step = g.step_lanes[c] & g.shared_lanes[c];
+      shared = shared && first >= 0 && (step == 0 || step == g.shared_lanes[c]);
+      g.shared_timeline[c] = shared ? g.timeline[c][first] : -1;
+      if (!shared) g.shared_lanes[c] = 0;
     }
   // The unused lanes of the last group blend the identity and are never stored.
   if (!groups.empty()) {
@@ -349,12 +364,13 @@ void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneG
   for (int c = 0; c < 3; ++c) {
     unsigned stale = stale_lanes(*g, c, tc[c], live);
     if (stale == 0) continue;
-    if (stale == 0xFu && g->shared_timeline[c] >= 0) {
+    if (g->shared_timeline[c] >= 0 && stale == g->shared_lanes[c]) {
       const int32_t id = g->shared_timeline[c];
-      const float u = tc[c][0];
+      const int l = __builtin_ctz(stale);
+      const float u = tc[c][l];
       const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
       const Segment seg =
-          segment_of(tl, timelines->locate(id, u), u, g->pre[0], g->post[0], (g->step_lanes[c] & 1u) != 0);
+          segment_of(tl, timelines->locate(id, u), u, g->pre[l], g->post[l], ((g->step_lanes[c] >> l) & 1u) != 0);
       if (c == 0) {
         refill_shared<3>(clip.translation_values.data(), seg, 0, g, g->translation_a, g->translation_b);
       } else if (c == 1) {

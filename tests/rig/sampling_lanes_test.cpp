@@ -166,6 +166,34 @@ TEST(SamplingLanes, JointsWithTheSameKeyTimesShareGroups) {
     for (int c = 0; c < 3; ++c) EXPECT_GE(g.shared_timeline[c], 0);
 }
 
+// Lanes that hold one value for good do not keep the others from sharing a refill.
+TEST(SamplingLanes, HeldLanesLeaveTheOthersSharing) {
+  const rig::Skeleton s = fixture::chain(4);
+  rig::Clip c = fixture::empty_clip(4, 2.0f);
+  const std::vector<float> times = {0.2f, 0.9f, 1.5f};
+  for (int j = 0; j < 4; ++j) {
+    fixture::key_translation(&c, j, times, {glm::vec3(0), glm::vec3(0.1f * j, 1, 0), glm::vec3(1, 0, 0)});
+    if (j < 2) {
+      fixture::key_rotation(&c, j, times,
+                            {glm::angleAxis(0.1f * j, kZ), glm::angleAxis(0.5f, kAxis), glm::angleAxis(-0.4f, kZ)});
+    } else {
+      fixture::key_rotation(&c, j, {0.5f}, {glm::angleAxis(0.3f * j, kAxis)});
+    }
+  }
+  rig::detail::SamplingLanes lanes;
+  lanes.reset(c, s.rest_trs.data());
+  ASSERT_EQ(lanes.groups.size(), 1u);
+  const rig::detail::LaneGroup& g = lanes.groups[0];
+  EXPECT_EQ(g.shared_lanes[0], 0xFu);
+  unsigned keyed = 0;
+  for (int l = 0; l < 4; ++l)
+    if (g.joint[l] < 2) keyed |= 1u << l;
+  EXPECT_EQ(g.shared_lanes[1], keyed);
+  EXPECT_EQ(g.shared_timeline[2], -1);  // no scale keys anywhere
+  play_and_scrub(c, s, 1e-5f, "held and shared");
+  expect_history_free(c, s, "held and shared");
+}
+
 TEST_F(MixedClip, LanesSampleLikeTheGeneralSampler) {
   play_and_scrub(c, s, 1e-5f, "mixed");
 }

@@ -43,10 +43,12 @@ struct LaneGroup {
   Extrapolation pre[4], post[4];        // per lane, the joint's
   unsigned step_lanes[3] = {0, 0, 0};   // per channel, the lanes whose track is a step track
   unsigned repeat_lanes = 0;            // lanes with a kRepeat extrapolation: their time wraps per track
-  // Per channel, the timeline all four lanes share when they share one, one interpolation and
-  // the same extrapolation, else -1: such a channel refills its four lanes from one lookup and one
-  // segment (reset() groups the joints so that most channels do).
+  // Per channel, the timeline its keyed lanes (shared_lanes; the others hold one value for
+  // good) share when they share one, one interpolation and the same extrapolation, else -1 (and
+  // shared_lanes 0): such a channel refills those lanes from one lookup and one segment, and
+  // reset() groups the joints so that most channels do.
   int32_t shared_timeline[3] = {-1, -1, -1};
+  unsigned shared_lanes[3] = {0, 0, 0};
 };
 
 // The lane groups of one clip, the joints the general sampler takes instead, and the timelines
