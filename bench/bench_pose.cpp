@@ -104,7 +104,7 @@ void BM_TutorialScrub(benchmark::State& s) {
 }
 
 // Real models' first clips, forward and scrubbing: CesiumMan (issue 14's ozz comparison) and
-// a Collada character (FBX COLLADA exporter) whose 192 keyed channels all start after the clip's start.
+// a Collada character (FBX COLLADA exporter) whose 192 keyed channels all start 1/30 s after the clip's start.
 void run_model_pose(benchmark::State& state, std::string path, bool scrub) {
   static std::vector<std::pair<std::string, std::unique_ptr<rig::Rig>>> loaded;
   const rig::Rig* r = nullptr;

@@ -1,6 +1,7 @@
 #pragma once
-// Finding the key segment around a time in one track's ascending key times: shared by the
-// general sampler and the four-joint fast path.
+// Finding the key segment around a time in one track's ascending key times (the general
+// sampler; the four-joint fast path finds them through rig/detail/key_timelines.h), and the
+// kRepeat wrap both share.
 
 #include <algorithm>
 #include <cmath>
@@ -23,23 +24,6 @@ inline uint32_t find_segment(const float* times, uint32_t n, float t, uint32_t h
   uint32_t k = static_cast<uint32_t>(it - times);
   k = k == 0 ? 0 : k - 1;
   return std::min(k, n - 2);
-}
-
-// The segment of a linear track that holds t strictly inside its key range, or -1 (fewer than
-// two keys, another interpolation, or t outside [first key, last key)). Inside that range every
-// extrapolation mode samples alike, so such a track needs none of the general sampler's cases.
-inline int linear_segment(const Track& track, const float* all_times, float t, uint32_t hint) {
-  if (track.interpolation != Interpolation::kLinear || track.count < 2) return -1;
-  const float* times = all_times + track.first;
-  const uint32_t n = track.count;
-  // Forward playback: the hint's segment or one of the next few. A segment found there lies
-  // inside the key range, so the end keys (another cache line) are only read after a jump.
-  if (hint + 1 < n && times[hint] <= t) {
-    for (int step = 0; step < 4 && hint + 1 < n; ++step, ++hint)
-      if (t < times[hint + 1]) return static_cast<int>(hint);
-  }
-  if (!(t >= times[0] && t < times[n - 1])) return -1;
-  return static_cast<int>(find_segment(times, n, t, UINT32_MAX - 1));
 }
 
 // Where kRepeat extrapolation looks a time up: t wrapped into the key range [first, first +

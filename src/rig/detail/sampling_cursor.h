@@ -14,11 +14,13 @@
 
 namespace rig::detail {
 
-// Remembers, per joint and channel, the key segment used last, so that forward playback finds
-// its keys in O(1) per channel; any other jump falls back to a binary search. Sized by reset().
+// The sampling cache of one clip: the lane groups (their cached segments and the clip's key
+// timelines), and, for the joints the general sampler takes (cubic-spline tracks), the key
+// segment each channel used last, so that forward playback finds its keys within a few steps
+// (any other jump takes a binary search). Sized by reset().
 struct SamplingCursor {
   std::vector<uint32_t> translation, rotation, scale;  // key index within the track, per joint
-  SamplingLanes lanes;                                 // the four-joint fast path's cached segments
+  SamplingLanes lanes;                                 // the four-joint fast path's segments and index
   // Sizes the cursor for `clip` on `skeleton` (allocates) and points every channel at its first
   // key. `clip` must have one entry per joint of `skeleton`.
   void reset(const Clip& clip, const Skeleton& skeleton);
