@@ -34,6 +34,7 @@ add_library(rigscope_rig STATIC
   rig/schemes.cpp
   rig/skeleton.cpp
   rig/skinning.cpp
+  rig/skinning_avx512.cpp
   rig/skinning_methods.cpp
   rig/texture.cpp
   rig/transform.cpp
@@ -79,7 +80,7 @@ target_link_libraries(rigscope_io PUBLIC rigscope_rig PRIVATE assimp::assimp nlo
 # the multiply-adds in the AVX-512 kernel (FMA is available there) and not in the scalar loop.
 set_source_files_properties(rig/nearest_joints.cpp rig/nearest_segments.cpp PROPERTIES COMPILE_OPTIONS -ffp-contract=off)
 # The per-frame loops: -O3 unrolls and inlines their short fixed-count SIMD loops.
-set_source_files_properties(rig/skinning.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
+set_source_files_properties(rig/skinning.cpp rig/skinning_avx512.cpp rig/pose.cpp rig/sampling_lanes.cpp PROPERTIES COMPILE_OPTIONS -O3)
 
 # src/render: OpenGL 3.3 drawing (knows rig/, never ImGui).
 add_library(rigscope_render STATIC

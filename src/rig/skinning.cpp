@@ -4,6 +4,7 @@
 #include <cmath>
 
 #include "rig/denormals.h"
+#include "rig/detail/skin_kernels.h"
 
 #if defined(__x86_64__) || defined(__i386__)
 #include <immintrin.h>
@@ -318,8 +319,29 @@ bool detect_avx2_fma() {
 
 }  // namespace
 
+void classify_similarity(const glm::mat4* skinning, int count, uint8_t* out_similar) {
+  for (int j = 0; j < count; ++j) {
+    const glm::mat4& m = skinning[j];
+    const glm::vec3 a(m[0]), b(m[1]), c(m[2]);
+    const float aa = glm::dot(a, a), bb = glm::dot(b, b), cc = glm::dot(c, c);
+    const float ab = glm::dot(a, b), bc = glm::dot(b, c), ca = glm::dot(c, a);
+    const float s2 = (aa + bb + cc) / 3.0f;
+    // G = A^T A / s^2 - I; its Frobenius norm bounds how far A n turns from the cofactor's n.
+    bool similar = s2 > 0.0f && std::isfinite(s2) && glm::dot(a, glm::cross(b, c)) > 0.0f;
+    if (similar) {
+      const float inv = 1.0f / s2;
+      const float g00 = aa * inv - 1.0f, g11 = bb * inv - 1.0f, g22 = cc * inv - 1.0f;
+      const float g01 = ab * inv, g12 = bc * inv, g20 = ca * inv;
+      const float frobenius2 = g00 * g00 + g11 * g11 + g22 * g22 + 2.0f * (g01 * g01 + g12 * g12 + g20 * g20);
+      similar = frobenius2 <= kSimilarityTolerance * kSimilarityTolerance;
+    }
+    out_similar[j] = similar ? 1 : 0;
+  }
+}
+
 SkinKernel best_skin_kernel() {
 #if defined(RIGSCOPE_X86)
+  if (detail::avx512_skinning_available()) return SkinKernel::kAvx512;
   static const bool avx2 = detect_avx2_fma();
   if (avx2) return SkinKernel::kAvx2;
 #endif
@@ -330,14 +352,17 @@ SkinKernel best_skin_kernel() {
 #endif
 }
 
-SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
-                            const glm::vec3* positions, const glm::vec3* normals, size_t count,
-                            glm::vec3* out_positions, glm::vec3* out_normals) {
+SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const uint8_t* similar,
+                            const PackedWeights& weights, const glm::vec3* positions, const glm::vec3* normals,
+                            size_t count, glm::vec3* out_positions, glm::vec3* out_normals) {
   ScopedFlushDenormals flush;
   const SkinKernel best = best_skin_kernel();
   if (kernel == SkinKernel::kBest || static_cast<int>(kernel) > static_cast<int>(best)) kernel = best;
   switch (kernel) {
 #if defined(RIGSCOPE_X86)
+    case SkinKernel::kAvx512:
+      detail::skin_packed_avx512(skinning, similar, weights, positions, normals, count, out_positions, out_normals);
+      return kernel;
     case SkinKernel::kAvx2:
       skin_packed_avx2(skinning, weights, positions, normals, count, out_positions, out_normals);
       return kernel;
@@ -353,9 +378,23 @@ SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const 
   }
 }
 
+SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
+                            const glm::vec3* positions, const glm::vec3* normals, size_t count,
+                            glm::vec3* out_positions, glm::vec3* out_normals) {
+  return skin_packed_with(kernel, skinning, nullptr, weights, positions, normals, count, out_positions, out_normals);
+}
+
+void skin_packed(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
+                 const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
+                 glm::vec3* out_normals) {
+  skin_packed_with(SkinKernel::kBest, skinning, similar, weights, positions, normals, count, out_positions,
+                   out_normals);
+}
+
 void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
                  const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals) {
-  skin_packed_with(SkinKernel::kBest, skinning, weights, positions, normals, count, out_positions, out_normals);
+  skin_packed_with(SkinKernel::kBest, skinning, nullptr, weights, positions, normals, count, out_positions,
+                   out_normals);
 }
 
 }  // namespace rig

@@ -32,18 +32,49 @@ void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexW
 void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
                  const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
 
+// The largest departure from a similarity (a rotation times a uniform positive scale s) that
+// classify_similarity accepts: the Frobenius norm of A^T A / s^2 - I, with A the matrix's 3x3 and
+// s^2 the mean squared length of its columns. For such a matrix the direction of A n is within
+// this many radians of the cofactor's (to first order; the angle is at most the spectral norm of
+// that difference), so skinning a vertex bound to one such joint by A n is exact to float
+// rounding plus this. Posed matrices of real files depart from orthogonality by about 1e-6 at
+// most (docs/PERFORMANCE.md, section (c)).
+inline constexpr float kSimilarityTolerance = 1e-5f;
+
+// Per joint, writes 1 to out_similar[j] when the 3x3 of skinning[j] is a rotation times a uniform
+// positive scale within kSimilarityTolerance, else 0 (mirrors, shear, non-uniform scale, a zero
+// or non-finite matrix). `count` entries of skinning and out_similar; allocates nothing. Meant to
+// run once per pose, after Pose::evaluate, for skin_packed below.
+void classify_similarity(const glm::mat4* skinning, int count, uint8_t* out_similar);
+
+// skin_packed with the per-pose joint classification: `similar` (one byte per joint, from
+// classify_similarity; null treats every joint as general and takes the cofactor) lets vertices
+// whose one influence is a similarity skip the cofactor and transform the normal by the matrix
+// itself, which is exact there (within kSimilarityTolerance). A vertex of two or more influences
+// always takes the cofactor: a blend of different similarities is in general not one, so its
+// matrix would turn the normal wrongly. Runs best_skin_kernel(); allocates nothing.
+void skin_packed(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
+                 const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
+                 glm::vec3* out_normals);
+
 // The loops skin_packed can run, from the most portable up: plain C++, one SSE register per
-// matrix column, or two columns per AVX register with fused multiply-adds (AVX2 + FMA, detected
-// at run time). They agree to float rounding (about 1e-6 of the model size), not bit for bit.
-enum class SkinKernel : uint8_t { kPortable, kSse, kAvx2, kBest };
+// matrix column, two columns per AVX register with fused multiply-adds (AVX2 + FMA), or a whole
+// matrix per AVX-512 register with one loop per influence count (AVX-512 F; the only kernel that
+// uses `similar`), each detected at run time. They agree to float rounding (about 1e-6 of the
+// model size), not bit for bit; the AVX-512 kernel gives the AVX2 kernel's positions bit for bit.
+enum class SkinKernel : uint8_t { kPortable, kSse, kAvx2, kAvx512, kBest };
 
 // The fastest kernel this machine runs.
 SkinKernel best_skin_kernel();
 
 // skin_packed with a chosen kernel (for tests and benchmarks); one the machine lacks, or kBest,
-// gives the best it has. Returns the kernel that ran.
+// gives the best it has. Returns the kernel that ran. The first form treats every joint as
+// general (similar = null).
 SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
                             const glm::vec3* positions, const glm::vec3* normals, size_t count,
                             glm::vec3* out_positions, glm::vec3* out_normals);
+SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const uint8_t* similar,
+                            const PackedWeights& weights, const glm::vec3* positions, const glm::vec3* normals,
+                            size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
 
 }  // namespace rig

@@ -103,7 +103,8 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
     std::vector<glm::vec3> p1(n), n1(n);
     rig::skin_linear_blend(matrices->data(), r.skeleton.joint_count(), general, m.positions.data(), m.normals.data(), n,
                            p1.data(), n1.data());
-    for (rig::SkinKernel k : {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2}) {
+    for (rig::SkinKernel k :
+         {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2, rig::SkinKernel::kAvx512}) {
       std::vector<glm::vec3> p2(n), n2(n);
       const rig::SkinKernel ran = rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(),
                                                         m.normals.data(), n, p2.data(), n2.data());
@@ -144,7 +145,8 @@ void expect_kernels_agree(const rig::Rig& r, const std::vector<rig::VertexWeight
       // The model's size sets the scale of float rounding in the positions.
       float size = 0.0f;
       for (const glm::vec3& p : p1) size = std::max(size, glm::length(p));
-      for (rig::SkinKernel k : {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2}) {
+      for (rig::SkinKernel k :
+           {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2, rig::SkinKernel::kAvx512}) {
         std::vector<glm::vec3> p2(n), n2(n);
         const rig::SkinKernel ran = rig::skin_packed_with(k, pose.skinning().data(), packed, mesh.positions.data(),
                                                           mesh.normals.data(), n, p2.data(), n2.data());
