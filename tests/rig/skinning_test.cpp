@@ -1,6 +1,7 @@
 #include "rig/skinning.h"
 
 #include <algorithm>
+#include <cmath>
 #include <string>
 #include <vector>
 
@@ -232,3 +233,190 @@ TEST(SkinPacked, MoreThanFourInfluencesSkinAsTheirTopFour) {
 }
 
 }  // namespace
+
+// ---- The AVX-512 kernel's loops per influence count, and the similarity classification ----
+
+float angle_between(const glm::vec3& a, const glm::vec3& b) {
+  return std::atan2(glm::length(glm::cross(a, b)), glm::dot(a, b));
+}
+
+TEST(ClassifySimilarity, AcceptsRotationsTimesUniformScaleAndNothingElse) {
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 0.7f, glm::normalize(glm::vec3(1, 2, 3)));
+  glm::mat4 mirror = turn;
+  mirror[0] = -mirror[0];
+  glm::mat4 shear(1.0f);
+  shear[1][0] = 1e-3f;
+  glm::mat4 nan = turn;
+  nan[2][1] = std::nanf("");
+  const glm::mat4 m[] = {
+      glm::mat4(1.0f),
+      glm::translate(glm::mat4(1.0f), glm::vec3(4, 5, 6)) * turn * glm::scale(glm::mat4(1.0f), glm::vec3(0.01f)),
+      turn * glm::scale(glm::mat4(1.0f), glm::vec3(250.0f)),
+      glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.0f, 1.01f)),
+      mirror,
+      shear,
+      glm::mat4(0.0f),
+      nan};
+  const uint8_t expected[] = {1, 1, 1, 0, 0, 0, 0, 0};
+  uint8_t out[8];
+  rig::classify_similarity(m, 8, out);
+  for (int j = 0; j < 8; ++j) EXPECT_EQ(out[j], expected[j]) << "matrix " << j;
+}
+
+// The tolerance's promise: for an accepted matrix, A n is within kSimilarityTolerance radians of
+// the cofactor's direction; just past the tolerance the matrix is refused.
+TEST(ClassifySimilarity, AcceptedMatricesTurnNormalsAsTheirCofactorWithinTheTolerance) {
+  const glm::mat4 turn = glm::rotate(glm::mat4(1.0f), 1.1f, glm::normalize(glm::vec3(-2, 1, 0.5f)));
+  int accepted = 0, refused = 0;
+  for (float stretch : {1e-6f, 3e-6f, 5e-6f, 1e-5f, 3e-5f}) {
+    for (int axis = 0; axis < 3; ++axis) {
+      glm::mat4 m = turn;
+      glm::vec3 s(1.0f);
+      s[axis] += stretch;
+      m = m * glm::scale(glm::mat4(1.0f), s);
+      uint8_t similar = 0;
+      rig::classify_similarity(&m, 1, &similar);
+      // ||A^T A / s^2 - I||_F for a stretch e of one axis is about 2e * sqrt(2/3).
+      if (2.0f * stretch * 0.8165f < 0.9f * rig::kSimilarityTolerance) {
+        EXPECT_EQ(similar, 1) << stretch;
+      }
+      if (2.0f * stretch * 0.8165f > 1.1f * rig::kSimilarityTolerance) {
+        EXPECT_EQ(similar, 0) << stretch;
+      }
+      (similar ? accepted : refused)++;
+      if (!similar) continue;
+      const glm::mat3 a(m);
+      const glm::mat3 cofactor = glm::transpose(glm::inverse(a)) * glm::determinant(a);
+      for (int k = 0; k < 200; ++k) {
+        const float t = 0.37f * static_cast<float>(k), u = 0.11f * static_cast<float>(k);
+        const glm::vec3 n(std::cos(t) * std::sin(u), std::sin(t) * std::sin(u), std::cos(u));
+        EXPECT_LE(angle_between(a * n, cofactor * n), rig::kSimilarityTolerance + 1e-6f);
+      }
+    }
+  }
+  EXPECT_GT(accepted, 0);
+  EXPECT_GT(refused, 0);
+}
+
+// A rig whose vertices have 0 to 4 influences in runs and at random, joints with and without
+// non-uniform scale, and weights in any slot order: every block kind the AVX-512 kernel has.
+struct MixedRig {
+  rig::Rig rig;
+  rig::PackedWeights packed;
+  std::vector<glm::mat4> skinning;
+  rig::VertexWeights general;
+};
+
+MixedRig mixed_rig(size_t vertices, bool stretch_some_joints) {
+  MixedRig m;
+  rig::SyntheticRigSpec spec;
+  spec.vertices = vertices;
+  spec.joints = 24;
+  spec.influences = 4;
+  m.rig = rig::make_synthetic_rig(spec);
+  const rig::Mesh& mesh = m.rig.meshes[0];
+  const size_t n = mesh.vertex_count();
+  rig::Pose pose;
+  pose.reset(m.rig.skeleton, &m.rig.clips[0]);
+  pose.evaluate(m.rig.skeleton, m.rig.clips[0], 0.45f, true);
+  m.skinning = pose.skinning();
+  if (stretch_some_joints) {
+    for (size_t j = 0; j < m.skinning.size(); j += 3)
+      m.skinning[j] = m.skinning[j] * glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, 1.3f, 0.8f));
+  }
+  rig::pack_weights(mesh.authored, &m.packed);
+  uint32_t state = 12345;
+  auto next = [&state] { return state = state * 1664525u + 1013904223u; };
+  for (size_t v = 0; v < n; ++v) {
+    // Runs of 40 vertices: rigid on one joint, one influence on varying joints, 0-4 at random.
+    const size_t run = (v / 40) % 4;
+    glm::uvec4& j = m.packed.joints[v];
+    glm::vec4& w = m.packed.weights[v];
+    if (run == 0) {
+      j = glm::uvec4(static_cast<uint32_t>((v / 40) % 24), 0, 0, 0);
+      w = glm::vec4(1, 0, 0, 0);
+    } else if (run == 1) {
+      j = glm::uvec4(static_cast<uint32_t>(v % 24), 0, 0, 0);
+      w = glm::vec4(1, 0, 0, 0);
+    } else if (run == 2) {
+      const int count = static_cast<int>(next() % 5);
+      for (int k = 0; k < 4; ++k) w[k] = k < count ? w[k] : 0.0f;
+      const float sum = w.x + w.y + w.z + w.w;
+      w = sum > 0.0f ? w / sum : glm::vec4(0.0f);
+    }
+    if (v % 97 == 5) w = glm::vec4(0.0f);  // unweighted among the others
+    if (v % 89 == 7) {                     // the weight in slot 2 only
+      j = glm::uvec4(0, 0, j.x, 0);
+      w = glm::vec4(0, 0, 1, 0);
+    }
+  }
+  rig::WeightsBuilder b;
+  for (size_t v = 0; v < n; ++v)
+    for (int k = 0; k < 4; ++k)
+      if (m.packed.weights[v][k] > 0.0f) b.add(static_cast<uint32_t>(v), m.packed.joints[v][k], m.packed.weights[v][k]);
+  m.general = b.build(n);
+  return m;
+}
+
+TEST(SkinPackedAvx512, PositionsAreTheAvx2KernelsBitForBitAndNormalsAgreeWithTheReference) {
+  if (rig::best_skin_kernel() != rig::SkinKernel::kAvx512) GTEST_SKIP() << "no AVX-512 on this CPU";
+  for (bool stretch : {false, true}) {
+    for (size_t vertices : {size_t{1}, size_t{15}, size_t{16}, size_t{17}, size_t{47}, size_t{4001}}) {
+      const MixedRig m = mixed_rig(vertices, stretch);
+      const rig::Mesh& mesh = m.rig.meshes[0];
+      const size_t n = mesh.vertex_count();
+      std::vector<uint8_t> similar(m.skinning.size());
+      rig::classify_similarity(m.skinning.data(), static_cast<int>(m.skinning.size()), similar.data());
+      std::vector<glm::vec3> ref_p(n), ref_n(n), avx2_p(n), avx2_n(n);
+      rig::skin_linear_blend(m.skinning.data(), static_cast<int>(m.skinning.size()), m.general, mesh.positions.data(),
+                             mesh.normals.data(), n, ref_p.data(), ref_n.data());
+      rig::skin_packed_with(rig::SkinKernel::kAvx2, m.skinning.data(), m.packed, mesh.positions.data(),
+                            mesh.normals.data(), n, avx2_p.data(), avx2_n.data());
+      float size = 1.0f;
+      for (const glm::vec3& p : ref_p) size = std::max(size, glm::length(p));
+      for (const uint8_t* classes :
+           {static_cast<const uint8_t*>(nullptr), static_cast<const uint8_t*>(similar.data())}) {
+        std::vector<glm::vec3> p(n), nn(n), only(n);
+        rig::skin_packed_with(rig::SkinKernel::kAvx512, m.skinning.data(), classes, m.packed, mesh.positions.data(),
+                              mesh.normals.data(), n, p.data(), nn.data());
+        rig::skin_packed_with(rig::SkinKernel::kAvx512, m.skinning.data(), classes, m.packed, mesh.positions.data(),
+                              nullptr, n, only.data(), nullptr);
+        const std::string what =
+            std::to_string(vertices) + " vertices" + (stretch ? ", stretched" : "") + (classes ? ", classified" : "");
+        const float normal_tolerance = 1e-5f + (classes ? rig::kSimilarityTolerance : 0.0f);
+        for (size_t v = 0; v < n; ++v) {
+          // The AVX2 kernel skins its last vertex with the portable loop.
+          if (v + 1 < n) {
+            ASSERT_EQ(p[v], avx2_p[v]) << what << " vertex " << v;
+          }
+          ASSERT_EQ(only[v], p[v]) << what << " vertex " << v;
+          ASSERT_TRUE(testing_math::near_vec3(p[v], ref_p[v], 1e-5f * size)) << what << " vertex " << v;
+          ASSERT_LE(angle_between(nn[v], ref_n[v]), normal_tolerance) << what << " vertex " << v;
+          ASSERT_NEAR(glm::length(nn[v]), 1.0f, 1e-5f) << what << " vertex " << v;
+          if (m.packed.weights[v] == glm::vec4(0.0f)) {
+            EXPECT_EQ(p[v], mesh.positions[v]) << what << " vertex " << v;
+            EXPECT_EQ(nn[v], mesh.normals[v]) << what << " vertex " << v;
+          }
+        }
+      }
+    }
+  }
+}
+
+// Mirrored joints are never similar, and their rigid blocks still turn normals outwards.
+TEST(SkinPackedAvx512, MirroredRigidBlocksKeepNormalsFacingOut) {
+  const MixedRig m = mixed_rig(640, false);
+  const rig::Mesh& mesh = m.rig.meshes[0];
+  const size_t n = mesh.vertex_count();
+  std::vector<glm::mat4> mirrored = m.skinning;
+  for (glm::mat4& s : mirrored) s = glm::scale(glm::mat4(1.0f), glm::vec3(1.0f, -1.0f, 1.0f)) * s;
+  std::vector<uint8_t> similar(mirrored.size());
+  rig::classify_similarity(mirrored.data(), static_cast<int>(mirrored.size()), similar.data());
+  for (uint8_t s : similar) EXPECT_EQ(s, 0);
+  std::vector<glm::vec3> ref_p(n), ref_n(n), p(n), nn(n);
+  rig::skin_linear_blend(mirrored.data(), static_cast<int>(mirrored.size()), m.general, mesh.positions.data(),
+                         mesh.normals.data(), n, ref_p.data(), ref_n.data());
+  rig::skin_packed(mirrored.data(), similar.data(), m.packed, mesh.positions.data(), mesh.normals.data(), n, p.data(),
+                   nn.data());
+  for (size_t v = 0; v < n; ++v) ASSERT_LE(angle_between(nn[v], ref_n[v]), 1e-5f) << "vertex " << v;
+}
