@@ -79,6 +79,7 @@ rigscope_test(io_tests
     io/reference_pose_test.cpp
     io/rig_compare.cpp
     io/schemes_on_models_test.cpp
+    io/skinning_on_models_test.cpp
     io/test_models.cpp
     io/texture_convert_test.cpp
     io/texture_decode_test.cpp

@@ -37,7 +37,7 @@ void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const 
 // s^2 the mean squared length of its columns. For such a matrix the direction of A n is within
 // this many radians of the cofactor's (to first order; the angle is at most the spectral norm of
 // that difference), so skinning a vertex bound to one such joint by A n is exact to float
-// rounding plus this. Posed matrices of real files depart from orthogonality by about 1e-6 at
+// rounding plus this. Posed matrices of the test models depart from a similarity by 3.4e-6 at
 // most (docs/PERFORMANCE.md, section (c)).
 inline constexpr float kSimilarityTolerance = 1e-5f;
 
