@@ -38,7 +38,7 @@ void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const 
 // this many radians of the cofactor's (to first order; the angle is at most the spectral norm of
 // that difference), so skinning a vertex bound to one such joint by A n is exact to float
 // rounding plus this. Posed matrices of the test models depart from a similarity by 3.4e-6 at
-// most (docs/PERFORMANCE.md, section (c)).
+// most (docs/PERFORMANCE.md, section (c')).
 inline constexpr float kSimilarityTolerance = 1e-5f;
 
 // Per joint, writes 1 to out_similar[j] when the 3x3 of skinning[j] is a rotation times a uniform
@@ -50,9 +50,11 @@ void classify_similarity(const glm::mat4* skinning, int count, uint8_t* out_simi
 // skin_packed with the per-pose joint classification: `similar` (one byte per joint, from
 // classify_similarity; null treats every joint as general and takes the cofactor) lets vertices
 // whose one influence is a similarity skip the cofactor and transform the normal by the matrix
-// itself, which is exact there (within kSimilarityTolerance). A vertex of two or more influences
-// always takes the cofactor: a blend of different similarities is in general not one, so its
-// matrix would turn the normal wrongly. Runs best_skin_kernel(); allocates nothing.
+// itself, which is exact there (within kSimilarityTolerance). The AVX-512 kernel does so for
+// sixteen consecutive vertices on one joint at a time; the other kernels ignore `similar`. A
+// vertex of two or more influences always takes the cofactor: a blend of different similarities
+// is in general not one, so its matrix would turn the normal wrongly. Runs best_skin_kernel();
+// allocates nothing.
 void skin_packed(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
                  const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                  glm::vec3* out_normals);
