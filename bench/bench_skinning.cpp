@@ -16,6 +16,8 @@
 #include "rig/packed_weights.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
 
 namespace {
 
@@ -112,6 +114,29 @@ void BM_SkinProduct(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.vertex_count()));
 }
 
+// What a frame runs, through the skinning-method table: SkinningPalette::build from the pose's
+// matrices (a cache-line aligned copy and the classification for linear blend; the polar split
+// for dual quaternions) and the row's CPU function. range(1) is the method (0 lbs, 1 dqs).
+void BM_SkinMethod(benchmark::State& state) {
+  Posed posed(static_cast<int>(state.range(0)));
+  const rig::Rig& r = posed.rig;
+  const rig::Mesh& m = r.meshes[0];
+  const rig::SkinningMethodInfo& method = rig::skinning_methods()[static_cast<size_t>(state.range(1))];
+  rig::PackedWeights packed;
+  rig::pack_weights(m.authored, &packed);
+  std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());
+  rig::SkinningPalette palette;
+  for (auto _ : state) {
+    palette.build(method.id, posed.pose.skinning().data(), r.skeleton.joint_count());
+    method.skin(palette, packed, m.positions.data(), m.normals.data(), m.vertex_count(), p.data(), n.data());
+    benchmark::DoNotOptimize(p.data());
+    benchmark::DoNotOptimize(n.data());
+    benchmark::ClobberMemory();
+  }
+  state.SetLabel(method.name);
+  state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.vertex_count()));
+}
+
 BENCHMARK(BM_SkinPositionsNormals)->Arg(1)->Arg(4)->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinPackedPositionsNormals)
     ->ArgsProduct({{1, 2, 3, 4},
@@ -119,6 +144,7 @@ BENCHMARK(BM_SkinPackedPositionsNormals)
                     static_cast<int>(rig::SkinKernel::kAvx512)}})
     ->Unit(benchmark::kMicrosecond);
 BENCHMARK(BM_SkinProduct)->ArgsProduct({{1, 2, 3, 4}, {16, 0}})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_SkinMethod)->ArgsProduct({{1, 2, 3, 4}, {0, 1}})->Unit(benchmark::kMicrosecond);
 
 // A real model posed a third into its first clip, every mesh skinned per iteration.
 struct PosedModel {

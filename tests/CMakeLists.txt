@@ -54,6 +54,7 @@ rigscope_test(rig_tests
     rig/skeleton_test.cpp
     rig/skinning_dual_quaternion_test.cpp
     rig/skinning_methods_test.cpp
+    rig/skinning_palette_test.cpp
     rig/skinning_test.cpp
     rig/synthetic_rig_test.cpp
     rig/texture_test.cpp

@@ -10,7 +10,7 @@ namespace {
 
 void skin_linear_blend_row(const SkinningPalette& palette, const PackedWeights& weights, const glm::vec3* positions,
                            const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals) {
-  skin_packed(palette.matrices(), weights, positions, normals, count, out_positions, out_normals);
+  skin_packed(palette.matrices(), palette.similar(), weights, positions, normals, count, out_positions, out_normals);
 }
 
 void skin_dual_quaternion_row(const SkinningPalette& palette, const PackedWeights& weights, const glm::vec3* positions,

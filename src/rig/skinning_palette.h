@@ -9,6 +9,7 @@
 
 #include <glm/glm.hpp>
 
+#include "rig/cache_line_allocator.h"
 #include "rig/dual_quaternion.h"
 #include "rig/skinning_methods.h"
 
@@ -17,14 +18,19 @@ namespace rig {
 class SkinningPalette {
  public:
   // Makes the palette of `method` (its row's JointPalette) from `count` skinning matrices: a copy
-  // of them for linear blend, and for dual quaternions each joint split by
-  // split_skinning_matrix. Allocates only when `count` exceeds every earlier build's.
+  // of them and their classification (classify_similarity) for linear blend, and for dual
+  // quaternions each joint split by split_skinning_matrix. Allocates only when `count` exceeds every earlier build's.
   void build(SkinningMethod method, const glm::mat4* skinning, int count);
 
   SkinningMethod method() const { return method_; }
   int joint_count() const { return count_; }
-  // The skinning matrices built from, joint_count() of them (every method keeps them).
+  // The skinning matrices built from, joint_count() of them (every method keeps them), starting
+  // on a 64-byte cache line.
   const glm::mat4* matrices() const { return matrices_.data(); }
+  // JointPalette::kSkinningMatrices: per joint, 1 when its matrix is a rotation times a uniform
+  // scale (rig::classify_similarity), which lets rig::skin_packed skip the normals' cofactor
+  // there; otherwise null.
+  const uint8_t* similar() const { return similar_count_ ? similar_.data() : nullptr; }
   // JointPalette::kDualQuaternions: joint_count() entries; otherwise null.
   const DualQuatJoint* dual_quaternions() const { return dual_count_ ? dual_.data() : nullptr; }
   // kDualQuaternions: how many joints have a stretch that is not uniform (Stretch::kNonUniform:
@@ -36,9 +42,10 @@ class SkinningPalette {
 
  private:
   SkinningMethod method_ = SkinningMethod::kLinearBlend;
-  int count_ = 0, dual_count_ = 0, non_uniform_ = 0;
+  int count_ = 0, dual_count_ = 0, similar_count_ = 0, non_uniform_ = 0;
   bool mirrored_ = false;
-  std::vector<glm::mat4> matrices_;
+  std::vector<glm::mat4, CacheLineAllocator<glm::mat4>> matrices_;
+  std::vector<uint8_t> similar_;
   std::vector<DualQuatJoint> dual_;
 };
 
