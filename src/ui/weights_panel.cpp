@@ -176,21 +176,20 @@ void scale_line(const session::EditorState& s) {
       "dual quaternions blend rotations and translations; each joint's scale and shear is split off and "
       "blended linearly before them (Kavan et al. 2008), so a joint that scales non-uniformly deforms there as "
       "under linear blend";
-  char line[160];
   const int stretched = s.session.palette().non_uniform_joints();
-  if (s.session.skinning_method() != rig::SkinningMethod::kDualQuaternion) {
-    ImGui::TextDisabled("scale: blended with the rotation");
-  } else if (stretched == 0) {
-    ImGui::TextDisabled("scale: no joint non-uniform at this pose");
+  if (s.session.skinning_method() != rig::SkinningMethod::kDualQuaternion || stretched == 0) {
+    ImGui::PushStyleColor(ImGuiCol_Text, ImGui::GetStyleColorVec4(ImGuiCol_TextDisabled));
+    fitted_line(s.session.skinning_method() == rig::SkinningMethod::kDualQuaternion ? "scale: uniform on every joint"
+                                                                                    : "scale: blended with rotation",
+                tip);
   } else {
-    std::snprintf(line, sizeof line, "%d %s non-uniform scale: applied linearly", stretched,
-                  stretched == 1 ? "joint has" : "joints have");
+    char line[96];
+    std::snprintf(line, sizeof line, "%d %s non-uniformly", stretched,
+                  stretched == 1 ? "joint scales" : "joints scale");
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));  // the warning amber
     fitted_line(line, tip);
-    ImGui::PopStyleColor();
-    return;
   }
-  if (ImGui::IsItemHovered()) ImGui::SetTooltip("%s", tip);
+  ImGui::PopStyleColor();
 }
 
 // The scheme shown against the file's weights: rigscope compare's figures, on three lines that

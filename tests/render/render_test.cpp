@@ -1336,6 +1336,23 @@ TEST(RenderSkinning, DualQuaternionsCountTheJointsWithNonUniformScaleInAWarning)
   std::filesystem::remove_all(dir);
 }
 
+// Q switches the skinning method in the editor, and back; the lbs-dqs view's legend figure is
+// the largest distance between the two at the pose shown: 45 frames (1.5 s) into the arm's clip,
+// where it bends and twists.
+TEST(RenderSkinning, QSwitchesTheMethodAndTheLbsDqsViewMeasuresTheGap) {
+  std::string steps = "2 key q\n";
+  for (int i = 0; i < 45; ++i) steps += "3 key right\n";
+  const nlohmann::json once = run_script("demo:arm", steps, 6, "--view lbs-dqs");
+  ASSERT_TRUE(once.is_object());
+  EXPECT_EQ(once["skinning"], "dqs");
+  EXPECT_EQ(once["non_uniform_joints"], 0);
+  EXPECT_GT(once["skinning_gap_max_percent"].get<double>(), 0.0);
+  const nlohmann::json twice = run_script("demo:arm", "2 key q\n3 key q\n", 6);
+  ASSERT_TRUE(twice.is_object());
+  EXPECT_EQ(twice["skinning"], "lbs");
+  EXPECT_EQ(twice["skinning_gap_max_percent"].get<double>(), 0.0);  // not the lbs-dqs view
+}
+
 // One baseline per view mode: mean absolute difference per channel within 1.5 of 255 and at
 // most 1% of pixels off by more than 48 in sum. RIGSCOPE_UPDATE_BASELINES=1 writes them anew.
 class RenderBaseline : public ::testing::TestWithParam<render::ViewModeInfo> {};

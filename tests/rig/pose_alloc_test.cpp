@@ -1,11 +1,15 @@
 // A frame allocates nothing: Pose::evaluate and CPU skinning run under a counting operator new.
 
+#include <array>
+
 #include <gtest/gtest.h>
 
 #include "alloc_counter.h"
 #include "rig/demo_rig.h"
 #include "rig/pose.h"
 #include "rig/skinning.h"
+#include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
 
 namespace {
 
@@ -20,6 +24,10 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
     std::vector<glm::vec3> positions(mesh.vertex_count()), normals(mesh.vertex_count());
     rig::PackedWeights packed;
     rig::pack_weights(mesh.authored, &packed);
+    // One palette per method, grown once before counting (as the session's are at load).
+    std::array<rig::SkinningPalette, rig::kSkinningMethodCount> palettes;
+    for (const rig::SkinningMethodInfo& row : rig::skinning_methods())
+      palettes[static_cast<size_t>(row.id)].build(row.id, pose.skinning().data(), r.skeleton.joint_count());
     alloc_counter::allocations = 0;
     alloc_counter::counting = true;
     for (int frame = 0; frame < 240; ++frame) {
@@ -31,6 +39,12 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
       rig::skin_packed(pose.skinning().data(), packed, mesh.positions.data(), mesh.normals.data(), mesh.vertex_count(),
                        positions.data(), normals.data());
       rig::pack_weights(mesh.authored, &packed);  // repacking reuses its storage
+      for (const rig::SkinningMethodInfo& row : rig::skinning_methods()) {
+        rig::SkinningPalette& palette = palettes[static_cast<size_t>(row.id)];
+        palette.build(row.id, pose.skinning().data(), r.skeleton.joint_count());
+        row.skin(palette, packed, mesh.positions.data(), mesh.normals.data(), mesh.vertex_count(), positions.data(),
+                 normals.data());
+      }
     }
     pose.evaluate_bind(r.skeleton);
     pose.evaluate_rest(r.skeleton);
