@@ -4,7 +4,8 @@ under the given folders) and on a mutation corpus it makes itself, and `rigscope
 (the solving schemes, heat and voxel, too) on the mutated models and their mutants, and checks
 what issue 5 asks:
 each run exits 0, or exits 2 with one stderr line naming the file; none dies by a signal or takes
-more than the time limit; no inspect report holds a NaN or an infinity. Render runs need a display
+more than the time limit; no inspect report holds a NaN or an infinity. The skinned models and
+their mutants are also rendered with dual quaternion skinning in the lbs-dqs view. Render runs need a display
 (run the script under xvfb-run).
 
 Usage: file_sweep.py --rigscope EXE --work DIR [--mutate FILE ...] [--jobs N] [--limit S] FOLDER...
@@ -120,6 +121,12 @@ def main():
             # One output name per file: the two workers must not write the same PNG.
             out = os.path.join(args.work, "render-%d.png" % len(jobs))
             jobs.append(("render", [args.rigscope, "render", path, "--output", out, "--resolution", "160,120"], path))
+            if path in solved:
+                # Dual quaternions and the view that runs both methods on the CPU, on the skinned
+                # models and their mutants (a mutated matrix must not break the polar split).
+                out = os.path.join(args.work, "render-%d.png" % len(jobs))
+                jobs.append(("render", [args.rigscope, "render", path, "--output", out, "--resolution", "160,120",
+                                        "--skinning", "dqs", "--view", "lbs-dqs"], path))
     failures = []
     slowest = (0.0, "")
     with concurrent.futures.ThreadPoolExecutor(max_workers=args.jobs) as pool:
