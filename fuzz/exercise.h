@@ -1,8 +1,10 @@
 #pragma once
 // What both fuzz targets do with a converted rig: everything the editor does per frame or per
-// switch (sampling every clip, the pose, every weighting scheme, packing and both CPU skinners),
-// and the checks that no NaN or infinity comes out of the computed weights and the poses.
+// switch (sampling every clip, the pose, every weighting scheme, packing, the general CPU skinner
+// and every skinning method's palette and CPU path), and the checks that no NaN or infinity
+// comes out of the computed weights and the poses.
 
+#include <array>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -14,6 +16,7 @@
 #include "rig/schemes.h"
 #include "rig/skinning.h"
 #include "rig/skinning_methods.h"
+#include "rig/skinning_palette.h"
 
 namespace fuzz {
 
@@ -50,6 +53,7 @@ inline void exercise(const rig::Rig& rig) {
   // every scheme for the first clips only: a file may hold thousands of clips, and the editor
   // plays one at a time.
   rig::Pose pose;
+  std::array<rig::SkinningPalette, rig::kSkinningMethodCount> palettes;
   pose.reset(s, nullptr);
   pose.evaluate_bind(s);
   check_finite(pose);
@@ -64,6 +68,8 @@ inline void exercise(const rig::Rig& rig) {
         for (int j = 0; j < s.joint_count() && j < 64; ++j) rig::probe_joint(*clip, s, j, t);
       }
       if (c >= 3 && clip) continue;
+      for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
+        palettes[static_cast<size_t>(method.id)].build(method.id, pose.skinning().data(), s.joint_count());
       for (size_t m = 0; m < rig.meshes.size(); ++m) {
         const rig::Mesh& mesh = rig.meshes[m];
         std::vector<glm::vec3> p(mesh.vertex_count()), n(mesh.vertex_count());
@@ -71,8 +77,8 @@ inline void exercise(const rig::Rig& rig) {
           rig::skin_linear_blend(pose.skinning().data(), s.joint_count(), weights[m][k], mesh.positions.data(),
                                  mesh.normals.data(), mesh.vertex_count(), p.data(), n.data());
           for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
-            method.skin(pose.skinning().data(), packed[m][k], mesh.positions.data(), mesh.normals.data(),
-                        mesh.vertex_count(), p.data(), n.data());
+            method.skin(palettes[static_cast<size_t>(method.id)], packed[m][k], mesh.positions.data(),
+                        mesh.normals.data(), mesh.vertex_count(), p.data(), n.data());
         }
       }
     }
