@@ -492,8 +492,13 @@ void take_loads(Run& r) {
   if (!done) return;
   r.quiet_frames = 0;
   const bool ok = done->ok();
+  const bool first_failed = !ok && !s.session.loaded() && !r.first_load_failed;
   if (!ok && !s.session.loaded()) r.first_load_failed = true;
   apply_load_result(&s, std::move(*done), s.loader.source());
+  // A counted or timed run (scripts, smoke tests, CI) exits 2 for it: say why on stderr once, as
+  // every command does; an interactive editor shows it in the Scene panel and goes on.
+  if (first_failed && (r.args.frames > 0 || r.args.seconds > 0.0f))
+    std::fprintf(stderr, "rigscope: %s\n", s.error.c_str());
   if (!ok) return;
   e.renderer.load(s.session.rig());
   e.uploaded_weights = e.uploaded_colors = 0;
@@ -731,7 +736,13 @@ int finish_frame(Run& r, bool* last) {
   ++r.frame;
   const bool timed_out = r.args.seconds > 0.0f && r.initial_applied && glfwGetTime() - r.start_s >= r.args.seconds;
   // A counted run ends with what it asked for: no load and no weight computation still running.
-  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy() && !s.session.computing();
+  // A counted run also waits for its input script, which counts its frames from the first with
+  // the model loaded: a slow load (a sanitized build on a busy machine) came after frame N - 3
+  // of a 12-frame run and its clicks were never made (the EditorFit flake). Not when no model
+  // loaded: then the script never starts.
+  const bool script_left = r.initial_applied && r.script_next < r.script.size();
+  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy() &&
+          !s.session.computing() && !script_left;
   if (*last && !r.args.screenshot.empty()) {
     std::vector<uint8_t> pixels;
     glReadBuffer(GL_BACK);

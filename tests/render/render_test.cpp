@@ -371,6 +371,23 @@ TEST(EditorInput, ABadScriptIsNamedWithItsLineAndExitsTwo) {
   EXPECT_NE(missing_err.find("cannot read the input script"), std::string::npos) << missing_err;
 }
 
+// A counted run plays its whole script, whose frames count from the first with the model loaded:
+// a step after frame N still runs (a slow load once left a 12-frame run no frames for its
+// clicks); a model that never loads ends the run with exit 2, not a wait for a script that
+// cannot start.
+TEST(EditorInput, ACountedRunWaitsForItsScriptButNotForAModelThatFailed) {
+  const nlohmann::json late = run_script("demo:arm", "6 key q\n", 3);
+  ASSERT_TRUE(late.is_object());
+  EXPECT_EQ(late["skinning"], "dqs");
+  EXPECT_GE(late["frames"].get<int>(), 6);
+  const std::string path = testing::TempDir() + "/rigscope_late_script.txt";
+  std::ofstream(path, std::ios::trunc) << "6 key q\n";
+  const auto [code, err] =
+      run_with_stderr("'" + std::string(RIGSCOPE_EXE) + "' /nonexistent/model.glb --frames=3 --script '" + path + "'");
+  EXPECT_EQ(code, 2);
+  EXPECT_NE(err.find("/nonexistent/model.glb"), std::string::npos) << err;
+}
+
 // The share of the pixels of `r` (inset by 4) that show the 3D view's background colour.
 double background_share(const Image& img, const ui::Rect& r) {
   const glm::ivec3 bg(41, 43, 48);  // render::DrawOptions::background in 8 bits
@@ -892,28 +909,26 @@ std::string longest_bone_name(const rig::Rig& rig) {
   return name;
 }
 
-// A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frames 3 and 8 (after
-// the camera has framed the model): the last click that lands on the mesh picks its vertex.
+// A script that clicks a 9 x 9 grid over the middle of the 3D view `view` in frame 3 (after the
+// camera has framed the model): the last click that lands on the mesh picks its vertex. (The
+// sanitized CI three times ended with no vertex picked: its load came after frame 9 of the
+// 12-frame run, which then ended before the script's frame 3 and its clicks; a counted run now
+// waits for its script, app/editor.cpp finish_frame.)
 std::string click_grid(const ui::Rect& view) {
   // From the centre outwards, where every framed model is, so that the first click is the
-  // likeliest hit (a sanitized run once ended with no vertex picked on BCN_Epileptic at 1280 x
-  // 720 with the grid taken from its corner; why is not found).
+  // likeliest hit.
   std::vector<std::pair<int, int>> order;
   for (int i = -4; i <= 4; ++i)
     for (int k = -4; k <= 4; ++k) order.push_back({i, k});
   std::stable_sort(order.begin(), order.end(), [](const auto& a, const auto& b) {
     return a.first * a.first + a.second * a.second < b.first * b.first + b.second * b.second;
   });
-  // The grid twice, in frames 3 and 8: a sanitized run, many times slower, twice ended with no
-  // vertex picked (BCN_Epileptic, Testwuson, both at 1280 x 720); if something the first frames
-  // do late (the window's size, the framing) is the cause, the second pass still picks.
   std::string script;
-  for (const char* frame : {"3", "8"})
-    for (const auto& [i, k] : order)
-      script += std::string(frame) + " move " +
-                at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
-                   view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
-                "\n" + frame + " click left\n";
+  for (const auto& [i, k] : order)
+    script += "3 move " +
+              at(view.x + view.width * (0.5f + 0.08f * static_cast<float>(i)),
+                 view.y + view.height * (0.5f + 0.08f * static_cast<float>(k))) +
+              "\n3 click left\n";
   return script;
 }
 
