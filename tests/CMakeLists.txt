@@ -34,6 +34,7 @@ rigscope_test(rig_tests
     rig/euler_test.cpp
     rig/facing_test.cpp
     rig/influence_prune_test.cpp
+    rig/key_sharing_test.cpp
     rig/key_timelines_test.cpp
     rig/linear_bake_test.cpp
     rig/nearest_joints_test.cpp
@@ -79,6 +80,7 @@ rigscope_test(io_tests
     io/gltf_interpolation_test.cpp
     io/degenerate_scene_test.cpp
     io/gltf_samplers_test.cpp
+    io/key_sharing_models_test.cpp
     io/load_test.cpp
     io/reference_pose_test.cpp
     io/rig_compare.cpp

@@ -25,12 +25,11 @@ TutorialAnimator::TutorialAnimator(const rig::Rig& r) {
     Channel ch;
     ch.name = s.names[j];
     for (uint32_t k = 0; k < jc.translation.count; ++k)
-      ch.positions.push_back(
-          {c.translation_times_s[jc.translation.first + k], c.translation_values[jc.translation.first + k]});
+      ch.positions.push_back({c.times_s(jc.translation)[k], c.translation_values[jc.translation.value_index(k)]});
     for (uint32_t k = 0; k < jc.rotation.count; ++k)
-      ch.rotations.push_back({c.rotation_times_s[jc.rotation.first + k], c.rotation_values[jc.rotation.first + k]});
+      ch.rotations.push_back({c.times_s(jc.rotation)[k], c.rotation_values[jc.rotation.value_index(k)]});
     for (uint32_t k = 0; k < jc.scale.count; ++k)
-      ch.scales.push_back({c.scale_times_s[jc.scale.first + k], c.scale_values[jc.scale.first + k]});
+      ch.scales.push_back({c.times_s(jc.scale)[k], c.scale_values[jc.scale.value_index(k)]});
     channels_.push_back(std::move(ch));
   }
 }

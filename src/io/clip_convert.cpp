@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 #include <numeric>
+#include <type_traits>
+#include <vector>
 
 #include <assimp/anim.h>
 #include <assimp/scene.h>
@@ -62,12 +64,10 @@ bool is_valid(const glm::quat& q) {
 
 // Appends one Assimp key array as a track: drops keys with non-finite times or values, and
 // sorts by time (stable, so equal times keep file order) when the file has them out of order.
-template <class AiKey, class Value>
-rig::Track append_track(const AiKey* keys, unsigned count, double ticks_per_second, std::vector<float>* times,
-                        std::vector<Value>* values, KeyProblems* p) {
-  rig::Track track;
-  track.first = static_cast<uint32_t>(times->size());
-  if (!keys) return track;
+template <class Value, class AiKey>
+rig::Track append_track(const AiKey* keys, unsigned count, double ticks_per_second, rig::Channel channel,
+                        rig::Clip* clip, KeyProblems* p) {
+  if (!keys) return {};
   struct Key {
     float time_s;
     Value value;
@@ -90,12 +90,18 @@ rig::Track append_track(const AiKey* keys, unsigned count, double ticks_per_seco
     ++p->unsorted_tracks;
     std::stable_sort(tmp.begin(), tmp.end(), [](const Key& a, const Key& b) { return a.time_s < b.time_s; });
   }
+  std::vector<float> times;
+  std::vector<Value> values;
   for (const Key& k : tmp) {
-    times->push_back(k.time_s);
-    values->push_back(k.value);
+    times.push_back(k.time_s);
+    values.push_back(k.value);
   }
-  track.count = static_cast<uint32_t>(tmp.size());
-  return track;
+  const uint32_t n = static_cast<uint32_t>(tmp.size());
+  if constexpr (std::is_same<Value, glm::quat>::value) {
+    return clip->append_track(times.data(), values.data(), n);
+  } else {
+    return clip->append_track(channel, times.data(), values.data(), n);
+  }
 }
 
 }  // namespace
@@ -143,12 +149,13 @@ void convert_clips(ConvertContext* ctx) {
         continue;
       }
       const double tps = clip.ticks_per_second;
-      jc.translation = append_track(ch->mPositionKeys, ch->mNumPositionKeys, tps, &clip.translation_times_s,
-                                    &clip.translation_values, &problems);
-      jc.rotation = append_track(ch->mRotationKeys, ch->mNumRotationKeys, tps, &clip.rotation_times_s,
-                                 &clip.rotation_values, &problems);
+      // Each track its own keys; io::convert_scene shares them (rig::share_keys) once the rig validates.
+      jc.translation = append_track<glm::vec3>(ch->mPositionKeys, ch->mNumPositionKeys, tps, rig::Channel::kTranslation,
+                                               &clip, &problems);
+      jc.rotation = append_track<glm::quat>(ch->mRotationKeys, ch->mNumRotationKeys, tps, rig::Channel::kRotation,
+                                            &clip, &problems);
       jc.scale =
-          append_track(ch->mScalingKeys, ch->mNumScalingKeys, tps, &clip.scale_times_s, &clip.scale_values, &problems);
+          append_track<glm::vec3>(ch->mScalingKeys, ch->mNumScalingKeys, tps, rig::Channel::kScale, &clip, &problems);
       jc.pre = to_extrapolation(ch->mPreState);
       jc.post = to_extrapolation(ch->mPostState);
     }

@@ -68,14 +68,14 @@ aiMatrix4x4 to_ai(const glm::mat4& m) {
 // Fills one key array of a channel from a linear track: key times in the format's ticks, and
 // one key at 0 holding `rest` when the track is empty (writers expect all three arrays).
 template <class AiKey, class Value, class Convert>
-void fill_keys(const rig::Track& track, const std::vector<float>& times, const std::vector<Value>& values,
-               const Value& rest, double ticks_per_s, Convert convert, unsigned* count, AiKey** out) {
+void fill_keys(const rig::Clip& clip, const rig::Track& track, const std::vector<Value>& values, const Value& rest,
+               double ticks_per_s, Convert convert, unsigned* count, AiKey** out) {
   *count = std::max(track.count, 1u);
   *out = new AiKey[*count];
   for (unsigned k = 0; k < *count; ++k) {
     const bool keyed = track.count > 0;
-    (*out)[k].mTime = keyed ? static_cast<double>(times[track.first + k]) * ticks_per_s : 0.0;
-    (*out)[k].mValue = convert(keyed ? values[track.first + k] : rest);
+    (*out)[k].mTime = keyed ? static_cast<double>(clip.times_s(track)[k]) * ticks_per_s : 0.0;
+    (*out)[k].mValue = convert(keyed ? values[track.value_index(k)] : rest);
   }
 }
 
@@ -103,12 +103,11 @@ aiAnimation* build_animation(const rig::Clip& clip, const rig::Skeleton& s, cons
     const rig::Transform& rest = s.rest_trs[j];
     auto vec = [](const glm::vec3& v) { return to_ai(v); };
     auto quat = [](const glm::quat& q) { return to_ai(q); };
-    fill_keys(jc.translation, baked.translation_times_s, baked.translation_values, rest.translation, tps, vec,
-              &ch->mNumPositionKeys, &ch->mPositionKeys);
-    fill_keys(jc.rotation, baked.rotation_times_s, baked.rotation_values, rest.rotation, tps, quat,
-              &ch->mNumRotationKeys, &ch->mRotationKeys);
-    fill_keys(jc.scale, baked.scale_times_s, baked.scale_values, rest.scale, tps, vec, &ch->mNumScalingKeys,
-              &ch->mScalingKeys);
+    fill_keys(baked, jc.translation, baked.translation_values, rest.translation, tps, vec, &ch->mNumPositionKeys,
+              &ch->mPositionKeys);
+    fill_keys(baked, jc.rotation, baked.rotation_values, rest.rotation, tps, quat, &ch->mNumRotationKeys,
+              &ch->mRotationKeys);
+    fill_keys(baked, jc.scale, baked.scale_values, rest.scale, tps, vec, &ch->mNumScalingKeys, &ch->mScalingKeys);
     channels.push_back(ch);
   }
   anim->mNumChannels = static_cast<unsigned>(channels.size());

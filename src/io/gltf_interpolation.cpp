@@ -19,14 +19,22 @@ bool ends_with(std::string s, const std::string& suffix) {
 }
 
 // Copies a cubic-spline track's tangents into the clip's tangent arrays, sized on first use to
-// the clip's key arrays (zeros for tracks that are not cubic).
+// the channel's value array (zeros for tracks that are not cubic). A track stored as one value
+// (Track::constant) first gets its keys back at the end of the value array, since its tangents
+// differ per key; io::load_rig shares the keys again afterwards (rig::share_keys).
 template <class T>
-void put_tangents(const rig::Track& track, const std::vector<T>& in, const std::vector<T>& out, size_t key_count,
+void put_tangents(rig::Track* track, const std::vector<T>& in, const std::vector<T>& out, std::vector<T>* values,
                   std::vector<T>* clip_in, std::vector<T>* clip_out) {
-  if (clip_in->size() != key_count) clip_in->assign(key_count, T{});
-  if (clip_out->size() != key_count) clip_out->assign(key_count, T{});
-  std::copy(in.begin(), in.end(), clip_in->begin() + track.first);
-  std::copy(out.begin(), out.end(), clip_out->begin() + track.first);
+  if (track->constant) {
+    const T value = (*values)[track->value_index(0)];
+    track->values_first = static_cast<uint32_t>(values->size());
+    track->constant = 0;
+    values->insert(values->end(), track->count, value);
+  }
+  clip_in->resize(values->size(), T{});
+  clip_out->resize(values->size(), T{});
+  std::copy(in.begin(), in.end(), clip_in->begin() + track->values_first);
+  std::copy(out.begin(), out.end(), clip_out->begin() + track->values_first);
 }
 
 // True when the file's text names a STEP or CUBICSPLINE sampler: the quoted JSON strings
@@ -95,13 +103,13 @@ void restore_gltf_interpolation(const std::string& path, const std::vector<uint8
       }
       ++cubics;
       if (m.path == 't') {
-        put_tangents(track, m.in_tangents, m.out_tangents, clip.translation_values.size(),
-                     &clip.translation_in_tangents, &clip.translation_out_tangents);
+        put_tangents(&track, m.in_tangents, m.out_tangents, &clip.translation_values, &clip.translation_in_tangents,
+                     &clip.translation_out_tangents);
       } else if (m.path == 'r') {
-        put_tangents(track, m.rotation_in_tangents, m.rotation_out_tangents, clip.rotation_values.size(),
+        put_tangents(&track, m.rotation_in_tangents, m.rotation_out_tangents, &clip.rotation_values,
                      &clip.rotation_in_tangents, &clip.rotation_out_tangents);
       } else {
-        put_tangents(track, m.in_tangents, m.out_tangents, clip.scale_values.size(), &clip.scale_in_tangents,
+        put_tangents(&track, m.in_tangents, m.out_tangents, &clip.scale_values, &clip.scale_in_tangents,
                      &clip.scale_out_tangents);
       }
     }

@@ -70,6 +70,8 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       if (!problem.empty()) {
         result = LoadResult{};
         result.error = "inconsistent data after restoring glTF interpolation: " + problem;
+      } else {
+        for (rig::Clip& clip : result.rig->clips) rig::share_keys(&clip);  // tracks restored as cubic
       }
     }
   } catch (const std::bad_alloc&) {

@@ -30,6 +30,7 @@ LoadResult convert_scene(const aiScene& scene, const std::string& source, const 
       result.error = "inconsistent data after conversion: " + problem;
       return result;
     }
+    for (rig::Clip& clip : ctx.rig.clips) rig::share_keys(&clip);
     rig::check_rig(ctx.rig, &ctx.rig.warnings);
     result.rig = std::move(ctx.rig);
   } catch (const std::bad_alloc&) {

@@ -70,15 +70,15 @@ void add_tube(Mesh* mesh, WeightsBuilder* weights, const glm::vec3& p0, const gl
 // Keys one rotation track of `clip` for `joint` from angle_of(t) about `axis`, over `duration_s`.
 template <class AngleFn>
 void key_rotation(Clip* clip, int joint, const glm::vec3& axis, float duration_s, AngleFn angle_of) {
-  Track& tr = clip->joints[joint].rotation;
-  tr.first = static_cast<uint32_t>(clip->rotation_times_s.size());
   const int n = static_cast<int>(std::lround(duration_s * kKeyRate));
+  std::vector<float> times;
+  std::vector<glm::quat> values;
   for (int k = 0; k <= n; ++k) {
     const float t = static_cast<float>(k) / kKeyRate;
-    clip->rotation_times_s.push_back(t);
-    clip->rotation_values.push_back(glm::angleAxis(angle_of(t), axis));
+    times.push_back(t);
+    values.push_back(glm::angleAxis(angle_of(t), axis));
   }
-  tr.count = static_cast<uint32_t>(n + 1);
+  clip->joints[joint].rotation = clip->append_track(times.data(), values.data(), static_cast<uint32_t>(n + 1));
 }
 
 Clip make_clip(const std::string& name, float duration_s, int joints) {
@@ -128,6 +128,7 @@ void make_arm(Rig* r) {
   key_rotation(&c, 2, glm::vec3(0, 0, 1), 2.0f, [&](float t) { return 0.6f * std::sin(pi * t); });
   key_rotation(&c, 3, glm::vec3(1, 0, 0), 2.0f, [&](float t) { return 1.2f * std::sin(pi * t); });
   key_rotation(&c, 4, glm::vec3(0, 1, 0), 2.0f, [&](float t) { return 0.5f * std::sin(2.0f * pi * t); });
+  share_keys(&c);
   r->clips.push_back(std::move(c));
 }
 
@@ -196,6 +197,7 @@ void make_mannequin(Rig* r) {
     key_rotation(&c, fore[side], x_axis, 1.0f, [=](float t) { return -0.3f - 0.15f * std::sin(two_pi * t + phase); });
   }
   key_rotation(&c, spine, glm::vec3(0, 1, 0), 1.0f, [=](float t) { return 0.12f * std::sin(two_pi * t); });
+  share_keys(&c);
   r->clips.push_back(std::move(c));
 }
 
@@ -225,6 +227,7 @@ void make_tentacle(Rig* r) {
   const float pi = glm::pi<float>();
   for (int j = 1; j < kJoints; ++j)
     key_rotation(&c, j, glm::vec3(0, 0, 1), 2.0f, [=](float t) { return 0.018f * std::sin(pi * t * 0.5f); });
+  share_keys(&c);
   r->clips.push_back(std::move(c));
 }
 

@@ -34,12 +34,11 @@ void KeyTimelines::reset(const Clip& clip) {
   std::unordered_map<uint64_t, std::vector<int32_t>> by_hash;
   for (int c = 0; c < kChannelCount; ++c) {
     const Channel channel = static_cast<Channel>(c);
-    const std::vector<float>& all = clip.times_s(channel);
     track_timeline[c].assign(clip.joints.size(), -1);
     for (size_t j = 0; j < clip.joints.size(); ++j) {
       const Track& track = clip.joints[j].track(channel);
       if (track.count < 2) continue;
-      const float* times = all.data() + track.first;
+      const float* times = clip.times_s(track);
       std::vector<int32_t>& same_hash = by_hash[hash_times(times, track.count)];
       int32_t id = -1;
       for (int32_t candidate : same_hash) {

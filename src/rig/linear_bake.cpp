@@ -20,12 +20,6 @@ const Track& track_of(const JointChannels& c, Part p) {
   return p == Part::kTranslation ? c.translation : p == Part::kRotation ? c.rotation : c.scale;
 }
 
-const std::vector<float>& times_of(const Clip& clip, Part p) {
-  return p == Part::kTranslation ? clip.translation_times_s
-         : p == Part::kRotation  ? clip.rotation_times_s
-                                 : clip.scale_times_s;
-}
-
 // A time a sliver (kStepSliver of `interval`, at least a few float steps) before or after `t`
 // (direction -1 or +1), where a linear key can hold the value on that side of a jump at t.
 float beside(float t, float interval, float direction) {
@@ -84,7 +78,7 @@ struct Baker {
     const Track& track = track_of(channels, p);
     std::vector<float> out;
     if (track.count == 0) return out;
-    const float* t = times_of(clip, p).data() + track.first;
+    const float* t = clip.times_s(track);
     const uint32_t n = track.count;
     out.assign(t, t + n);
     if (track.interpolation == Interpolation::kStep) {
@@ -149,19 +143,20 @@ void sort_unique(std::vector<float>* v) {
 // Appends a linear track of `p` for `joint` keyed at `times` (sorted) with the original's values.
 void append(const Clip& in, const Skeleton& skeleton, int joint, Part p, const std::vector<float>& times, Clip* out,
             Track* track) {
-  std::vector<float>& out_times = p == Part::kTranslation ? out->translation_times_s
-                                  : p == Part::kRotation  ? out->rotation_times_s
-                                                          : out->scale_times_s;
-  track->first = static_cast<uint32_t>(out_times.size());
-  track->count = static_cast<uint32_t>(times.size());
-  track->interpolation = Interpolation::kLinear;
+  std::vector<glm::vec3> vectors;
+  std::vector<glm::quat> rotations;
   for (float t : times) {
     const glm::vec4 v = sampled(in, skeleton, joint, p, t);
-    out_times.push_back(t);
-    if (p == Part::kTranslation) out->translation_values.emplace_back(v.x, v.y, v.z);
-    if (p == Part::kRotation) out->rotation_values.emplace_back(v.w, v.x, v.y, v.z);
-    if (p == Part::kScale) out->scale_values.emplace_back(v.x, v.y, v.z);
+    if (p == Part::kRotation) {
+      rotations.emplace_back(v.w, v.x, v.y, v.z);
+    } else {
+      vectors.emplace_back(v.x, v.y, v.z);
+    }
   }
+  const uint32_t n = static_cast<uint32_t>(times.size());
+  *track = p == Part::kRotation ? out->append_track(times.data(), rotations.data(), n)
+                                : out->append_track(p == Part::kTranslation ? Channel::kTranslation : Channel::kScale,
+                                                    times.data(), vectors.data(), n);
 }
 
 }  // namespace
@@ -228,6 +223,7 @@ Clip bake_linear_clip(const Clip& clip, const Skeleton& skeleton, const LinearBa
       append(clip, skeleton, j, parts[p], at(j, p), &out, tracks[p]);
     }
   }
+  share_keys(&out);
   return out;
 }
 

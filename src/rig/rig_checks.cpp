@@ -127,13 +127,14 @@ void check_clip(const Clip& c, const Skeleton& s, Diagnostics* out) {
   auto note = [](size_t* count, int* first, int joint) {
     if ((*count)++ == 0) *first = joint;
   };
-  auto times_of = [&](const Track& t, const std::vector<float>& times, int joint) {
+  auto times_of = [&](const Track& t, int joint) {
+    const float* times = c.times_s(t);
     if (t.count == 1) note(&single, &first_single, joint);
     bool dup = false, neg = false;
     for (uint32_t k = 0; k < t.count; ++k) {
-      const float time = times[t.first + k];
+      const float time = times[k];
       if (time < 0.0f) neg = true;
-      if (k > 0 && time == times[t.first + k - 1]) dup = true;
+      if (k > 0 && time == times[k - 1]) dup = true;
     }
     if (dup) note(&duplicate, &first_duplicate, joint);
     if (neg) note(&negative, &first_negative, joint);
@@ -141,11 +142,11 @@ void check_clip(const Clip& c, const Skeleton& s, Diagnostics* out) {
   const int n = std::min(static_cast<int>(c.joints.size()), s.joint_count());
   for (int j = 0; j < n; ++j) {
     const JointChannels& ch = c.joints[static_cast<size_t>(j)];
-    times_of(ch.translation, c.translation_times_s, j);
-    times_of(ch.rotation, c.rotation_times_s, j);
-    times_of(ch.scale, c.scale_times_s, j);
+    times_of(ch.translation, j);
+    times_of(ch.rotation, j);
+    times_of(ch.scale, j);
     for (uint32_t k = 0; k < ch.scale.count; ++k) {
-      const glm::vec3& v = c.scale_values[ch.scale.first + k];
+      const glm::vec3& v = c.scale_values[ch.scale.value_index(k)];
       if (std::fabs(v.x) < 1e-12f || std::fabs(v.y) < 1e-12f || std::fabs(v.z) < 1e-12f) {
         note(&zero_scale, &first_zero, j);
         break;

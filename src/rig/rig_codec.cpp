@@ -8,7 +8,7 @@ namespace rig {
 
 namespace {
 
-constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '3'};
+constexpr char kMagic[8] = {'r', 'i', 'g', 's', 'c', 'o', 'p', '4'};
 
 template <class T>
 constexpr bool kRaw = std::is_trivially_copyable<T>::value && !std::is_same<T, bool>::value;
@@ -143,11 +143,9 @@ void visit_element(IO& io, C& c, std::enable_if_t<std::is_same<std::decay_t<C>, 
   io.field(c.ticks_per_second);
   io.field(c.duration_s);
   io.field(c.joints);
-  io.field(c.translation_times_s);
+  io.field(c.key_times_s);
   io.field(c.translation_values);
-  io.field(c.rotation_times_s);
   io.field(c.rotation_values);
-  io.field(c.scale_times_s);
   io.field(c.scale_values);
   io.field(c.translation_in_tangents);
   io.field(c.translation_out_tangents);

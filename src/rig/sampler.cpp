@@ -134,9 +134,9 @@ T hermite(const T& p0, const T& m0, const T& p1, const T& m1, float s) {
 
 template <class T>
 struct Keys {
-  const float* times;
-  const T* values;
-  const T* in_tangents;  // null unless cubic spline
+  const float* all_times;  // Clip::key_times_s
+  const T* all_values;     // the channel's value array
+  const T* in_tangents;    // null unless cubic spline
   const T* out_tangents;
 };
 
@@ -152,17 +152,19 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
     }
     return rest;
   }
-  const float* times = keys.times + track.first;
-  const T* values = keys.values + track.first;
+  const float* times = keys.all_times + track.times_first;
+  // Key k's value; a constant track keeps one value for all of its keys.
+  const T* const all = keys.all_values;
+  auto values = [&track, all](uint32_t k) -> const T& { return all[track.value_index(k)]; };
   if (n == 1) {
     if (probe) {
       probe->method = SampleMethod::kSingleKey;
       probe->key_before = probe->key_after = 0;
       probe->time_before_s = probe->time_after_s = times[0];
-      probe->value_before = probe->value_after = probe->result = as_vec4(values[0]);
+      probe->value_before = probe->value_after = probe->result = as_vec4(values(0));
       probe->sample_time_s = t;
     }
-    return values[0];
+    return values(0);
   }
   const float first = times[0], last = times[n - 1];
   const float span = last - first;
@@ -195,30 +197,30 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
   bool negated = false;
   SampleMethod method;
   if (hold == SampleMethod::kHoldFirst) {
-    value = values[0];
+    value = values(0);
     factor = 0.0f;
     method = hold;
   } else if (hold == SampleMethod::kHoldLast) {
-    value = values[n - 1];
+    value = values(n - 1);
     factor = 1.0f;
     method = hold;
   } else if (extrapolate) {
     factor = raw;
-    value = blend(values[k], values[k + 1], factor, &negated);
+    value = blend(values(k), values(k + 1), factor, &negated);
     method = SampleMethod::kExtrapolate;
   } else if (track.interpolation == Interpolation::kStep) {
     factor = raw >= 1.0f ? 1.0f : 0.0f;
-    value = factor >= 1.0f ? values[k + 1] : values[k];
+    value = factor >= 1.0f ? values(k + 1) : values(k);
     method = SampleMethod::kStep;
   } else if (track.interpolation == Interpolation::kCubicSpline && keys.in_tangents && keys.out_tangents) {
     factor = std::clamp(raw, 0.0f, 1.0f);
-    const T m0 = keys.out_tangents[track.first + k] * dt;
-    const T m1 = keys.in_tangents[track.first + k + 1] * dt;
-    value = finish(hermite(values[k], m0, values[k + 1], m1, factor));
+    const T m0 = keys.out_tangents[track.value_index(k)] * dt;
+    const T m1 = keys.in_tangents[track.value_index(k + 1)] * dt;
+    value = finish(hermite(values(k), m0, values(k + 1), m1, factor));
     method = SampleMethod::kCubicSpline;
   } else {
     factor = std::clamp(raw, 0.0f, 1.0f);
-    value = blend(values[k], values[k + 1], factor, &negated);  // slerp results are already unit
+    value = blend(values(k), values(k + 1), factor, &negated);  // slerp results are already unit
     method = blend_method(value);
   }
   if (probe) {
@@ -228,8 +230,8 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
     probe->time_before_s = t0;
     probe->time_after_s = t1;
     probe->sample_time_s = t;
-    probe->value_before = as_vec4(values[k]);
-    probe->value_after = as_vec4(values[k + 1]);
+    probe->value_before = as_vec4(values(k));
+    probe->value_after = as_vec4(values(k + 1));
     probe->factor_raw = raw;
     probe->factor = factor;
     probe->negated = negated;
@@ -240,7 +242,7 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
 
 template <class T>
 Keys<T> keys_of(const std::vector<float>& times, const std::vector<T>& values, const std::vector<T>& in,
-                const std::vector<T>& out) {
+                const std::vector<T>& out) {  // times: Clip::key_times_s
   const bool tangents = !in.empty() && in.size() == values.size() && out.size() == values.size();
   return {times.data(), values.data(), tangents ? in.data() : nullptr, tangents ? out.data() : nullptr};
 }
@@ -250,16 +252,16 @@ Transform sample_joint(const Clip& clip, const Skeleton& skeleton, int j, float 
   const JointChannels& ch = clip.joints[j];
   const Transform& rest = skeleton.rest_trs[j];
   Transform out;
-  out.translation = sample_track(ch.translation,
-                                 keys_of(clip.translation_times_s, clip.translation_values,
-                                         clip.translation_in_tangents, clip.translation_out_tangents),
-                                 ch.pre, ch.post, rest.translation, t, ct, probe ? &probe->translation : nullptr);
+  out.translation = sample_track(
+      ch.translation,
+      keys_of(clip.key_times_s, clip.translation_values, clip.translation_in_tangents, clip.translation_out_tangents),
+      ch.pre, ch.post, rest.translation, t, ct, probe ? &probe->translation : nullptr);
   out.rotation = sample_track(
       ch.rotation,
-      keys_of(clip.rotation_times_s, clip.rotation_values, clip.rotation_in_tangents, clip.rotation_out_tangents),
-      ch.pre, ch.post, rest.rotation, t, cr, probe ? &probe->rotation : nullptr);
+      keys_of(clip.key_times_s, clip.rotation_values, clip.rotation_in_tangents, clip.rotation_out_tangents), ch.pre,
+      ch.post, rest.rotation, t, cr, probe ? &probe->rotation : nullptr);
   out.scale = sample_track(
-      ch.scale, keys_of(clip.scale_times_s, clip.scale_values, clip.scale_in_tangents, clip.scale_out_tangents), ch.pre,
+      ch.scale, keys_of(clip.key_times_s, clip.scale_values, clip.scale_in_tangents, clip.scale_out_tangents), ch.pre,
       ch.post, rest.scale, t, cs, probe ? &probe->scale : nullptr);
   return out;
 }

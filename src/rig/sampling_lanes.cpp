@@ -79,10 +79,13 @@ inline Segment segment_of(const KeyTimeline& tl, int32_t k, float u, Extrapolati
   return {lo, hi, 0.0f, kInf, n - 1, n - 1};
 }
 
-// Caches `seg` of the track whose keys are `v` in one lane.
+// Caches `seg` of the track whose first value is `v` in one lane; key k's value is v[k * step]
+// (step 0 for a constant track, Track::value_index).
 template <int N, class V>
-void refill(const V* v, const Segment& seg, int channel, int lane, LaneGroup* g, float (*a)[4], float (*b)[4]) {
-  set_segment<N>(channel, lane, seg.lo, seg.hi, seg.t0, seg.dt, v[seg.ka], v[seg.kb], g, a, b);
+void refill(const V* v, uint32_t step, const Segment& seg, int channel, int lane, LaneGroup* g, float (*a)[4],
+            float (*b)[4]) {
+  set_segment<N>(channel, lane, seg.lo, seg.hi, seg.t0, seg.dt, v[static_cast<uint32_t>(seg.ka) * step],
+                 v[static_cast<uint32_t>(seg.kb) * step], g, a, b);
 }
 
 // Caches `seg` in the lanes of LaneGroup::shared_lanes, whose tracks share its timeline and
@@ -108,7 +111,8 @@ void refill_shared(const V* values, const Segment& seg, int channel, LaneGroup* 
   for (int l = 0; l < 4; ++l) {
     if (!((g->shared_lanes[channel] >> l) & 1u)) continue;
     const V* v = values + g->value_first[channel][l];
-    const float *pa = &v[seg.ka].x, *pb = &v[seg.kb].x;
+    const uint32_t step = g->value_step[channel][l];
+    const float *pa = &v[static_cast<uint32_t>(seg.ka) * step].x, *pb = &v[static_cast<uint32_t>(seg.kb) * step].x;
     for (int i = 0; i < N; ++i) a[i][l] = pa[i], b[i][l] = pb[i];
   }
 }
@@ -285,6 +289,7 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
           fresh.dt[c][l] = kInf;
           fresh.timeline[c][l] = -1;
           fresh.value_first[c][l] = 0;
+          fresh.value_step[c][l] = 1;
         }
       lane = 0;
     }
@@ -293,7 +298,8 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
     for (int c = 0; c < 3; ++c) {
       const Track& track = ch.track(static_cast<Channel>(c));
       g.timeline[c][lane] = timelines.track_timeline[c][static_cast<size_t>(j)];
-      g.value_first[c][lane] = track.first;
+      g.value_first[c][lane] = track.values_first;
+      g.value_step[c][lane] = track.constant ? 0u : 1u;
       if (track.interpolation == Interpolation::kStep) g.step_lanes[c] |= 1u << lane;
     }
     g.pre[lane] = ch.pre;
@@ -301,13 +307,14 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
     if (ch.pre == Extrapolation::kRepeat || ch.post == Extrapolation::kRepeat) g.repeat_lanes |= 1u << lane;
     // Channels without keys to blend hold their one value (or the rest component) for good.
     if (ch.translation.count <= 1)
-      hold<3>(ch.translation.count ? clip.translation_values[ch.translation.first] : rest[j].translation, 0, lane, &g,
-              g.translation_a, g.translation_b);
+      hold<3>(ch.translation.count ? clip.translation_values[ch.translation.value_index(0)] : rest[j].translation, 0,
+              lane, &g, g.translation_a, g.translation_b);
     if (ch.rotation.count <= 1)
-      hold<4>(ch.rotation.count ? clip.rotation_values[ch.rotation.first] : rest[j].rotation, 1, lane, &g, g.rotation_a,
-              g.rotation_b);
+      hold<4>(ch.rotation.count ? clip.rotation_values[ch.rotation.value_index(0)] : rest[j].rotation, 1, lane, &g,
+              g.rotation_a, g.rotation_b);
     if (ch.scale.count <= 1)
-      hold<3>(ch.scale.count ? clip.scale_values[ch.scale.first] : rest[j].scale, 2, lane, &g, g.scale_a, g.scale_b);
+      hold<3>(ch.scale.count ? clip.scale_values[ch.scale.value_index(0)] : rest[j].scale, 2, lane, &g, g.scale_a,
+              g.scale_b);
     ++lane;
   }
   // A channel whose keyed lanes have one timeline, one interpolation and the same extrapolation
@@ -388,13 +395,13 @@ void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneG
       const KeyTimeline& tl = timelines->timelines[static_cast<size_t>(id)];
       const Segment seg =
           segment_of(tl, timelines->locate(id, u), u, g->pre[l], g->post[l], ((g->step_lanes[c] >> l) & 1u) != 0);
-      const uint32_t first = g->value_first[c][l];
+      const uint32_t first = g->value_first[c][l], step = g->value_step[c][l];
       if (c == 0) {
-        refill<3>(clip.translation_values.data() + first, seg, 0, l, g, g->translation_a, g->translation_b);
+        refill<3>(clip.translation_values.data() + first, step, seg, 0, l, g, g->translation_a, g->translation_b);
       } else if (c == 1) {
-        refill<4>(clip.rotation_values.data() + first, seg, 1, l, g, g->rotation_a, g->rotation_b);
+        refill<4>(clip.rotation_values.data() + first, step, seg, 1, l, g, g->rotation_a, g->rotation_b);
       } else {
-        refill<3>(clip.scale_values.data() + first, seg, 2, l, g, g->scale_a, g->scale_b);
+        refill<3>(clip.scale_values.data() + first, step, seg, 2, l, g, g->scale_a, g->scale_b);
       }
     }
   }

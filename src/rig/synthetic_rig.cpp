@@ -115,20 +115,22 @@ Rig make_synthetic_rig(const SyntheticRigSpec& spec) {
     }
     const uint32_t count = static_cast<uint32_t>(k1 - k0 + 1);
     JointChannels& jc = c.joints[static_cast<size_t>(j)];
-    jc.translation = {static_cast<uint32_t>(c.translation_times_s.size()), count, Interpolation::kLinear};
-    jc.rotation = {static_cast<uint32_t>(c.rotation_times_s.size()), count, Interpolation::kLinear};
-    jc.scale = {static_cast<uint32_t>(c.scale_times_s.size()), count, Interpolation::kLinear};
+    std::vector<float> times;
+    std::vector<glm::vec3> translations, scales;
+    std::vector<glm::quat> rotations;
     for (int k = k0; k <= k1; ++k) {
       const float t = static_cast<float>(k) / spec.key_rate;
       const float wave = std::sin(glm::two_pi<float>() * t / spec.clip_s + phase);
-      c.translation_times_s.push_back(t);
-      c.translation_values.push_back(s.rest_trs[j].translation * (1.0f + 0.05f * wave));
-      c.rotation_times_s.push_back(t);
-      c.rotation_values.push_back(glm::angleAxis(amplitude * wave, axis));
-      c.scale_times_s.push_back(t);
-      c.scale_values.push_back(glm::vec3(1.0f + 0.02f * wave));
+      times.push_back(t);
+      translations.push_back(s.rest_trs[j].translation * (1.0f + 0.05f * wave));
+      rotations.push_back(glm::angleAxis(amplitude * wave, axis));
+      scales.push_back(glm::vec3(1.0f + 0.02f * wave));
     }
+    jc.translation = c.append_track(Channel::kTranslation, times.data(), translations.data(), count);
+    jc.rotation = c.append_track(times.data(), rotations.data(), count);
+    jc.scale = c.append_track(Channel::kScale, times.data(), scales.data(), count);
   }
+  share_keys(&c);
   r.clips.push_back(std::move(c));
   return r;
 }

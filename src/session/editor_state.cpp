@@ -262,12 +262,8 @@ void selected_key_times(const EditorState& s, std::vector<float>* out) {
   const int joint = s.selected_joint();
   if (!c || joint < 0) return;
   const rig::JointChannels& j = c->joints[static_cast<size_t>(joint)];
-  auto add = [&](const rig::Track& t, const std::vector<float>& times) {
-    for (uint32_t k = 0; k < t.count; ++k) out->push_back(times[t.first + k]);
-  };
-  add(j.translation, c->translation_times_s);
-  add(j.rotation, c->rotation_times_s);
-  add(j.scale, c->scale_times_s);
+  for (const rig::Track* t : {&j.translation, &j.rotation, &j.scale})
+    out->insert(out->end(), c->times_s(*t), c->times_s(*t) + t->count);
   std::sort(out->begin(), out->end());
   out->erase(std::unique(out->begin(), out->end()), out->end());
 }
@@ -278,7 +274,7 @@ KeyTimes channel_key_times(const EditorState& s, rig::Channel channel) {
   if (!c || joint < 0 || joint >= static_cast<int>(c->joints.size())) return {};
   const rig::Track& t = c->joints[static_cast<size_t>(joint)].track(channel);
   if (t.count == 0) return {};
-  return {c->times_s(channel).data() + t.first, static_cast<int>(t.count)};
+  return {c->times_s(t), static_cast<int>(t.count)};
 }
 
 void jump_to_channel_key(EditorState* s, rig::Channel channel, int key) {

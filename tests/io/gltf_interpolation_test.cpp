@@ -74,8 +74,8 @@ TEST(GltfInterpolation, SamplingFollowsStepAndCubicSpline) {
       const int j = rig::find_joint(l.rig.skeleton, m.node_name);
       const rig::Track& t = track_of(clip, j, 't');
       ASSERT_GE(t.count, 2u);
-      const float t0 = clip.translation_times_s[t.first], t1 = clip.translation_times_s[t.first + 1];
-      const glm::vec3 p0 = clip.translation_values[t.first], p1 = clip.translation_values[t.first + 1];
+      const float t0 = clip.times_s(t)[0], t1 = clip.times_s(t)[1];
+      const glm::vec3 p0 = clip.translation_values[t.value_index(0)], p1 = clip.translation_values[t.value_index(1)];
       const float at = t0 + 0.25f * (t1 - t0);
       const rig::ChannelProbe probe = rig::probe_joint(clip, l.rig.skeleton, j, at).translation;
       if (m.interpolation == rig::Interpolation::kStep) {

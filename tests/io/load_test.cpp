@@ -160,9 +160,9 @@ TEST_F(ConstructedScene, ConvertsAndWarns) {
   EXPECT_NEAR(c.duration_s, 2.0f, 1e-6f);
   const rig::Track& t = c.joints[2].translation;
   ASSERT_EQ(t.count, 2u);
-  EXPECT_EQ(c.translation_times_s[t.first], 0.0f);  // sorted
-  EXPECT_NEAR(c.translation_times_s[t.first + 1], 2.0f, 1e-6f);
-  EXPECT_EQ(c.translation_values[t.first].x, 1.0f);
+  EXPECT_EQ(c.times_s(t)[0], 0.0f);  // sorted
+  EXPECT_NEAR(c.times_s(t)[1], 2.0f, 1e-6f);
+  EXPECT_EQ(c.translation_values[t.value_index(0)].x, 1.0f);
 }
 
 // An export that had to make "hand" unique as "arm_1" (io::export_names) and kept its own name as

@@ -546,7 +546,7 @@ TEST(EditorJoint, ThePanelFitsItsColumnAndAClickOnAKeyMarkerGoesToThatKey) {
   // A key a third of the way in: neither the first nor one the playing time reaches by itself.
   const rig::Track& track = clip.joints[static_cast<size_t>(joint)].rotation;
   const int key = static_cast<int>(track.count / 3);
-  const float key_time_s = clip.rotation_times_s[track.first + static_cast<uint32_t>(key)];
+  const float key_time_s = clip.times_s(track)[key];
   const float x0 = plot["time_axis"][0].get<float>(), x1 = plot["time_axis"][1].get<float>();
   const float x = x0 + (x1 - x0) * key_time_s / clip.duration_s;
   const std::string marker = std::to_string(x) + " " + std::to_string(plot["marker_y"].get<float>());

@@ -41,7 +41,8 @@ TEST(ClipValidate, RejectsBadInput) {
   EXPECT_NE(rig::validate(nan_time, 1), "");
 
   rig::Clip outside = fixture::empty_clip(1, 1.0f);
-  outside.joints[0].translation = {5, 2, rig::Interpolation::kLinear};
+  outside.joints[0].translation.values_first = 5;
+  outside.joints[0].translation.count = 2;
   EXPECT_NE(rig::validate(outside, 1), "");
 
   rig::Clip no_tangents = fixture::empty_clip(1, 1.0f);
@@ -66,12 +67,11 @@ TEST(ClipChannels, AChannelNamesItsTrackAndKeyTimes) {
   EXPECT_EQ(&j.track(rig::Channel::kTranslation), &j.translation);
   EXPECT_EQ(&j.track(rig::Channel::kRotation), &j.rotation);
   EXPECT_EQ(&j.track(rig::Channel::kScale), &j.scale);
-  EXPECT_EQ(&c.times_s(rig::Channel::kRotation), &c.rotation_times_s);
   const rig::Track& r = j.track(rig::Channel::kRotation);
   ASSERT_EQ(r.count, 3u);
-  const float* t = c.times_s(rig::Channel::kRotation).data() + r.first;
+  const float* t = c.times_s(r);
   EXPECT_EQ(std::vector<float>(t, t + r.count), (std::vector<float>{0.5f, 1.0f, 1.5f}));
-  EXPECT_EQ(c.times_s(rig::Channel::kTranslation)[j.track(rig::Channel::kTranslation).first], 0.25f);
+  EXPECT_EQ(c.times_s(j.track(rig::Channel::kTranslation))[0], 0.25f);
   EXPECT_EQ(j.track(rig::Channel::kScale).count, 0u);
   EXPECT_STREQ(rig::to_string(rig::Channel::kTranslation), "translation");
   EXPECT_STREQ(rig::to_string(rig::Channel::kRotation), "rotation");

@@ -51,7 +51,9 @@ TEST(LinearBake, LinearTracksKeepTheirKeys) {
   const rig::Clip b = rig::bake_linear_clip(c, s, {});
   expect_linear(b);
   ASSERT_EQ(b.joints[1].translation.count, 3u);
-  EXPECT_EQ(b.translation_times_s, c.translation_times_s);
+  const rig::Track& bt = b.joints[1].translation;
+  EXPECT_EQ(std::vector<float>(b.times_s(bt), b.times_s(bt) + bt.count),
+            std::vector<float>(c.times_s(c.joints[1].translation), c.times_s(c.joints[1].translation) + 3));
   EXPECT_EQ(b.joints[0].animated(), false);
   EXPECT_EQ(b.name, c.name);
   EXPECT_EQ(b.duration_s, c.duration_s);
@@ -101,8 +103,8 @@ TEST(LinearBake, SharedTimesKeyEveryTrackTogether) {
     ASSERT_EQ(jc.translation.count, jc.rotation.count) << j;
     ASSERT_EQ(jc.translation.count, jc.scale.count) << j;
     for (uint32_t k = 0; k < jc.translation.count; ++k) {
-      EXPECT_EQ(b.translation_times_s[jc.translation.first + k], b.rotation_times_s[jc.rotation.first + k]);
-      EXPECT_EQ(b.translation_times_s[jc.translation.first + k], b.scale_times_s[jc.scale.first + k]);
+      EXPECT_EQ(b.times_s(jc.translation)[k], b.times_s(jc.rotation)[k]);
+      EXPECT_EQ(b.times_s(jc.translation)[k], b.times_s(jc.scale)[k]);
     }
   }
   EXPECT_EQ(b.joints[1].translation.count, 4u);  // 0, 0.3, 0.6, 1
@@ -130,7 +132,7 @@ TEST(LinearBake, TheDurationGetsAKeyWhenNoneReachesIt) {
   for (bool shared : {false, true}) {
     const rig::Clip b = rig::bake_linear_clip(c, s, {shared, 1});
     float latest = 0.0f;
-    for (float t : b.translation_times_s) latest = std::max(latest, t);
+    for (float t : b.key_times_s) latest = std::max(latest, t);
     EXPECT_EQ(latest, 3.0f) << shared;
     expect_same_play(c, b, s, 1e-6f);
   }

@@ -44,7 +44,7 @@ void expect_same(const rig::Rig& a, const rig::Rig& b) {
     EXPECT_EQ(a.clips[i].duration_s, b.clips[i].duration_s);
     EXPECT_EQ(a.clips[i].ticks_per_second_raw, b.clips[i].ticks_per_second_raw);
     EXPECT_EQ(a.clips[i].rotation_values, b.clips[i].rotation_values);
-    EXPECT_EQ(a.clips[i].translation_times_s, b.clips[i].translation_times_s);
+    EXPECT_EQ(a.clips[i].key_times_s, b.clips[i].key_times_s);
     EXPECT_EQ(a.clips[i].joints.size(), b.clips[i].joints.size());
   }
   ASSERT_EQ(a.warnings.size(), b.warnings.size());

@@ -99,7 +99,8 @@ TEST_F(LinearTrack, FactorAtAndBetweenKeys) {
 }
 
 TEST_F(LinearTrack, DefaultAndConstantExtrapolationHoldTheEndKeys) {
-  clip.translation_times_s = {0.5f, 1.0f, 3.0f};  // first key later than the clip start
+  const float later[] = {0.5f, 1.0f, 3.0f};  // first key later than the clip start
+  std::copy(later, later + 3, clip.key_times_s.begin() + clip.joints[0].translation.time_index(0));
   for (rig::Extrapolation mode : {rig::Extrapolation::kDefault, rig::Extrapolation::kConstant}) {
     clip.joints[0].pre = clip.joints[0].post = mode;
     const rig::JointProbe before = rig::probe_joint(clip, skeleton, 0, 0.2f);

@@ -44,11 +44,10 @@ void play_and_scrub(const rig::Clip& clip, const rig::Skeleton& s, float tol, co
   cursor.reset(clip, s);
   const float d = clip.duration_s;
   for (float t = 0.0f; t <= d + 0.1f; t += 1.0f / 60.0f) expect_matches_general(clip, s, &cursor, t, tol, what);
-  for (const std::vector<float>* times : {&clip.translation_times_s, &clip.rotation_times_s, &clip.scale_times_s})
-    for (float t : *times) {
-      expect_matches_general(clip, s, &cursor, t, tol, what + " at a key");
-      expect_matches_general(clip, s, &cursor, std::nextafter(t, 1e9f), tol, what + " after a key");
-    }
+  for (float t : clip.key_times_s) {
+    expect_matches_general(clip, s, &cursor, t, tol, what + " at a key");
+    expect_matches_general(clip, s, &cursor, std::nextafter(t, 1e9f), tol, what + " after a key");
+  }
   uint32_t state = 12345;
   for (int i = 0; i < 200; ++i) {
     state = state * 1664525u + 1013904223u;

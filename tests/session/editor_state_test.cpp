@@ -338,9 +338,10 @@ TEST(EditorState, TheRotationCurveIsContinuousAcrossHalfATurn) {
   rig::Clip& clip = arm.rig->clips[0];
   const rig::Track& track = clip.joints[1].rotation;
   ASSERT_GT(track.count, 1u);
+  ASSERT_FALSE(track.constant);  // one value per key to change
   for (uint32_t k = 0; k < track.count; ++k) {
     const float degrees = 170.0f + 20.0f * static_cast<float>(k) / static_cast<float>(track.count - 1);
-    clip.rotation_values[track.first + k] = glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1));
+    clip.rotation_values[track.value_index(k)] = glm::angleAxis(glm::radians(degrees), glm::vec3(0, 0, 1));
   }
   session::EditorState s;
   session::apply_load_result(&s, std::move(arm), "demo:arm");

@@ -6,7 +6,9 @@
 //
 // Tracks whose key times are equal bit for bit (importers key every channel of a joint, and
 // often every joint, at the same times) share one timeline: it is indexed once, and a frame
-// looks each timeline up once whatever number of channels use it.
+// looks each timeline up once whatever number of channels use it. In a clip that went through
+// rig::share_keys such tracks already share one range of Clip::key_times_s, which the timeline
+// points into; the comparison here also serves clips that did not.
 
 #include <cstdint>
 #include <vector>

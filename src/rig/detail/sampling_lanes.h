@@ -38,7 +38,8 @@ struct LaneGroup {
   // What a refill needs of each lane's tracks, copied from the clip so that a refill reads only
   // the group and the keys.
   int32_t timeline[3][4];               // KeyTimelines index per channel and lane, -1 when held for good
-  uint32_t value_first[3][4];           // the track's first key in the clip's value array
+  uint32_t value_first[3][4];           // the track's first value in the clip's value array
+  uint32_t value_step[3][4];            // 1, or 0 for a constant track: key k is value_first + k * step
   int32_t joint[4] = {-1, -1, -1, -1};  // -1 for the unused lanes of the last group
   Extrapolation pre[4], post[4];        // per lane, the joint's
   unsigned step_lanes[3] = {0, 0, 0};   // per channel, the lanes whose track is a step track
