@@ -348,6 +348,26 @@ void SamplingLanes::reset(const Clip& clip, const Transform* rest) {
   }
 }
 
+void prefetch_lane_group(const Clip& clip, KeyTimelines* timelines, float t, const LaneGroup& g) {
+  if (g.repeat_lanes != 0) return;  // their lookup times differ per lane and track
+  alignas(16) const float tc[4] = {t, t, t, t};
+  for (int c = 0; c < 3; ++c) {
+    const int32_t id = g.shared_timeline[c];
+    if (id < 0 || stale_lanes(g, c, tc, g.shared_lanes[c]) == 0) continue;
+    const uint32_t k = static_cast<uint32_t>(std::max(timelines->locate(id, t), 0));
+    const char* values = c == 0   ? reinterpret_cast<const char*>(clip.translation_values.data())
+                         : c == 1 ? reinterpret_cast<const char*>(clip.rotation_values.data())
+                                  : reinterpret_cast<const char*>(clip.scale_values.data());
+    const size_t size = c == 1 ? sizeof(glm::quat) : sizeof(glm::vec3);
+    for (unsigned lanes = g.shared_lanes[c]; lanes != 0; lanes &= lanes - 1) {
+      const int l = __builtin_ctz(lanes);
+      const char* key = values + (g.value_first[c][l] + k * g.value_step[c][l]) * size;
+      __builtin_prefetch(key);
+      __builtin_prefetch(key + 2 * size - 1);  // the key after, when it starts the next line
+    }
+  }
+}
+
 void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* g, glm::mat4* out) {
   unsigned live = 0;
   for (int l = 0; l < 4; ++l)

@@ -72,4 +72,11 @@ struct SamplingLanes {
 // nothing.
 void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* group, glm::mat4* out);
 
+// Asks the CPU to fetch, ahead of sample_lane_group at time `t` (seconds, finite), the keys that
+// `group`'s stale channels with one shared timeline will read, so that a seek over a clip larger
+// than the caches overlaps those misses with the groups sampled before this one. Changes no
+// result (a hint and the timeline's lookup memo only); skips groups with kRepeat lanes. Allocates
+// nothing.
+void prefetch_lane_group(const Clip& clip, KeyTimelines* timelines, float t, const LaneGroup& group);
+
 }  // namespace rig::detail
