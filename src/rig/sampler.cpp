@@ -278,15 +278,15 @@ void detail::sample_clip(const Clip& clip, const Skeleton& skeleton, float time_
   for (int32_t j : cursor->lanes.other_joints)
     out[j] = to_matrix(sample_joint(clip, skeleton, j, time_s, &cursor->translation[j], &cursor->rotation[j],
                                     &cursor->scale[j], nullptr));
-  // A seek refills every group from keys far apart in a large clip: ask for a later group's keys
-  // while this one is sampled (the distance covers about one memory latency at 1024 joints).
+  // A seek refills every group from keys far apart in a large clip: a group that had to refill
+  // asks for the keys of the group four ahead (about one memory latency of sampling at 1024
+  // joints), and a frame that refills nothing asks for none.
   constexpr size_t kPrefetchGroups = 4;
   std::vector<LaneGroup>& groups = cursor->lanes.groups;
-  for (size_t i = 0; i < groups.size(); ++i) {
-    if (i + kPrefetchGroups < groups.size())
+  for (size_t i = 0; i < groups.size(); ++i)
+    if (sample_lane_group(clip, &cursor->lanes.timelines, time_s, &groups[i], out) &&
+        i + kPrefetchGroups < groups.size())
       prefetch_lane_group(clip, &cursor->lanes.timelines, time_s, groups[i + kPrefetchGroups]);
-    sample_lane_group(clip, &cursor->lanes.timelines, time_s, &groups[i], out);
-  }
 }
 
 JointProbe probe_joint(const Clip& clip, const Skeleton& skeleton, int joint, float time_s) {

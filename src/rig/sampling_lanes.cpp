@@ -368,7 +368,8 @@ void prefetch_lane_group(const Clip& clip, KeyTimelines* timelines, float t, con
   }
 }
 
-void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* g, glm::mat4* out) {
+bool sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* g, glm::mat4* out) {
+  bool refilled = false;
   unsigned live = 0;
   for (int l = 0; l < 4; ++l)
     if (g->joint[l] >= 0) live |= 1u << l;
@@ -391,6 +392,7 @@ void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneG
   for (int c = 0; c < 3; ++c) {
     unsigned stale = stale_lanes(*g, c, tc[c], live);
     if (stale == 0) continue;
+    refilled = true;
     if (g->shared_timeline[c] >= 0 && stale == g->shared_lanes[c]) {
       const int32_t id = g->shared_timeline[c];
       const int l = __builtin_ctz(stale);
@@ -426,6 +428,7 @@ void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneG
     }
   }
   blend_and_store(*g, tc, live, out);
+  return refilled;
 }
 
 }  // namespace rig::detail

@@ -68,9 +68,9 @@ struct SamplingLanes {
 
 // Samples the joints of `group` at clip time `t` (seconds, finite) as the general sampler does,
 // extrapolation included, and writes their T * R * S matrices to out[joint], refilling stale
-// segments from `clip` through `timelines` (the SamplingLanes the group belongs to). Allocates
-// nothing.
-void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* group, glm::mat4* out);
+// segments from `clip` through `timelines` (the SamplingLanes the group belongs to). Returns true
+// when a segment was stale (a seek, or playback crossing a key). Allocates nothing.
+bool sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* group, glm::mat4* out);
 
 // Asks the CPU to fetch, ahead of sample_lane_group at time `t` (seconds, finite), the keys that
 // `group`'s stale channels with one shared timeline will read, so that a seek over a clip larger
