@@ -18,6 +18,9 @@
 #include <assimp/Importer.hpp>
 #include <nlohmann/json.hpp>
 
+#include "io/load.h"
+#include "rig/sampler.h"
+
 namespace {
 
 using io::detail::GltfAnimationModes;
@@ -515,6 +518,34 @@ TEST(GltfSamplersFormats, GlbBinChunkStrideAndOffsets) {
   ASSERT_TRUE(read_gltf_sampler_modes(path, &modes, &error)) << error;
   expect_cubic_file_tangents(modes);
   expect_matches_assimp(path, modes);
+}
+
+// A cubic-spline track whose values are equal at every key but whose tangents are not: Assimp
+// hands over the values only, so rig::share_keys first stores the track as one value; restoring
+// its tangents must give it one value per key back, and it must play the curve.
+TEST(GltfSamplersFormats, CubicTrackOfEqualValuesKeepsItsTangents) {
+  GltfBuilder b;
+  const int mover = b.node({{"name", "mover"}});
+  const int times = b.floats({0.0f, 1.0f}, "SCALAR", 1);
+  const int moves = b.floats({-1, -2, -3, 0, 0, 0, 1, 2, 3, 4, 5, 6, 0, 0, 0, 7, 8, 9}, "VEC3", 3);
+  b.animation("flat", {{mover, "translation", times, moves, "CUBICSPLINE"}});
+  const std::string path = temp_prefix() + "flat_cubic.glb";
+  write_file(path, b.glb());
+  const io::LoadResult r = io::load_rig(path);
+  ASSERT_TRUE(r.ok()) << r.error;
+  const int j = rig::find_joint(r.rig->skeleton, "mover");
+  ASSERT_GE(j, 0);
+  const rig::Clip& c = r.rig->clips.at(0);
+  const rig::Track& t = c.joints[static_cast<size_t>(j)].translation;
+  ASSERT_EQ(t.count, 2u);
+  EXPECT_EQ(t.interpolation, rig::Interpolation::kCubicSpline);
+  EXPECT_FALSE(t.constant);
+  EXPECT_EQ(c.translation_in_tangents.at(t.value_index(0)), glm::vec3(-1, -2, -3));
+  EXPECT_EQ(c.translation_out_tangents.at(t.value_index(1)), glm::vec3(7, 8, 9));
+  // Hermite at s = 0.5 between equal values: 0.125 * out0 - 0.125 * in1 (dt = 1 s).
+  const rig::JointProbe p = rig::probe_joint(c, r.rig->skeleton, j, 0.5f);
+  EXPECT_NEAR(p.translation.result.x, 0.125f * 1 - 0.125f * 4, 1e-6f);
+  EXPECT_NEAR(p.translation.result.z, 0.125f * 3 - 0.125f * 6, 1e-6f);
 }
 
 // The spec needs byteOffset + (count - 1) * byteStride + element size bytes; Assimp 5.2.5 wants
