@@ -152,7 +152,7 @@ T sample_track(const Track& track, const Keys<T>& keys, Extrapolation pre, Extra
     }
     return rest;
   }
-  const float* times = keys.all_times + track.times_first;
+  const float* times = keys.all_times + track.time_index(0);
   // Key k's value; a constant track keeps one value for all of its keys.
   const T* const all = keys.all_values;
   auto values = [&track, all](uint32_t k) -> const T& { return all[track.value_index(k)]; };
