@@ -38,7 +38,8 @@ struct LaneGroup {
   // What a refill needs of each lane's tracks, copied from the clip so that a refill reads only
   // the group and the keys.
   int32_t timeline[3][4];               // KeyTimelines index per channel and lane, -1 when held for good
-  uint32_t value_first[3][4];           // the track's first key in the clip's value array
+  uint32_t value_first[3][4];           // the track's first value in the clip's value array
+  uint32_t value_step[3][4];            // 1, or 0 for a constant track: key k is value_first + k * step
   int32_t joint[4] = {-1, -1, -1, -1};  // -1 for the unused lanes of the last group
   Extrapolation pre[4], post[4];        // per lane, the joint's
   unsigned step_lanes[3] = {0, 0, 0};   // per channel, the lanes whose track is a step track
@@ -67,8 +68,15 @@ struct SamplingLanes {
 
 // Samples the joints of `group` at clip time `t` (seconds, finite) as the general sampler does,
 // extrapolation included, and writes their T * R * S matrices to out[joint], refilling stale
-// segments from `clip` through `timelines` (the SamplingLanes the group belongs to). Allocates
+// segments from `clip` through `timelines` (the SamplingLanes the group belongs to). Returns true
+// when a segment was stale (a seek, or playback crossing a key). Allocates nothing.
+bool sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* group, glm::mat4* out);
+
+// Asks the CPU to fetch, ahead of sample_lane_group at time `t` (seconds, finite), the keys that
+// `group`'s stale channels with one shared timeline will read, so that a seek over a clip larger
+// than the caches overlaps those misses with the groups sampled before this one. Changes no
+// result (a hint and the timeline's lookup memo only); skips groups with kRepeat lanes. Allocates
 // nothing.
-void sample_lane_group(const Clip& clip, KeyTimelines* timelines, float t, LaneGroup* group, glm::mat4* out);
+void prefetch_lane_group(const Clip& clip, KeyTimelines* timelines, float t, const LaneGroup& group);
 
 }  // namespace rig::detail
