@@ -26,10 +26,15 @@ std::map<std::string, float> by_name(const rig::Rig& r, const rig::VertexWeights
   return out;
 }
 
-void round_trip(const std::string& source, rig::Scheme scheme) {
+// Exports `source` with `scheme`'s weights as `extension` and reads it back. glTF holds 4
+// influences (the scheme's default cap too); Collada and FBX hold every one; joints are matched
+// by the names the export gives them (io::export_names: unchanged for the demo rigs' and
+// CesiumMan's names in every format here).
+void round_trip(const std::string& source, rig::Scheme scheme, const std::string& extension = "glb") {
+  SCOPED_TRACE(extension);
   const std::string dir = testing::TempDir() + "/rigscope_export_scheme_" + std::to_string(getpid());
   std::filesystem::create_directories(dir);
-  const std::string out = dir + "/model.glb";
+  const std::string out = dir + "/model." + extension;
   const cli::Outcome r =
       cli::rigscope("export " + cli::quote(source) + " --scheme " + rig::to_string(scheme) + " -o " + cli::quote(out));
   ASSERT_EQ(r.exit_code, 0) << r.err;
@@ -69,6 +74,11 @@ void round_trip(const std::string& source, rig::Scheme scheme) {
 
 TEST(ExportScheme, TheMannequinWithHeatWeightsComesBackWithThem) {
   round_trip("demo:mannequin", rig::Scheme::kHeat);
+}
+
+// Issue 14 point 2 names four formats: the same round trip through each of the others.
+TEST(ExportScheme, TheArmWithTwoSegmentWeightsComesBackFromGltfColladaAndFbx) {
+  for (const char* extension : {"gltf", "dae", "fbx"}) round_trip("demo:arm", rig::Scheme::kTwoSegment, extension);
 }
 
 TEST(ExportScheme, CesiumManWithSegmentWeightsComesBackWithThem) {
