@@ -75,8 +75,10 @@ void grow_tangents(std::vector<V>* in, std::vector<V>* out, size_t values) {
   if (!out->empty()) out->resize(values, V{});
 }
 
+// Whether n bytes at a and b are equal; n == 0 is equal whatever the pointers (an empty
+// vector's data() may be null, which memcmp must not be given).
 bool same_bits(const void* a, const void* b, size_t n) {
-  return std::memcmp(a, b, n) == 0;
+  return n == 0 || std::memcmp(a, b, n) == 0;
 }
 
 // FNV-1a over a time array's bits: equal arrays hash alike.
