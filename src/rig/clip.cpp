@@ -122,34 +122,38 @@ void share_values(std::vector<JointChannels>* joints, Channel channel, std::vect
 
 }  // namespace
 
-Track Clip::append_track(Channel channel, const float* times, const glm::vec3* values, uint32_t count,
-                         Interpolation interpolation) {
-  std::vector<glm::vec3>& v = channel == Channel::kScale ? scale_values : translation_values;
+namespace {
+
+// Appends one track's times to the clip's shared array and its values (and room for tangents, when
+// the channel has any) to the channel's arrays.
+template <class V>
+Track append_keys(std::vector<float>* key_times, std::vector<V>* values, std::vector<V>* in, std::vector<V>* out,
+                  const float* times, const V* keys, uint32_t count, Interpolation interpolation) {
   Track t;
-  t.values_first = static_cast<uint32_t>(v.size());
-  t.times_first = static_cast<uint32_t>(key_times_s.size());
+  t.values_first = static_cast<uint32_t>(values->size());
+  t.times_first = static_cast<uint32_t>(key_times->size());
   t.count = count;
   t.interpolation = interpolation;
-  key_times_s.insert(key_times_s.end(), times, times + count);
-  v.insert(v.end(), values, values + count);
-  if (channel == Channel::kScale) {
-    grow_tangents(&scale_in_tangents, &scale_out_tangents, v.size());
-  } else {
-    grow_tangents(&translation_in_tangents, &translation_out_tangents, v.size());
-  }
+  key_times->insert(key_times->end(), times, times + count);
+  values->insert(values->end(), keys, keys + count);
+  grow_tangents(in, out, values->size());
   return t;
 }
 
+}  // namespace
+
+Track Clip::append_track(Channel channel, const float* times, const glm::vec3* values, uint32_t count,
+                         Interpolation interpolation) {
+  if (channel == Channel::kScale)
+    return append_keys(&key_times_s, &scale_values, &scale_in_tangents, &scale_out_tangents, times, values, count,
+                       interpolation);
+  return append_keys(&key_times_s, &translation_values, &translation_in_tangents, &translation_out_tangents, times,
+                     values, count, interpolation);
+}
+
 Track Clip::append_track(const float* times, const glm::quat* values, uint32_t count, Interpolation interpolation) {
-  Track t;
-  t.values_first = static_cast<uint32_t>(rotation_values.size());
-  t.times_first = static_cast<uint32_t>(key_times_s.size());
-  t.count = count;
-  t.interpolation = interpolation;
-  key_times_s.insert(key_times_s.end(), times, times + count);
-  rotation_values.insert(rotation_values.end(), values, values + count);
-  grow_tangents(&rotation_in_tangents, &rotation_out_tangents, rotation_values.size());
-  return t;
+  return append_keys(&key_times_s, &rotation_values, &rotation_in_tangents, &rotation_out_tangents, times, values,
+                     count, interpolation);
 }
 
 void share_keys(Clip* c) {

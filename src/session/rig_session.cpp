@@ -187,10 +187,15 @@ void RigSession::recolor() {
   color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
   const bool gap = color_options_.mode == render::ViewMode::kSkinningGap;
   gap_max_ = 0.0f;
+  // The lbs-dqs view compares the shown method's palette (palette_, built for this pose) with the
+  // other method's, built here.
+  const rig::SkinningPalette* shown = &palette_;
+  const rig::SkinningPalette* other = &gap_palette_;
   if (gap) {
-    const int joints = rig_->skeleton.joint_count();
-    gap_palettes_[0].build(rig::SkinningMethod::kLinearBlend, pose_.skinning().data(), joints);
-    gap_palettes_[1].build(rig::SkinningMethod::kDualQuaternion, pose_.skinning().data(), joints);
+    const rig::SkinningMethod method = palette_.method() == rig::SkinningMethod::kLinearBlend
+                                           ? rig::SkinningMethod::kDualQuaternion
+                                           : rig::SkinningMethod::kLinearBlend;
+    gap_palette_.build(method, pose_.skinning().data(), rig_->skeleton.joint_count());
   }
   for (size_t m = 0; m < rig_->meshes.size(); ++m) {
     const rig::Mesh& mesh = rig_->meshes[m];
@@ -199,9 +204,9 @@ void RigSession::recolor() {
     color_options_.motion = m < four_motion_.size() ? four_motion_[m].data() : nullptr;
     color_options_.gap = m < gap_.size() && gap_[m].size() == mesh.vertex_count() ? gap_[m].data() : nullptr;
     if (gap && color_options_.gap && gap_scratch_a_.size() >= mesh.vertex_count())
-      gap_max_ = std::max(gap_max_, rig::skinning_gap(gap_palettes_[0], gap_palettes_[1], shown_->packed[m],
-                                                      mesh.positions.data(), mesh.vertex_count(), height_,
-                                                      gap_scratch_a_.data(), gap_scratch_b_.data(), gap_[m].data()));
+      gap_max_ = std::max(
+          gap_max_, rig::skinning_gap(*shown, *other, shown_->packed[m], mesh.positions.data(), mesh.vertex_count(),
+                                      height_, gap_scratch_a_.data(), gap_scratch_b_.data(), gap_[m].data()));
     render::vertex_colors(shown_->weights[m], color_options_, &colors_[m]);
   }
   ++colors_version_;

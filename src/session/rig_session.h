@@ -6,7 +6,6 @@
 // and the headless renderer; no GL, so it is tested without a window. What the user selected is
 // editor state (session::EditorState); the session only knows which joint the heatmap paints.
 
-#include <array>
 #include <cstdint>
 #include <memory>
 #include <string>
@@ -226,9 +225,10 @@ class RigSession {
   int clip_ = -1;
   rig::Pose pose_;
   rig::SkinningPalette palette_;
-  // The lbs-dqs view: both methods' palettes, per mesh the gap (rig::skinning_gap), posed scratch
-  // for the largest mesh, the model's height; sized by reset().
-  std::array<rig::SkinningPalette, 2> gap_palettes_;
+  // The lbs-dqs view: the palette of the method not shown (palette_ is the other side), per mesh
+  // the gap (rig::skinning_gap), posed scratch for the largest mesh, the model's height; sized by
+  // reset().
+  rig::SkinningPalette gap_palette_;
   std::vector<std::vector<float>> gap_;
   std::vector<glm::vec3> gap_scratch_a_, gap_scratch_b_;
   float gap_max_ = 0.0f;
