@@ -38,7 +38,4 @@ enum class Stretch : uint8_t {
 // 1e-6 of its largest entry. Allocates nothing.
 Stretch split_skinning_matrix(const glm::mat4& skinning, DualQuatJoint* out);
 
-// The joint's transform as a matrix, R S | t (for tests and for reading the palette back).
-glm::mat4 joint_matrix(const DualQuatJoint& joint);
-
 }  // namespace rig

@@ -11,6 +11,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 #include <glm/gtc/quaternion.hpp>
 
+#include "rig/joint_matrix.h"
 #include "test_math.h"
 
 namespace {
@@ -24,7 +25,7 @@ glm::mat4 rigid(float degrees, const glm::vec3& axis, const glm::vec3& t) {
 // What a split must give back: the matrix itself (3x4 part) and a unit rotation.
 void expect_reproduces(const glm::mat4& m, const rig::DualQuatJoint& j) {
   EXPECT_NEAR(glm::length(j.real), 1.0f, 1e-6f);
-  const glm::mat4 back = rig::joint_matrix(j);
+  const glm::mat4 back = testing_math::joint_matrix(j);
   for (int c = 0; c < 4; ++c)
     for (int r = 0; r < 3; ++r) EXPECT_NEAR(back[c][r], m[c][r], 2e-5f) << c << " " << r;
 }

@@ -8,6 +8,7 @@
 #include <gtest/gtest.h>
 #include <glm/gtc/matrix_transform.hpp>
 
+#include "rig/joint_matrix.h"
 #include "rig/skinning.h"
 
 namespace {
@@ -37,7 +38,7 @@ TEST(SkinningPalette, EachMethodGetsItsOwnDataFromTheSameMatrices) {
   ASSERT_NE(p.dual_quaternions(), nullptr);
   EXPECT_EQ(p.non_uniform_joints(), 2);  // the stretched and the mirrored joint
   for (int j = 0; j < 3; ++j) {
-    const glm::mat4 back = rig::joint_matrix(p.dual_quaternions()[j]);
+    const glm::mat4 back = testing_math::joint_matrix(p.dual_quaternions()[j]);
     for (int c = 0; c < 4; ++c)
       for (int r = 0; r < 3; ++r) EXPECT_NEAR(back[c][r], m[j][c][r], 1e-5f) << j;
   }
