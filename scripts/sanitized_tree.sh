@@ -24,6 +24,12 @@ build_sanitized_tree() {
   cmake --build "$build_dir" -j "$jobs" "${targets[@]}"
 }
 
-export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1"
+# intercept_tls_get_addr=0: clang-14's runtime records each dlopen'ed library's thread-local block
+# by intercepting __tls_get_addr, and at exit that record can hold a garbage entry (seen as
+# "DTLS 12 at 0x2223-0x1800003325" with log_threads=1); LeakSanitizer's check then scans it and
+# its tracer crashes ("Tracer caught signal 11 ... LeakSanitizer has encountered a fatal error",
+# about 1 editor exit in 15 with Mesa's driver loaded; google/sanitizers#1353). Without the
+# interception nothing in such a block counts as a root; no suppressed or reported leak changed.
+export ASAN_OPTIONS="detect_leaks=1:abort_on_error=1:strict_string_checks=1:detect_stack_use_after_return=1:intercept_tls_get_addr=0"
 export LSAN_OPTIONS="suppressions=$PWD/.ci/lsan.supp:print_suppressions=0"
 export UBSAN_OPTIONS="print_stacktrace=1:halt_on_error=1"
