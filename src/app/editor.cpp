@@ -405,6 +405,7 @@ struct Run {
   bool initial_applied = false;
   double last = 0.0;
   int frame = 0;
+  int shown_frames = 0;            // frames since the first load ended: the model in, or its failure shown
   std::vector<ScriptStep> script;  // --script, replayed from the first frame with a model
   size_t script_next = 0;
   int script_frame = 0;
@@ -734,14 +735,16 @@ void record_timing(Run& r) {
 int finish_frame(Run& r, bool* last) {
   const EditorState& s = r.editor->state;
   ++r.frame;
+  if (r.initial_applied || r.first_load_failed) ++r.shown_frames;
   const bool timed_out = r.args.seconds > 0.0f && r.initial_applied && glfwGetTime() - r.start_s >= r.args.seconds;
-  // A counted run ends with what it asked for: no load and no weight computation still running.
-  // A counted run also waits for its input script, which counts its frames from the first with
-  // the model loaded: a slow load (a sanitized build on a busy machine) came after frame N - 3
-  // of a 12-frame run and its clicks were never made (the EditorFit flake). Not when no model
-  // loaded: then the script never starts.
+  // A counted run ends with what it asked for: its N frames count from the first with the model
+  // loaded (or its load failed), as its input script's do, and it goes on while a load or a weight
+  // computation still runs or the script has steps left. Counted from the start, a slow load (a
+  // sanitized build on a busy machine) used up the frames, and the report or screenshot was of
+  // the model's first frame, before ImGui had sized a window to its content (the EditorFit,
+  // EditorJoint and EditorSkeleton flakes). Without a model the script never starts.
   const bool script_left = r.initial_applied && r.script_next < r.script.size();
-  *last = ((r.args.frames > 0 && r.frame >= r.args.frames) || timed_out) && !s.loader.busy() &&
+  *last = ((r.args.frames > 0 && r.shown_frames >= r.args.frames) || timed_out) && !s.loader.busy() &&
           !s.session.computing() && !script_left;
   if (*last && !r.args.screenshot.empty()) {
     std::vector<uint8_t> pixels;
@@ -786,7 +789,7 @@ int write_report(const Run& r) {
   int w = 0, h = 0;
   glfwGetWindowSize(r.window, &w, &h);
   const EditorState& s = r.editor->state;
-  const std::string text = editor_report_json(s, r.editor->hover, r.frame, r.area, w, h);
+  const std::string text = editor_report_json(s, r.editor->hover, r.frame, r.shown_frames, r.area, w, h);
   if (const std::string error = write_output(r.args.report, text, s.session.rig().source_files); !error.empty()) {
     std::fprintf(stderr, "rigscope: %s\n", error.c_str());
     return 2;

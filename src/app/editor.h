@@ -12,7 +12,8 @@ namespace app {
 
 struct EditorArgs {
   std::string source;  // file or demo:NAME to open first
-  int frames = 0;      // exit after this many frames (0: until the window closes); for smoke tests
+  int frames = 0;      // exit after this many frames from the first with the model loaded (or its
+                       // load failed); 0: until the window closes. For smoke tests and scripts
   float seconds = 0;   // exit this many seconds after the first model is in (0: never); the editor
                        // runs as for a user (it waits for input when idle), for tests of that
   int width = 1400, height = 900;

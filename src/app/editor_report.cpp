@@ -39,7 +39,7 @@ bool overflows_x(const ImGuiWindow* panel) {
 }  // namespace
 
 std::string editor_report_json(const session::EditorState& s, const session::ViewHit& hover, int frames,
-                               const ui::Rect& viewport, int window_width, int window_height) {
+                               int frames_with_model, const ui::Rect& viewport, int window_width, int window_height) {
   using nlohmann::json;
   json panels = json::object();
   json overflow = json::array();
@@ -97,6 +97,7 @@ std::string editor_report_json(const session::EditorState& s, const session::Vie
   json report = {
       {"source", loaded ? s.session.rig().source : std::string()},
       {"frames", frames},
+      {"frames_with_model", frames_with_model},
       {"window", {window_width, window_height}},
       {"viewport", {viewport.x, viewport.y, viewport.width, viewport.height}},
       {"panels", panels},

@@ -12,7 +12,8 @@
 namespace app {
 
 // The report as JSON text:
-//   {"source", "frames", "window": [w, h], "viewport": [x, y, w, h],
+//   {"source", "frames" (drawn in all), "frames_with_model" (drawn since the first load ended:
+//    the model in, or its failure shown), "window": [w, h], "viewport": [x, y, w, h],
 //    "panels": {NAME: [x, y, w, h]}   (window pixels, top-left origin; open panels only),
 //    "tooltip": [x, y, w, h] or null  (the tooltip shown in the last frame, if any),
 //    "skeleton_tree": {"rect": [x, y, w, h], "content": [w, h], "scroll_max": [x, y]} or null
@@ -39,6 +40,6 @@ namespace app {
 //    "hover": {"joint": NAME} or {"mesh", "vertex"} or null   (what the cursor is over)}
 // Needs the ImGui context of the run (after at least one frame).
 std::string editor_report_json(const session::EditorState& state, const session::ViewHit& hover, int frames,
-                               const ui::Rect& viewport, int window_width, int window_height);
+                               int frames_with_model, const ui::Rect& viewport, int window_width, int window_height);
 
 }  // namespace app

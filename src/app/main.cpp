@@ -121,7 +121,7 @@ void add_editor_options(CLI::App* cli, app::EditorArgs* editor, std::string* win
   cli->add_option("FILE", editor->source,
                   "Model file to open in the editor, demo:arm / demo:mannequin / demo:tentacle, or synthetic:VxJ")
       ->capture_default_str();
-  cli->add_option("--frames", editor->frames, "Editor: exit after N frames (0: run until closed)")
+  cli->add_option("--frames", editor->frames, "Editor: exit after N frames with the model loaded (0: run until closed)")
       ->capture_default_str();
   cli->add_option("--seconds", editor->seconds, "Editor: exit S seconds after the model is in (0: run until closed)")
       ->check(CLI::Range(0.0f, 86400.0f));

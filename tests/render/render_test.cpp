@@ -388,6 +388,21 @@ TEST(EditorInput, ACountedRunWaitsForItsScriptButNotForAModelThatFailed) {
   EXPECT_NE(err.find("/nonexistent/model.glb"), std::string::npos) << err;
 }
 
+// A counted run's N frames count from the first with the model loaded: a load that takes many
+// frames (400,000 vertices) still leaves N frames with the model, so ImGui has sized its panels
+// before the report and screenshot. Counted from the start, the run ended on the model's first
+// frame (a slow CesiumMan load in the sanitized build left EditorJoint and EditorSkeleton a
+// panel or tooltip of its first frame).
+TEST(EditorInput, ACountedRunsFramesCountFromTheModelsFirst) {
+  const nlohmann::json slow = run_script("synthetic:400000x65", "", 3);
+  ASSERT_TRUE(slow.is_object());
+  EXPECT_GT(slow["frames"].get<int>(), 3) << "the load took no frame: this test needs a slower model";
+  EXPECT_EQ(slow["frames_with_model"].get<int>(), 3);
+  const nlohmann::json quick = run_script("demo:arm", "", 3);
+  ASSERT_TRUE(quick.is_object());
+  EXPECT_EQ(quick["frames_with_model"].get<int>(), 3);
+}
+
 // The share of the pixels of `r` (inset by 4) that show the 3D view's background colour.
 double background_share(const Image& img, const ui::Rect& r) {
   const glm::ivec3 bg(41, 43, 48);  // render::DrawOptions::background in 8 bits
