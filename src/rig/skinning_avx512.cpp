@@ -336,7 +336,9 @@ bool avx512_skinning_available() {
 RIGSCOPE_AVX512 void skin_packed_avx512(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
                                         const glm::vec3* positions, const glm::vec3* normals, size_t count,
                                         glm::vec3* out_positions, glm::vec3* out_normals) {
-  const float* m = &skinning[0][0][0];
+  // The matrices as floats without indexing them: a rig without joints has none (null), and
+  // then every vertex is unweighted and no matrix is read (found by fuzz_scene).
+  const float* m = reinterpret_cast<const float*>(skinning);
   const uint32_t* j = count ? &weights.joints[0].x : nullptr;
   const float* w = count ? &weights.weights[0].x : nullptr;
   const bool with_normals = normals && out_normals;

@@ -192,6 +192,27 @@ TEST(SkinPacked, EveryKernelAgreesWithTheGeneralSkinnerForOneToFourInfluences) {
   }
 }
 
+// A rig without joints has no skinning matrices (null) and every vertex unweighted: every kernel
+// keeps the bind positions and normals and reads no matrix. The AVX-512 kernel indexed the null
+// array before looking at the weights (UBSan in fuzz_scene).
+TEST(SkinPacked, EveryKernelKeepsTheBindPoseOfARigWithoutJoints) {
+  for (size_t vertices : {size_t{1}, size_t{16}, size_t{37}}) {
+    rig::PackedWeights weights;
+    weights.joints.assign(vertices, glm::uvec4(0));
+    weights.weights.assign(vertices, glm::vec4(0.0f));
+    std::vector<glm::vec3> positions(vertices), normals(vertices, glm::vec3(0, 0, 1));
+    for (size_t v = 0; v < vertices; ++v) positions[v] = glm::vec3(static_cast<float>(v), 1.0f, -2.0f);
+    for (rig::SkinKernel kernel :
+         {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2, rig::SkinKernel::kAvx512}) {
+      std::vector<glm::vec3> p(vertices, glm::vec3(9.0f)), n(vertices, glm::vec3(9.0f));
+      rig::skin_packed_with(kernel, nullptr, nullptr, weights, positions.data(), normals.data(), vertices, p.data(),
+                            n.data());
+      EXPECT_EQ(p, positions) << static_cast<int>(kernel) << " " << vertices;
+      EXPECT_EQ(n, normals) << static_cast<int>(kernel) << " " << vertices;
+    }
+  }
+}
+
 // With more than 4 influences the packed kernels skin the top 4, renormalised, as the GPU does:
 // exactly what the general skinner gives for those 4 alone.
 TEST(SkinPacked, MoreThanFourInfluencesSkinAsTheirTopFour) {
