@@ -52,68 +52,58 @@ inline unsigned any_of_four(unsigned lanes) {
   return (t & 1u) | ((t >> 3) & 2u) | ((t >> 6) & 4u) | ((t >> 9) & 8u);
 }
 
-// Indices that gather component c of 16 packed vec3 (48 floats in three registers) into one
-// register, and back: `first` picks from the first two registers (bit 4: the second), `second`
-// from the third where `from_third` is set.
-struct Deinterleave {
-  alignas(64) int32_t first[16];
-  alignas(64) int32_t second[16];
+// A permutation of three registers into one: lanes from the first two (`pair`, bit 4: the
+// second), then, where `from_third` is set, from the third (`third`).
+struct Permute3 {
+  alignas(64) int32_t pair[16];
+  alignas(64) int32_t third[16];
   uint16_t from_third;
 };
 
-constexpr Deinterleave make_deinterleave(int c) {
-  Deinterleave d{};
-  for (int i = 0; i < 16; ++i) {
-    const int src = 3 * i + c;
-    d.first[i] = src < 32 ? src : 0;
-    d.second[i] = src < 32 ? 0 : src - 32;
-    if (src >= 32) d.from_third = static_cast<uint16_t>(d.from_third | (1u << i));
-  }
+// Adds to `d` that output lane `lane` takes float `src` of the 48 in the three registers.
+constexpr void take(Permute3* d, int lane, int src) {
+  d->pair[lane] = src < 32 ? src : 0;
+  d->third[lane] = src < 32 ? 0 : src - 32;
+  if (src >= 32) d->from_third = static_cast<uint16_t>(d->from_third | (1u << lane));
+}
+
+// Component c of 16 packed vec3 (48 floats in three registers) into one register.
+constexpr Permute3 make_deinterleave(int c) {
+  Permute3 d{};
+  for (int i = 0; i < 16; ++i) take(&d, i, 3 * i + c);
   return d;
 }
 
-// For output register r (floats 16r .. 16r + 15 of the packed vec3): x and y from the first two
-// component registers (bit 4: y), z where `from_z` is set.
-struct Interleave {
-  alignas(64) int32_t xy[16];
-  alignas(64) int32_t z[16];
-  uint16_t from_z;
-};
-
-constexpr Interleave make_interleave(int r) {
-  Interleave d{};
+// Floats 16r .. 16r + 15 of the packed vec3 from the x, y and z registers.
+constexpr Permute3 make_interleave(int r) {
+  Permute3 d{};
   for (int f = 0; f < 16; ++f) {
-    const int g = 16 * r + f, vertex = g / 3, c = g % 3;
-    d.xy[f] = c == 2 ? 0 : vertex + 16 * c;
-    d.z[f] = c == 2 ? vertex : 0;
-    if (c == 2) d.from_z = static_cast<uint16_t>(d.from_z | (1u << f));
+    const int g = 16 * r + f;
+    take(&d, f, g / 3 + 16 * (g % 3));
   }
   return d;
 }
 
-constexpr Deinterleave kDeinterleave[3] = {make_deinterleave(0), make_deinterleave(1), make_deinterleave(2)};
-constexpr Interleave kInterleave[3] = {make_interleave(0), make_interleave(1), make_interleave(2)};
+constexpr Permute3 kDeinterleave[3] = {make_deinterleave(0), make_deinterleave(1), make_deinterleave(2)};
+constexpr Permute3 kInterleave[3] = {make_interleave(0), make_interleave(1), make_interleave(2)};
 
 struct Soa3 {
   __m512 x, y, z;
 };
 
-RIGSCOPE_AVX512 inline __m512 component(const __m512 v[3], const Deinterleave& d) {
-  const __m512 t = _mm512_permutex2var_ps(v[0], _mm512_load_si512(d.first), v[1]);
-  return _mm512_mask_permutexvar_ps(t, d.from_third, _mm512_load_si512(d.second), v[2]);
+RIGSCOPE_AVX512 inline __m512 permute3(__m512 a, __m512 b, __m512 c, const Permute3& d) {
+  const __m512 t = _mm512_permutex2var_ps(a, _mm512_load_si512(d.pair), b);
+  return _mm512_mask_permutexvar_ps(t, d.from_third, _mm512_load_si512(d.third), c);
 }
 
 RIGSCOPE_AVX512 inline Soa3 load_soa(const float* p) {
-  const __m512 v[3] = {_mm512_loadu_ps(p), _mm512_loadu_ps(p + 16), _mm512_loadu_ps(p + 32)};
-  return {component(v, kDeinterleave[0]), component(v, kDeinterleave[1]), component(v, kDeinterleave[2])};
+  const __m512 a = _mm512_loadu_ps(p), b = _mm512_loadu_ps(p + 16), c = _mm512_loadu_ps(p + 32);
+  return {permute3(a, b, c, kDeinterleave[0]), permute3(a, b, c, kDeinterleave[1]),
+          permute3(a, b, c, kDeinterleave[2])};
 }
 
 RIGSCOPE_AVX512 inline void store_soa(const Soa3& s, float* p) {
-  for (int r = 0; r < 3; ++r) {
-    const Interleave& d = kInterleave[r];
-    const __m512 t = _mm512_permutex2var_ps(s.x, _mm512_load_si512(d.xy), s.y);
-    _mm512_storeu_ps(p + 16 * r, _mm512_mask_permutexvar_ps(t, d.from_z, _mm512_load_si512(d.z), s.z));
-  }
+  for (int r = 0; r < 3; ++r) _mm512_storeu_ps(p + 16 * r, permute3(s.x, s.y, s.z, kInterleave[r]));
 }
 
 // The affine part of sixteen blended matrices, one register per element: c[k] is column k
