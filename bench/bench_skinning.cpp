@@ -83,7 +83,7 @@ void BM_SkinPackedPositionsNormals(benchmark::State& state) {
   rig::pack_weights(m.authored, &packed);
   std::vector<glm::vec3> p(m.vertex_count()), n(m.vertex_count());
   for (auto _ : state) {
-    rig::skin_packed_with(kernel, posed.palette.matrices, packed, m.positions.data(), m.normals.data(),
+    rig::skin_packed_with(kernel, posed.palette.matrices, nullptr, packed, m.positions.data(), m.normals.data(),
                           m.vertex_count(), p.data(), n.data());
     benchmark::DoNotOptimize(p.data());
     benchmark::DoNotOptimize(n.data());

@@ -378,22 +378,10 @@ SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const 
   }
 }
 
-SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
-                            const glm::vec3* positions, const glm::vec3* normals, size_t count,
-                            glm::vec3* out_positions, glm::vec3* out_normals) {
-  return skin_packed_with(kernel, skinning, nullptr, weights, positions, normals, count, out_positions, out_normals);
-}
-
 void skin_packed(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
                  const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                  glm::vec3* out_normals) {
   skin_packed_with(SkinKernel::kBest, skinning, similar, weights, positions, normals, count, out_positions,
-                   out_normals);
-}
-
-void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
-                 const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals) {
-  skin_packed_with(SkinKernel::kBest, skinning, nullptr, weights, positions, normals, count, out_positions,
                    out_normals);
 }
 

@@ -1,7 +1,8 @@
 #pragma once
 // CPU linear blend skinning: the general skinner (any influence count; the reference for tests,
-// and camera framing from the authored weights) and the packed top-4 one the editor's vertex
-// pick uses, so that it picks what the GPU draws.
+// and camera framing from the authored weights) and the packed top-4 one that linear blend's row
+// of the skinning-method table runs (rig/skinning_methods.h) for the editor's vertex pick, the
+// compare figures and CPU drawing, so that they see what the GPU draws.
 
 #include <cstddef>
 #include <cstdint>
@@ -24,14 +25,6 @@ void skin_linear_blend(const glm::mat4* skinning, int joint_count, const VertexW
                        const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                        glm::vec3* out_normals);
 
-// Linear blend skinning from the packed top-4 weights (rig::pack_weights), the form the GPU uses:
-// no variable-length lists, so the loop is branch-free and vectorises. Weights must sum to 1 or
-// be all 0 (pack_weights gives that); an all-zero vertex keeps its bind position. Normals are
-// transformed as in skin_linear_blend; both may be null. Runs best_skin_kernel(), which detects
-// the CPU once per process.
-void skin_packed(const glm::mat4* skinning, const PackedWeights& weights, const glm::vec3* positions,
-                 const glm::vec3* normals, size_t count, glm::vec3* out_positions, glm::vec3* out_normals);
-
 // The largest departure from a similarity (a rotation times a uniform positive scale s) that
 // classify_similarity accepts: the Frobenius norm of A^T A / s^2 - I, with A the matrix's 3x3 and
 // s^2 the mean squared length of its columns. For such a matrix the direction of A n is within
@@ -47,14 +40,18 @@ inline constexpr float kSimilarityTolerance = 1e-5f;
 // run once per pose, after Pose::evaluate, for skin_packed below.
 void classify_similarity(const glm::mat4* skinning, int count, uint8_t* out_similar);
 
-// skin_packed with the per-pose joint classification: `similar` (one byte per joint, from
-// classify_similarity; null treats every joint as general and takes the cofactor) lets vertices
+// Linear blend skinning from the packed top-4 weights (rig::pack_weights), the form the GPU uses:
+// no variable-length lists, so the loop is branch-free and vectorises. Weights must sum to 1 or
+// be all 0 (pack_weights gives that); an all-zero vertex keeps its bind position. Normals are
+// transformed as in skin_linear_blend; both may be null. The per-pose joint classification
+// `similar` (one byte per joint, from classify_similarity; null treats every joint as general
+// and takes the cofactor) lets vertices
 // whose one influence is a similarity skip the cofactor and transform the normal by the matrix
 // itself, which is exact there (within kSimilarityTolerance). The AVX-512 kernel does so for
 // sixteen consecutive vertices on one joint at a time; the other kernels ignore `similar`. A
 // vertex of two or more influences always takes the cofactor: a blend of different similarities
-// is in general not one, so its matrix would turn the normal wrongly. Runs best_skin_kernel();
-// allocates nothing.
+// is in general not one, so its matrix would turn the normal wrongly. Runs best_skin_kernel(),
+// which detects the CPU once per process; allocates nothing.
 void skin_packed(const glm::mat4* skinning, const uint8_t* similar, const PackedWeights& weights,
                  const glm::vec3* positions, const glm::vec3* normals, size_t count, glm::vec3* out_positions,
                  glm::vec3* out_normals);
@@ -70,11 +67,7 @@ enum class SkinKernel : uint8_t { kPortable, kSse, kAvx2, kAvx512, kBest };
 SkinKernel best_skin_kernel();
 
 // skin_packed with a chosen kernel (for tests and benchmarks); one the machine lacks, or kBest,
-// gives the best it has. Returns the kernel that ran. The first form treats every joint as
-// general (similar = null).
-SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const PackedWeights& weights,
-                            const glm::vec3* positions, const glm::vec3* normals, size_t count,
-                            glm::vec3* out_positions, glm::vec3* out_normals);
+// gives the best it has. Returns the kernel that ran.
 SkinKernel skin_packed_with(SkinKernel kernel, const glm::mat4* skinning, const uint8_t* similar,
                             const PackedWeights& weights, const glm::vec3* positions, const glm::vec3* normals,
                             size_t count, glm::vec3* out_positions, glm::vec3* out_normals);

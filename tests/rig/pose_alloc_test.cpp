@@ -36,8 +36,8 @@ TEST(PoseAllocation, EvaluatingAndSkinningFramesAllocatesNothing) {
       pose.evaluate(r.skeleton, clip, t, true);
       rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), mesh.authored, mesh.positions.data(),
                              mesh.normals.data(), mesh.vertex_count(), positions.data(), normals.data());
-      rig::skin_packed(pose.skinning().data(), packed, mesh.positions.data(), mesh.normals.data(), mesh.vertex_count(),
-                       positions.data(), normals.data());
+      rig::skin_packed(pose.skinning().data(), nullptr, packed, mesh.positions.data(), mesh.normals.data(),
+                       mesh.vertex_count(), positions.data(), normals.data());
       rig::pack_weights(mesh.authored, &packed);  // repacking reuses its storage
       for (const rig::SkinningMethodInfo& row : rig::skinning_methods()) {
         rig::SkinningPalette& palette = palettes[static_cast<size_t>(row.id)];

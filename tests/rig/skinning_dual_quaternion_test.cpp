@@ -142,7 +142,7 @@ TEST(DualQuaternionSkinning, StretchAppliesFirstAndNormalsStayPerpendicular) {
   const glm::vec3 p(0.2f, 0.3f, 0.5f), n = glm::normalize(glm::vec3(1, 1, 1));
   glm::vec3 dq_p, dq_n, lb_p, lb_n;
   rig::skin_dual_quaternion(palette.dual_quaternions(), w, &p, &n, 1, &dq_p, &dq_n);
-  rig::skin_packed(m, w, &p, &n, 1, &lb_p, &lb_n);
+  rig::skin_packed(m, nullptr, w, &p, &n, 1, &lb_p, &lb_n);
   EXPECT_TRUE(testing_math::near_vec3(dq_p, lb_p, 1e-5f));
   EXPECT_TRUE(testing_math::near_vec3(dq_n, lb_n, 1e-5f));
   EXPECT_NEAR(glm::length(dq_n), 1.0f, 1e-5f);

@@ -107,7 +107,7 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
     for (rig::SkinKernel k :
          {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2, rig::SkinKernel::kAvx512}) {
       std::vector<glm::vec3> p2(n), n2(n);
-      const rig::SkinKernel ran = rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(),
+      const rig::SkinKernel ran = rig::skin_packed_with(k, matrices->data(), nullptr, packed, m.positions.data(),
                                                         m.normals.data(), n, p2.data(), n2.data());
       const std::string what = "kernel " + std::to_string(static_cast<int>(ran));
       for (size_t v = 0; v < n; ++v) {
@@ -116,7 +116,7 @@ TEST(SkinPacked, AgreesWithTheGeneralSkinnerForUpToFourInfluences) {
       }
       EXPECT_EQ(p2[5], m.positions[5]) << what;
       std::vector<glm::vec3> only(n);
-      rig::skin_packed_with(k, matrices->data(), packed, m.positions.data(), nullptr, n, only.data(), nullptr);
+      rig::skin_packed_with(k, matrices->data(), nullptr, packed, m.positions.data(), nullptr, n, only.data(), nullptr);
       EXPECT_EQ(only, p2) << what;
     }
   }
@@ -149,8 +149,9 @@ void expect_kernels_agree(const rig::Rig& r, const std::vector<rig::VertexWeight
       for (rig::SkinKernel k :
            {rig::SkinKernel::kPortable, rig::SkinKernel::kSse, rig::SkinKernel::kAvx2, rig::SkinKernel::kAvx512}) {
         std::vector<glm::vec3> p2(n), n2(n);
-        const rig::SkinKernel ran = rig::skin_packed_with(k, pose.skinning().data(), packed, mesh.positions.data(),
-                                                          mesh.normals.data(), n, p2.data(), n2.data());
+        const rig::SkinKernel ran =
+            rig::skin_packed_with(k, pose.skinning().data(), nullptr, packed, mesh.positions.data(),
+                                  mesh.normals.data(), n, p2.data(), n2.data());
         const std::string where = what + " mesh " + std::to_string(m) + " t " + std::to_string(t) + " kernel " +
                                   std::to_string(static_cast<int>(ran));
         for (size_t v = 0; v < n; ++v) {
@@ -247,7 +248,8 @@ TEST(SkinPacked, MoreThanFourInfluencesSkinAsTheirTopFour) {
   std::vector<glm::vec3> all(m.vertex_count()), four(m.vertex_count());
   rig::skin_linear_blend(pose.skinning().data(), r.skeleton.joint_count(), many, m.positions.data(), nullptr,
                          m.vertex_count(), all.data(), nullptr);
-  rig::skin_packed(pose.skinning().data(), packed, m.positions.data(), nullptr, m.vertex_count(), four.data(), nullptr);
+  rig::skin_packed(pose.skinning().data(), nullptr, packed, m.positions.data(), nullptr, m.vertex_count(), four.data(),
+                   nullptr);
   float largest = 0.0f;
   for (size_t v = 0; v < m.vertex_count(); ++v) largest = std::max(largest, glm::length(all[v] - four[v]));
   EXPECT_GT(largest, 1e-3f);
@@ -391,7 +393,7 @@ TEST(SkinPackedAvx512, PositionsAreTheAvx2KernelsBitForBitAndNormalsAgreeWithThe
       std::vector<glm::vec3> ref_p(n), ref_n(n), avx2_p(n), avx2_n(n);
       rig::skin_linear_blend(m.skinning.data(), static_cast<int>(m.skinning.size()), m.general, mesh.positions.data(),
                              mesh.normals.data(), n, ref_p.data(), ref_n.data());
-      rig::skin_packed_with(rig::SkinKernel::kAvx2, m.skinning.data(), m.packed, mesh.positions.data(),
+      rig::skin_packed_with(rig::SkinKernel::kAvx2, m.skinning.data(), nullptr, m.packed, mesh.positions.data(),
                             mesh.normals.data(), n, avx2_p.data(), avx2_n.data());
       float size = 1.0f;
       for (const glm::vec3& p : ref_p) size = std::max(size, glm::length(p));

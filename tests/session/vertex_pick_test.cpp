@@ -64,8 +64,8 @@ void expect_same_picks(const session::RigSession& s, const std::string& what) {
   for (size_t m = 0; m < s.rig().meshes.size(); ++m) {
     const rig::Mesh& mesh = s.rig().meshes[m];
     scratch.resize(mesh.vertex_count());
-    rig::skin_packed(s.pose().skinning().data(), s.packed()[m], mesh.positions.data(), nullptr, mesh.vertex_count(),
-                     scratch.data(), nullptr);
+    rig::skin_packed(s.pose().skinning().data(), nullptr, s.packed()[m], mesh.positions.data(), nullptr,
+                     mesh.vertex_count(), scratch.data(), nullptr);
     for (size_t v = 0; v < mesh.vertex_count(); ++v) b.add(scratch[v]);
   }
   cam.frame(b, 1.0f);
@@ -75,8 +75,8 @@ void expect_same_picks(const session::RigSession& s, const std::string& what) {
   for (size_t m = 0; m < s.rig().meshes.size(); ++m) {
     const rig::Mesh& mesh = s.rig().meshes[m];
     std::vector<glm::vec3> posed(mesh.vertex_count());
-    rig::skin_packed(s.pose().skinning().data(), s.packed()[m], mesh.positions.data(), nullptr, mesh.vertex_count(),
-                     posed.data(), nullptr);
+    rig::skin_packed(s.pose().skinning().data(), nullptr, s.packed()[m], mesh.positions.data(), nullptr,
+                     mesh.vertex_count(), posed.data(), nullptr);
     const size_t step = mesh.vertex_count() / 200 + 1;
     for (size_t v = 0; v < mesh.vertex_count(); v += step) {
       glm::vec2 px;
@@ -188,7 +188,8 @@ TEST(VertexPick, AVertexWithMoreThanFourInfluencesIsPickedWhereTheGpuDrawsIt) {
   s.evaluate(0.0f, true, false);
   ASSERT_EQ(over_four(s), 1u);
   std::vector<glm::vec3> top4(2), all5(2), scratch;
-  rig::skin_packed(s.pose().skinning().data(), s.packed()[0], mesh.positions.data(), nullptr, 2, top4.data(), nullptr);
+  rig::skin_packed(s.pose().skinning().data(), nullptr, s.packed()[0], mesh.positions.data(), nullptr, 2, top4.data(),
+                   nullptr);
   rig::skin_linear_blend(s.pose().skinning().data(), 5, s.weights()[0], mesh.positions.data(), nullptr, 2, all5.data(),
                          nullptr);
   ASSERT_GT(glm::length(top4[0] - all5[0]), 1.0f);  // the fifth influence moved it visibly
