@@ -158,17 +158,17 @@ RIGSCOPE_AVX512 inline Columns16 blend16(const float* skinning, const uint32_t* 
       m.c[c] = {_mm512_set1_ps(e[4 * c]), _mm512_set1_ps(e[4 * c + 1]), _mm512_set1_ps(e[4 * c + 2])};
     }
     return m;
+  } else {
+    const Rows4 g0 = blend_group<kInfluences>(skinning, joints, weights);
+    const Rows4 g1 = blend_group<kInfluences>(skinning, joints + 16, weights + 16);
+    const Rows4 g2 = blend_group<kInfluences>(skinning, joints + 32, weights + 32);
+    const Rows4 g3 = blend_group<kInfluences>(skinning, joints + 48, weights + 48);
+    Columns16 m;
+    transpose_blocks(g0.r0, g1.r0, g2.r0, g3.r0, &m.c[0].x, &m.c[1].x, &m.c[2].x, &m.c[3].x);
+    transpose_blocks(g0.r1, g1.r1, g2.r1, g3.r1, &m.c[0].y, &m.c[1].y, &m.c[2].y, &m.c[3].y);
+    transpose_blocks(g0.r2, g1.r2, g2.r2, g3.r2, &m.c[0].z, &m.c[1].z, &m.c[2].z, &m.c[3].z);
+    return m;
   }
-  constexpr int kBlended = kInfluences > 0 ? kInfluences : 1;
-  const Rows4 g0 = blend_group<kBlended>(skinning, joints, weights);
-  const Rows4 g1 = blend_group<kBlended>(skinning, joints + 16, weights + 16);
-  const Rows4 g2 = blend_group<kBlended>(skinning, joints + 32, weights + 32);
-  const Rows4 g3 = blend_group<kBlended>(skinning, joints + 48, weights + 48);
-  Columns16 m;
-  transpose_blocks(g0.r0, g1.r0, g2.r0, g3.r0, &m.c[0].x, &m.c[1].x, &m.c[2].x, &m.c[3].x);
-  transpose_blocks(g0.r1, g1.r1, g2.r1, g3.r1, &m.c[0].y, &m.c[1].y, &m.c[2].y, &m.c[3].y);
-  transpose_blocks(g0.r2, g1.r2, g2.r2, g3.r2, &m.c[0].z, &m.c[1].z, &m.c[2].z, &m.c[3].z);
-  return m;
 }
 
 // Sixteen consecutive vertices: joints and weights 64 each, positions and normals 48 floats
