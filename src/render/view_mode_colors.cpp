@@ -103,12 +103,8 @@ void four_influence_colors(const rig::VertexWeights& w, const ColorOptions& o, g
   for (size_t v = 0, n = w.vertex_count(); v < n; ++v) out[v] = rgba8(motion_color(o.motion ? o.motion[v] : 0.0f));
 }
 
-glm::vec3 gap_color(float percent) {
-  return heat_color(std::clamp(0.5f * percent, 0.0f, 1.0f));
-}
-
 void skinning_gap_colors(const rig::VertexWeights& w, const ColorOptions& o, glm::u8vec4* out) {
-  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) out[v] = rgba8(gap_color(o.gap ? o.gap[v] : 0.0f));
+  for (size_t v = 0, n = w.vertex_count(); v < n; ++v) out[v] = rgba8(distance_color(o.gap ? o.gap[v] : 0.0f));
 }
 
 }  // namespace render

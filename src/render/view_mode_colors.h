@@ -28,10 +28,9 @@ void difference_colors(const rig::VertexWeights& weights, const ColorOptions& op
 // influences changes nothing, red where it moves the vertex by 1% of the height or more.
 glm::vec3 motion_color(float percent);
 void four_influence_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
-// options.gap on the heatmap's ramp over [0, 2] percent of the height: blue where linear blend
-// and dual quaternion skinning put the vertex in one place, red where they are 2% of the height
-// or more apart.
-glm::vec3 gap_color(float percent);
+// options.gap (percent of the height) on distance_color's ramp over [0, 2]: blue where linear
+// blend and dual quaternion skinning put the vertex in one place, red where they are 2% of the
+// height or more apart.
 void skinning_gap_colors(const rig::VertexWeights& weights, const ColorOptions& options, glm::u8vec4* out);
 
 }  // namespace render

@@ -148,7 +148,7 @@ void draw_legend_panel(session::EditorState& s) {
       ImGui::TextUnformatted("linear blend to dual quaternion");
       static const float kTicks[3] = {0.0f, 0.5f, 1.0f};
       static const char* const kLabels[3] = {"0 same", "1%", "2%+ of height"};
-      vertical_bar([](float t) { return render::gap_color(2.0f * t); }, kTicks, kLabels, 3);
+      vertical_bar([](float t) { return render::distance_color(2.0f * t); }, kTicks, kLabels, 3);
       ImGui::Text("largest here: %.2f%% of the height", s.session.skinning_gap_max());
       break;
     }
