@@ -5,18 +5,13 @@
 #include <Eigen/Dense>
 #include <glm/gtc/quaternion.hpp>
 
+#include "rig/transform.h"
+
 namespace rig {
 
 namespace {
 
 constexpr double kTolerance = 1e-5;
-
-bool finite(const glm::mat4& m) {
-  for (int c = 0; c < 4; ++c)
-    for (int r = 0; r < 3; ++r)
-      if (!std::isfinite(m[c][r])) return false;
-  return true;
-}
 
 // The rotation part of `a` (a = rotation x stretch, the rotation proper): the polar
 // decomposition from the singular value decomposition a = U diag(s) V^T, rotation U V^T with the
@@ -50,7 +45,7 @@ bool is_rotation(const glm::dmat3& a) {
 }  // namespace
 
 Stretch split_skinning_matrix(const glm::mat4& skinning, DualQuatJoint* out) {
-  if (!finite(skinning)) {
+  if (!is_finite(skinning)) {
     *out = DualQuatJoint{glm::vec4(0, 0, 0, 1), glm::vec4(0.0f), glm::vec4(1, 1, 1, 0), glm::vec4(0.0f)};
     return Stretch::kNonUniform;
   }
