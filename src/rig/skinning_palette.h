@@ -23,16 +23,16 @@ class SkinningPalette {
   void build(SkinningMethod method, const glm::mat4* skinning, int count);
 
   SkinningMethod method() const { return method_; }
-  int joint_count() const { return count_; }
+  int joint_count() const { return static_cast<int>(matrices_.size()); }
   // The skinning matrices built from, joint_count() of them (every method keeps them), starting
   // on a 64-byte cache line.
   const glm::mat4* matrices() const { return matrices_.data(); }
   // JointPalette::kSkinningMatrices: per joint, 1 when its matrix is a rotation times a uniform
   // scale (rig::classify_similarity), which lets rig::skin_packed skip the normals' cofactor
   // there; otherwise null.
-  const uint8_t* similar() const { return similar_count_ ? similar_.data() : nullptr; }
+  const uint8_t* similar() const { return similar_.empty() ? nullptr : similar_.data(); }
   // JointPalette::kDualQuaternions: joint_count() entries; otherwise null.
-  const DualQuatJoint* dual_quaternions() const { return dual_count_ ? dual_.data() : nullptr; }
+  const DualQuatJoint* dual_quaternions() const { return dual_.empty() ? nullptr : dual_.data(); }
   // kDualQuaternions: how many joints have a stretch that is not uniform (Stretch::kNonUniform:
   // non-uniform scale, shear, a mirror), which dual quaternions blend linearly before the rigid
   // part, so they deform as linear blend does there; 0 for other palettes.
@@ -42,11 +42,11 @@ class SkinningPalette {
 
  private:
   SkinningMethod method_ = SkinningMethod::kLinearBlend;
-  int count_ = 0, dual_count_ = 0, similar_count_ = 0, non_uniform_ = 0;
+  int non_uniform_ = 0;
   bool mirrored_ = false;
   std::vector<glm::mat4, CacheLineAllocator<glm::mat4>> matrices_;
-  std::vector<uint8_t> similar_;
-  std::vector<DualQuatJoint> dual_;
+  std::vector<uint8_t> similar_;     // empty unless the palette is kSkinningMatrices
+  std::vector<DualQuatJoint> dual_;  // empty unless it is kDualQuaternions
 };
 
 }  // namespace rig
