@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 
 #include "render/region_colors.h"
 #include "rig/deforming.h"
@@ -27,7 +28,7 @@ void RigSession::reset(rig::Rig r, Compute compute, rig::SchemeProgress* progres
   if (heatmap_joint_ >= rig.skeleton.joint_count()) heatmap_joint_ = -1;
   clip_ = rig.clips.empty() ? -1 : 0;
   pose_.reset(rig.skeleton, current_clip());
-  palette_.build(skinning_method_, pose_.skinning().data(), rig.skeleton.joint_count());
+  palette_.build(palette_.method(), pose_.skinning().data(), rig.skeleton.joint_count());
   height_ = rig::model_height(rig);
   gap_.assign(rig.meshes.size(), {});
   size_t largest = 0;
@@ -125,6 +126,7 @@ void RigSession::adopt(std::shared_ptr<const WeightSet> set, const WeightKey& ke
   candidate_set_ = rig::make_candidates(rig_->skeleton, key.candidates);
   render::region_colors(*rig_, shown_->weights, &joint_colors_);
   ++weights_version_;
+  update_gap();
   recolor();
 }
 
@@ -185,37 +187,40 @@ void RigSession::recolor() {
   }
   color_options_.selected_joint = painted;
   color_options_.joint_colors = &joint_colors_;  // set here: a moved session must not point at another
-  const bool gap = color_options_.mode == render::ViewMode::kSkinningGap;
-  gap_max_ = 0.0f;
-  // The lbs-dqs view compares the shown method's palette (palette_, built for this pose) with the
-  // other method's, built here.
-  const rig::SkinningPalette* shown = &palette_;
-  const rig::SkinningPalette* other = &gap_palette_;
-  if (gap) {
-    const rig::SkinningMethod method = palette_.method() == rig::SkinningMethod::kLinearBlend
-                                           ? rig::SkinningMethod::kDualQuaternion
-                                           : rig::SkinningMethod::kLinearBlend;
-    gap_palette_.build(method, pose_.skinning().data(), rig_->skeleton.joint_count());
-  }
   for (size_t m = 0; m < rig_->meshes.size(); ++m) {
     const rig::Mesh& mesh = rig_->meshes[m];
     color_options_.material = glm::vec3(mesh.color);
     color_options_.reference = &mesh.authored;
     color_options_.motion = m < four_motion_.size() ? four_motion_[m].data() : nullptr;
     color_options_.gap = m < gap_.size() && gap_[m].size() == mesh.vertex_count() ? gap_[m].data() : nullptr;
-    if (gap && color_options_.gap && gap_scratch_a_.size() >= mesh.vertex_count())
-      gap_max_ = std::max(
-          gap_max_, rig::skinning_gap(*shown, *other, shown_->packed[m], mesh.positions.data(), mesh.vertex_count(),
-                                      height_, gap_scratch_a_.data(), gap_scratch_b_.data(), gap_[m].data()));
     render::vertex_colors(shown_->weights[m], color_options_, &colors_[m]);
   }
   ++colors_version_;
 }
 
+void RigSession::update_gap() {
+  gap_max_ = 0.0f;
+  if (color_options_.mode != render::ViewMode::kSkinningGap) return;
+  // The shown method's palette (palette_, built for this pose) against the other method's.
+  const rig::SkinningMethod other = palette_.method() == rig::SkinningMethod::kLinearBlend
+                                        ? rig::SkinningMethod::kDualQuaternion
+                                        : rig::SkinningMethod::kLinearBlend;
+  gap_palette_.build(other, pose_.skinning().data(), rig_->skeleton.joint_count());
+  for (size_t m = 0; m < rig_->meshes.size() && m < gap_.size(); ++m) {
+    const rig::Mesh& mesh = rig_->meshes[m];
+    if (gap_[m].size() != mesh.vertex_count() || gap_scratch_a_.size() < mesh.vertex_count()) continue;
+    gap_max_ = std::max(gap_max_, rig::skinning_gap(palette_, gap_palette_, shown_->packed[m], mesh.positions.data(),
+                                                    mesh.vertex_count(), height_, gap_scratch_a_.data(),
+                                                    gap_scratch_b_.data(), gap_[m].data()));
+  }
+}
+
 void RigSession::set_view_mode(render::ViewMode mode) {
   color_options_.mode = mode;
-  if (loaded_) need_four_motion();
-  if (loaded_) recolor();
+  if (!loaded_) return;
+  need_four_motion();
+  update_gap();
+  recolor();
 }
 
 void RigSession::set_heatmap_joint(int joint) {
@@ -243,13 +248,21 @@ void RigSession::set_clip(int clip) {
 }
 
 void RigSession::set_skinning_method(rig::SkinningMethod method) {
-  skinning_method_ = method;
   palette_.build(method, pose_.skinning().data(), loaded_ ? rig_->skeleton.joint_count() : 0);
 }
 
 void RigSession::pose_changed() {
-  palette_.build(skinning_method_, pose_.skinning().data(), loaded_ ? rig_->skeleton.joint_count() : 0);
-  if (loaded_ && color_options_.mode == render::ViewMode::kSkinningGap) recolor();
+  // A frame whose pose is the last one's (paused, the camera orbiting, a panel hovered) has
+  // nothing to rebuild: the palette holds a copy of the matrices it was built from.
+  const int joints = loaded_ ? rig_->skeleton.joint_count() : 0;
+  if (joints > 0 && palette_.joint_count() == joints &&
+      std::memcmp(palette_.matrices(), pose_.skinning().data(), static_cast<size_t>(joints) * sizeof(glm::mat4)) == 0)
+    return;
+  palette_.build(palette_.method(), pose_.skinning().data(), joints);
+  if (loaded_ && color_options_.mode == render::ViewMode::kSkinningGap) {
+    update_gap();
+    recolor();
+  }
 }
 
 bool RigSession::skin_mesh(size_t mesh, glm::vec3* out_positions, glm::vec3* out_normals) const {

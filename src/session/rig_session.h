@@ -144,7 +144,7 @@ class RigSession {
   // The skinning method the renderer draws with and skin_mesh uses (a row of
   // rig::skinning_methods()); rebuilds the palette. Changes no weights or colours.
   void set_skinning_method(rig::SkinningMethod method);
-  rig::SkinningMethod skinning_method() const { return skinning_method_; }
+  rig::SkinningMethod skinning_method() const { return palette_.method(); }
   // The current skinning method's palette at the last evaluated pose (rebuilt by evaluate(),
   // reset(), set_clip() and set_skinning_method()): what the renderer uploads and skin_mesh reads.
   const rig::SkinningPalette& palette() const { return palette_; }
@@ -204,8 +204,13 @@ class RigSession {
   // recolours and bumps the versions.
   void adopt(std::shared_ptr<const WeightSet> set, const WeightKey& key);
   void cancel_job();
+  // Paints every mesh's vertex colours for the view (from gap_ in the lbs-dqs view).
   void recolor();
-  // Rebuilds palette_ from pose_, and in the lbs-dqs view the gap and the colours.
+  // In the lbs-dqs view, builds gap_palette_ and measures gap_ and gap_max_ at the pose; else
+  // sets gap_max_ to 0.
+  void update_gap();
+  // Rebuilds palette_ from pose_ unless the pose's matrices are the ones it holds, and then in
+  // the lbs-dqs view the gap and the colours.
   void pose_changed();
 
   std::shared_ptr<const rig::Rig> rig_ = std::make_shared<const rig::Rig>();
@@ -219,7 +224,6 @@ class RigSession {
   std::string error_;
   size_t background_vertices_ = kDefaultBackgroundVertices;
   size_t comparison_frames_ = 1;  // rig::comparison_frames of the rig
-  rig::SkinningMethod skinning_method_ = rig::SkinningMethod::kLinearBlend;
   rig::CandidateSet candidate_set_;
   render::ColorOptions color_options_;
   int clip_ = -1;

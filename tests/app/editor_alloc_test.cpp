@@ -62,6 +62,8 @@ TEST(EditorAllocation, PlayingFramesAllocateNothing) {
   EXPECT_EQ(allocations_over_frames("demo:mannequin", "thigh_l", render::ViewMode::kHeatmap, true), 0);
   EXPECT_EQ(allocations_over_frames("demo:arm", "", render::ViewMode::kShaded, false), 0);
   EXPECT_EQ(allocations_over_frames("demo:tentacle", "segment_150", render::ViewMode::kDominant, true), 0);
+  // The lbs-dqs view builds the other method's palette and measures the gap at every pose.
+  EXPECT_EQ(allocations_over_frames("demo:mannequin", "", render::ViewMode::kSkinningGap, true), 0);
 }
 
 // Hovering a Joint plot draws its cursor line and a tooltip with the value sampled at the
