@@ -28,7 +28,7 @@ struct SchemeResult {
   rig::WeightStats stats;
   rig::WeightDifference weights;
   // Per skinning method (indexed by rig::SkinningMethod), with authored weights.
-  std::array<rig::DeformationDifference, rig::kSkinningMethodCount> deformation;
+  rig::DeformationByMethod deformation;
   std::string notes;  // what the scheme had to say (a fallback and how many vertices took it)
 };
 
@@ -61,7 +61,8 @@ std::string report_json(const rig::Rig& r, const CompareArgs& args, bool authore
       row["dominant_agreement"] = s.weights.dominant_agreement;
       row["share_l1_above_half"] = s.weights.share_above_half;
       row["joints"] = joints;
-      row["deformation"] = deformation_json(s.deformation[0]);  // linear blend, as before there were methods
+      // Linear blend, as before there were methods.
+      row["deformation"] = deformation_json(s.deformation[static_cast<size_t>(rig::SkinningMethod::kLinearBlend)]);
       json by_method = json::object();
       for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
         by_method[method.name] = deformation_json(s.deformation[static_cast<size_t>(method.id)]);
@@ -155,9 +156,7 @@ int run_compare(const CompareArgs& args) {
       s.deformation = set.report.deformation;
     } else if (authored) {  // the file's own weights, which the session never compares with themselves
       s.weights = rig::compare_weights(r, distinct, set.weights, file);
-      for (const rig::SkinningMethodInfo& method : rig::skinning_methods())
-        s.deformation[static_cast<size_t>(method.id)] = rig::compare_deformation(
-            r, distinct, set.weights, rig::Skinner::kTopFour, file, rig::Skinner::kTopFour, nullptr, method.id);
+      s.deformation = rig::compare_deformation_by_method(r, distinct, set.weights, file);
     }
     results.push_back(std::move(s));
   }

@@ -127,17 +127,18 @@ size_t comparison_frames(const Rig& rig) {
   return frames;
 }
 
-DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
-                                          const std::vector<VertexWeights>& a, Skinner skin_a,
-                                          const std::vector<VertexWeights>& b, Skinner skin_b,
-                                          std::vector<std::vector<float>>* per_vertex, SkinningMethod method) {
-  DeformationDifference out;
-  out.height = model_height(rig);
+namespace {
+
+// compare_deformation for each of `methods` (`count` of them, results in out[i]): each pose is
+// evaluated once and each side packed once for all of them; per_vertex follows methods[0].
+void measure_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                         const std::vector<VertexWeights>& a, Skinner skin_a, const std::vector<VertexWeights>& b,
+                         Skinner skin_b, std::vector<std::vector<float>>* per_vertex, const SkinningMethod* methods,
+                         size_t count, DeformationDifference* out) {
+  const double height = model_height(rig);
   const size_t meshes = std::min({rig.meshes.size(), positions.size(), a.size(), b.size()});
-  std::vector<std::vector<uint8_t>> moved(meshes);
   std::vector<PackedWeights> packed_a(meshes), packed_b(meshes);
   for (size_t m = 0; m < meshes; ++m) {
-    moved[m].assign(positions[m].size(), 0);
     if (skin_a == Skinner::kTopFour) pack_weights(a[m], &packed_a[m]);
     if (skin_b == Skinner::kTopFour) pack_weights(b[m], &packed_b[m]);
   }
@@ -145,34 +146,47 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<std:
     per_vertex->assign(meshes, {});
     for (size_t m = 0; m < meshes; ++m) (*per_vertex)[m].assign(rig.meshes[m].vertex_count(), 0.0f);
   }
-  const double to_percent = 100.0 / out.height;
+  // Per method: its palette, the distances' sum, largest and count, and which positions moved.
+  struct Measure {
+    SkinningPalette palette;
+    double sum = 0.0, max = 0.0;
+    size_t counted = 0;
+    std::vector<std::vector<uint8_t>> moved;
+  };
+  std::vector<Measure> measures(count);
+  for (Measure& e : measures) {
+    e.moved.resize(meshes);
+    for (size_t m = 0; m < meshes; ++m) e.moved[m].assign(positions[m].size(), 0);
+  }
+  const double to_percent = 100.0 / height;
+  const double one_percent = 0.01 * height;
   std::vector<glm::vec3> posed_a, posed_b;
-  double sum = 0.0, max = 0.0;
-  size_t counted = 0;
-  const double one_percent = 0.01 * out.height;
-  SkinningPalette palette;
+  size_t frames = 0;
   auto measure = [&](const Pose& pose) {
-    ++out.frames;
-    palette.build(method, pose.skinning().data(), rig.skeleton.joint_count());
-    for (size_t m = 0; m < meshes; ++m) {
-      const Mesh& mesh = rig.meshes[m];
-      skin(rig, mesh, palette, a[m], packed_a[m], skin_a, &posed_a);
-      skin(rig, mesh, palette, b[m], packed_b[m], skin_b, &posed_b);
-      if (per_vertex) {
-        float* largest = (*per_vertex)[m].data();
-        for (size_t v = 0; v < mesh.vertex_count(); ++v) {
-          const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v])) * to_percent;
-          if (std::isfinite(d)) largest[v] = std::max(largest[v], static_cast<float>(d));
+    ++frames;
+    for (size_t i = 0; i < count; ++i) {
+      Measure& e = measures[i];
+      e.palette.build(methods[i], pose.skinning().data(), rig.skeleton.joint_count());
+      for (size_t m = 0; m < meshes; ++m) {
+        const Mesh& mesh = rig.meshes[m];
+        skin(rig, mesh, e.palette, a[m], packed_a[m], skin_a, &posed_a);
+        skin(rig, mesh, e.palette, b[m], packed_b[m], skin_b, &posed_b);
+        if (per_vertex && i == 0) {
+          float* largest = (*per_vertex)[m].data();
+          for (size_t v = 0; v < mesh.vertex_count(); ++v) {
+            const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v])) * to_percent;
+            if (std::isfinite(d)) largest[v] = std::max(largest[v], static_cast<float>(d));
+          }
         }
-      }
-      for (size_t k = 0; k < positions[m].size(); ++k) {
-        const uint32_t v = positions[m][k];
-        const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v]));
-        if (!std::isfinite(d)) continue;
-        sum += d;
-        max = std::max(max, d);
-        ++counted;
-        if (d > one_percent) moved[m][k] = 1;
+        for (size_t k = 0; k < positions[m].size(); ++k) {
+          const uint32_t v = positions[m][k];
+          const double d = glm::length(glm::dvec3(posed_a[v]) - glm::dvec3(posed_b[v]));
+          if (!std::isfinite(d)) continue;
+          e.sum += d;
+          e.max = std::max(e.max, d);
+          ++e.counted;
+          if (d > one_percent) e.moved[m][k] = 1;
+        }
       }
     }
   };
@@ -184,17 +198,45 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<std:
   }
   for (const Clip& clip : rig.clips) {
     pose.reset(rig.skeleton, &clip);
-    const ClipFrames frames = clip_frames(clip);
-    for (size_t k = 0; k < frames.count; ++k) {
-      const double t = std::min(static_cast<double>(k) / 30.0, frames.duration);
+    const ClipFrames clip_poses = clip_frames(clip);
+    for (size_t k = 0; k < clip_poses.count; ++k) {
+      const double t = std::min(static_cast<double>(k) / 30.0, clip_poses.duration);
       pose.evaluate(rig.skeleton, clip, static_cast<float>(t), false);
       measure(pose);
     }
   }
-  out.mean_percent = counted ? 100.0 * sum / static_cast<double>(counted) / out.height : 0.0;
-  out.max_percent = 100.0 * max / out.height;
-  for (const std::vector<uint8_t>& flags : moved)
-    for (uint8_t f : flags) out.moved_over_1_percent += f;
+  for (size_t i = 0; i < count; ++i) {
+    const Measure& e = measures[i];
+    DeformationDifference& d = out[i];
+    d = DeformationDifference{};
+    d.frames = frames;
+    d.height = height;
+    d.mean_percent = e.counted ? 100.0 * e.sum / static_cast<double>(e.counted) / height : 0.0;
+    d.max_percent = 100.0 * e.max / height;
+    for (const std::vector<uint8_t>& flags : e.moved)
+      for (uint8_t f : flags) d.moved_over_1_percent += f;
+  }
+}
+
+}  // namespace
+
+DeformationDifference compare_deformation(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                          const std::vector<VertexWeights>& a, Skinner skin_a,
+                                          const std::vector<VertexWeights>& b, Skinner skin_b,
+                                          std::vector<std::vector<float>>* per_vertex, SkinningMethod method) {
+  DeformationDifference out;
+  measure_deformation(rig, positions, a, skin_a, b, skin_b, per_vertex, &method, 1, &out);
+  return out;
+}
+
+DeformationByMethod compare_deformation_by_method(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                                  const std::vector<VertexWeights>& a,
+                                                  const std::vector<VertexWeights>& b) {
+  SkinningMethod methods[kSkinningMethodCount];
+  for (size_t i = 0; i < kSkinningMethodCount; ++i) methods[i] = skinning_methods()[i].id;
+  DeformationByMethod out;
+  measure_deformation(rig, positions, a, Skinner::kTopFour, b, Skinner::kTopFour, nullptr, methods,
+                      kSkinningMethodCount, out.data());
   return out;
 }
 

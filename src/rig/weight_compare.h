@@ -4,6 +4,7 @@
 // positions they give over the clips. Each distinct bind position of a mesh counts once
 // (rig/weld.h): importers split a vertex per face corner, and the copies carry the same weights.
 
+#include <array>
 #include <cstddef>
 #include <cstdint>
 #include <vector>
@@ -70,8 +71,8 @@ size_t comparison_frames(const Rig& rig);
 
 // Skins every mesh of `rig` with `a` (by `skin_a`) and with `b` (by `skin_b`) in each pose and
 // measures the distances between the two at `positions` (distinct_positions(rig)); Skinner::kTopFour
-// skins with `method` (rig/skinning_methods.h). Every joint of `a` and `b` must be below the
-// skeleton's joint count. Allocates; O(frames x vertices x influences). A position that is not
+// skins with `method` (rig/skinning_methods.h), Skinner::kEveryInfluence always by linear blend. Every joint of `a` and
+// `b` must be below the skeleton's joint count. Allocates; O(frames x vertices x influences). A position that is not
 // finite in either pose is left out of that frame. With `per_vertex`, also writes per mesh, for
 // every vertex (not only one per position), its largest distance over the poses in percent of
 // the height.
@@ -80,6 +81,13 @@ DeformationDifference compare_deformation(const Rig& rig, const std::vector<std:
                                           const std::vector<VertexWeights>& b, Skinner skin_b,
                                           std::vector<std::vector<float>>* per_vertex = nullptr,
                                           SkinningMethod method = SkinningMethod::kLinearBlend);
+
+// compare_deformation of `a` against `b`, both Skinner::kTopFour, under every skinning method
+// (index SkinningMethod): each pose is evaluated and each side packed once for all of them.
+using DeformationByMethod = std::array<DeformationDifference, kSkinningMethodCount>;
+DeformationByMethod compare_deformation_by_method(const Rig& rig, const std::vector<std::vector<uint32_t>>& positions,
+                                                  const std::vector<VertexWeights>& a,
+                                                  const std::vector<VertexWeights>& b);
 
 // The model's height as the comparisons measure it: the longest side of its meshes' bind-pose
 // bounding box, in model units; 1 when it has no finite extent. O(vertices), no allocation.

@@ -63,12 +63,8 @@ bool compute_weight_set(const WeightInputs& in, const WeightKey& key, rig::Schem
   if (!file && in.distinct && in.authored) {
     report.vs_authored = rig::compare_weights(r, *in.distinct, out->weights, *in.authored);
     if (progress && progress->cancelled()) return false;
-    for (const rig::SkinningMethodInfo& method : rig::skinning_methods()) {
-      report.deformation[static_cast<size_t>(method.id)] =
-          rig::compare_deformation(r, *in.distinct, out->weights, rig::Skinner::kTopFour, *in.authored,
-                                   rig::Skinner::kTopFour, nullptr, method.id);
-      if (progress && progress->cancelled()) return false;
-    }
+    report.deformation = rig::compare_deformation_by_method(r, *in.distinct, out->weights, *in.authored);
+    if (progress && progress->cancelled()) return false;
     report.vs_authored_known = true;
   }
   if (progress) progress->set_span(0.0f, 1.0f);

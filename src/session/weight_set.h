@@ -50,9 +50,9 @@ struct SchemeReport {
   bool vs_authored_known = false;
   rig::WeightDifference vs_authored;
   // With vs_authored: per skinning method (indexed by rig::SkinningMethod), the posed distance to
-  // the file's weights over every clip frame (rig::compare_deformation, both as the GPU keeps
-  // them: the 4 largest renormalised) with both skinned by that method.
-  std::array<rig::DeformationDifference, rig::kSkinningMethodCount> deformation;
+  // the file's weights over every clip frame (rig::compare_deformation_by_method, both as the GPU
+  // keeps them: the 4 largest renormalised) with both skinned by that method.
+  rig::DeformationByMethod deformation;
 };
 
 // A finished computation. Immutable once made; shared between the cache, the session showing it
