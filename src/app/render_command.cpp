@@ -120,7 +120,7 @@ int run_render(const RenderArgs& args) {
   if (const std::string written = write_output(args.output, png, inputs); !written.empty()) return fail(written);
   if (args.output != "-") std::cout << args.output << "\n";
   if (const int stretched = session.palette().non_uniform_joints(); stretched > 0)
-    std::cerr << "rigscope: warning: " << stretched << (stretched == 1 ? " joint has" : " joints have")
+    std::cerr << "rigscope: warning: " << rig::counted(static_cast<size_t>(stretched), "joint has", "joints have")
               << " non-uniform scale or shear at this pose: dual quaternion skinning applies it linearly, as linear "
                  "blend does\n";
   return kExitOk;

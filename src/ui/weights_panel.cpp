@@ -5,6 +5,7 @@
 
 #include <imgui.h>
 
+#include "rig/plural.h"
 #include "session/editor_state.h"
 #include "ui/elide_text.h"
 #include "ui/layout.h"
@@ -185,7 +186,7 @@ void scale_line(const session::EditorState& s) {
   } else {
     char line[96];
     std::snprintf(line, sizeof line, "%d %s non-uniformly", stretched,
-                  stretched == 1 ? "joint scales" : "joints scale");
+                  rig::plural(static_cast<size_t>(stretched), "joint scales", "joints scale"));
     ImGui::PushStyleColor(ImGuiCol_Text, ImVec4(1.0f, 0.8f, 0.3f, 1.0f));  // the warning amber
     fitted_line(line, tip);
   }
