@@ -18,8 +18,8 @@ bool ends_with(std::string s, const std::string& suffix) {
   return s.size() >= suffix.size() && s.compare(s.size() - suffix.size(), suffix.size(), suffix) == 0;
 }
 
-// Copies a cubic-spline track's tangents into the clip's tangent arrays, sized on first use to
-// the channel's value array (zeros for tracks that are not cubic). A track stored as one value
+// Copies a cubic-spline track's tangents into the clip's tangent arrays, grown to the channel's
+// value array (zeros for tracks that are not cubic). A track stored as one value
 // (Track::constant) first gets its keys back at the end of the value array, since its tangents
 // differ per key; io::load_rig shares the keys again afterwards (rig::share_keys).
 template <class T>
@@ -64,15 +64,15 @@ bool looks_like_gltf(const std::string& path) {
   return ends_with(path, ".gltf") || ends_with(path, ".glb");
 }
 
-void restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* r) {
-  if (r->clips.empty() || !mentions_non_linear_sampler(path, file_bytes)) return;
+bool restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* r) {
+  if (r->clips.empty() || !mentions_non_linear_sampler(path, file_bytes)) return false;
   std::vector<GltfAnimationModes> modes;
   std::string error;
   if (!read_gltf_sampler_modes(path, &modes, &error)) {
     if (!r->clips.empty())
       r->warnings.push_back(
           {"gltf.modes", "cannot read the glTF interpolation modes (" + error + "): every channel is shown as linear"});
-    return;
+    return false;
   }
   std::unordered_map<std::string, int> joint_by_name;  // load-time only
   for (int j = r->skeleton.joint_count(); j-- > 0;) joint_by_name[r->skeleton.names[j]] = j;
@@ -124,6 +124,7 @@ void restore_gltf_interpolation(const std::string& path, const std::vector<uint8
     r->warnings.push_back(
         {"gltf.modes", rig::counted(mismatched, "STEP or CUBICSPLINE channel does", "STEP or CUBICSPLINE channels do") +
                            " not match the keys Assimp gave: shown as linear"});
+  return cubics > 0;
 }
 
 }  // namespace io::detail

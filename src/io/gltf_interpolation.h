@@ -23,7 +23,9 @@ bool looks_like_gltf(const std::string& path);
 // are summarised in one "clip.interpolation" note. A file that names no STEP or CUBICSPLINE
 // sampler, or a rig without clips, is left alone without parsing the file again.
 // `file_bytes`, when given, are the file's contents already in memory (from the import), used for
-// the STEP / CUBICSPLINE check instead of reading the file again.
-void restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* rig);
+// the STEP / CUBICSPLINE check instead of reading the file again. Returns true when some track
+// was given tangents: its keys then lie outside the shared layout, and the clips need
+// rig::share_keys again (once they validate).
+bool restore_gltf_interpolation(const std::string& path, const std::vector<uint8_t>* file_bytes, rig::Rig* rig);
 
 }  // namespace io::detail

@@ -65,12 +65,12 @@ LoadResult load_rig(const std::string& path, const LoadOptions& options) {
       result.rig->source_files = files->opened();
     }
     if (result.ok() && gltf) {
-      detail::restore_gltf_interpolation(path, files->main_bytes(), &*result.rig);
+      const bool tangents = detail::restore_gltf_interpolation(path, files->main_bytes(), &*result.rig);
       const std::string problem = rig::validate(*result.rig);
       if (!problem.empty()) {
         result = LoadResult{};
         result.error = "inconsistent data after restoring glTF interpolation: " + problem;
-      } else {
+      } else if (tangents) {
         for (rig::Clip& clip : result.rig->clips) rig::share_keys(&clip);  // tracks restored as cubic
       }
     }
