@@ -4,6 +4,8 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "rig/detail/time_hash.h"
+
 namespace rig {
 
 int Clip::channel_count() const {
@@ -81,14 +83,6 @@ bool same_bits(const void* a, const void* b, size_t n) {
   return n == 0 || std::memcmp(a, b, n) == 0;
 }
 
-// FNV-1a over a time array's bits: equal arrays hash alike.
-uint64_t hash_times(const float* times, uint32_t count) {
-  uint64_t h = 1469598103934665603ull ^ count;
-  const unsigned char* p = reinterpret_cast<const unsigned char*>(times);
-  for (size_t i = 0; i < static_cast<size_t>(count) * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
-}
-
 // Moves one channel's tracks into fresh value arrays, each constant track's keys as one value.
 template <class V>
 void share_values(std::vector<JointChannels>* joints, Channel channel, std::vector<V>* values, std::vector<V>* in,
@@ -96,9 +90,7 @@ void share_values(std::vector<JointChannels>* joints, Channel channel, std::vect
   const bool tangents = !in->empty();
   std::vector<V> nv, ni, no;
   for (JointChannels& jc : *joints) {
-    Track& t = channel == Channel::kTranslation ? jc.translation
-               : channel == Channel::kRotation  ? jc.rotation
-                                                : jc.scale;
+    Track& t = jc.track(channel);
     const uint32_t first = static_cast<uint32_t>(nv.size());
     bool constant = t.count >= 2;
     for (uint32_t k = 1; constant && k < t.count; ++k) {
@@ -163,7 +155,7 @@ void share_keys(Clip* c) {
   for (JointChannels& jc : c->joints)
     for (Track* t : {&jc.translation, &jc.rotation, &jc.scale}) {
       const float* src = c->times_s(*t);
-      std::vector<uint32_t>& same = by_hash[hash_times(src, t->count)];
+      std::vector<uint32_t>& same = by_hash[detail::hash_times(src, t->count)];
       uint32_t at = UINT32_MAX;
       for (uint32_t candidate : same)
         if (candidate + t->count <= times.size() &&
@@ -184,14 +176,6 @@ void share_keys(Clip* c) {
   share_values(&c->joints, Channel::kRotation, &c->rotation_values, &c->rotation_in_tangents,
                &c->rotation_out_tangents);
   share_values(&c->joints, Channel::kScale, &c->scale_values, &c->scale_in_tangents, &c->scale_out_tangents);
-}
-
-size_t key_bytes(const Clip& c) {
-  auto size = [](const auto& v) { return v.size() * sizeof(v[0]); };
-  return size(c.joints) + size(c.key_times_s) + size(c.translation_values) + size(c.rotation_values) +
-         size(c.scale_values) + size(c.translation_in_tangents) + size(c.translation_out_tangents) +
-         size(c.rotation_in_tangents) + size(c.rotation_out_tangents) + size(c.scale_in_tangents) +
-         size(c.scale_out_tangents);
 }
 
 std::string validate(const Clip& c, int joint_count) {

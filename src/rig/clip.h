@@ -64,6 +64,9 @@ struct JointChannels {
   const Track& track(Channel channel) const {
     return channel == Channel::kTranslation ? translation : channel == Channel::kRotation ? rotation : scale;
   }
+  Track& track(Channel channel) {
+    return channel == Channel::kTranslation ? translation : channel == Channel::kRotation ? rotation : scale;
+  }
 };
 
 // One animation. Key times are in seconds from the clip start, ascending within each track
@@ -114,10 +117,6 @@ struct Clip {
 // any key reads stay as they were, so sampling gives the same bits at every time; arrays no track
 // uses any more are dropped. Idempotent. Allocates.
 void share_keys(Clip* clip);
-
-// The bytes `clip`'s keys take: its JointChannels, key times, values and tangents (the vectors'
-// sizes, not their capacity; the name and the clip's scalars are not counted).
-size_t key_bytes(const Clip& clip);
 
 // Returns "linear", "step" or "cubic spline".
 const char* to_string(Interpolation mode);

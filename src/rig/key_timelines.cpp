@@ -4,6 +4,8 @@
 #include <cstring>
 #include <unordered_map>
 
+#include "rig/detail/time_hash.h"
+
 namespace rig::detail {
 
 namespace {
@@ -15,15 +17,6 @@ inline uint32_t bucket_of(const KeyTimeline& tl, float t) {
   const float x = (t - tl.origin_s) * tl.buckets_per_s;
   const float last = static_cast<float>(tl.bucket_count - 1);
   return x > 0.0f ? static_cast<uint32_t>(x < last ? x : last) : 0u;
-}
-
-// FNV-1a over the key times' bits: equal arrays hash alike, so candidates are compared only
-// within a hash.
-uint64_t hash_times(const float* times, uint32_t count) {
-  uint64_t h = 1469598103934665603ull ^ count;
-  const unsigned char* p = reinterpret_cast<const unsigned char*>(times);
-  for (size_t i = 0; i < static_cast<size_t>(count) * sizeof(float); ++i) h = (h ^ p[i]) * 1099511628211ull;
-  return h;
 }
 
 }  // namespace

@@ -14,12 +14,6 @@ constexpr int kMaxSplitDepth = 10;           // 2^10 = 1024 pieces per key inter
 constexpr float kStepSliver = 1e-3f;         // a step's hold key, as a share of its interval
 constexpr int kMaxPeriods = 1000;            // repeat extrapolation written out at most this often
 
-enum class Part { kTranslation, kRotation, kScale };
-
-const Track& track_of(const JointChannels& c, Part p) {
-  return p == Part::kTranslation ? c.translation : p == Part::kRotation ? c.rotation : c.scale;
-}
-
 // A time a sliver (kStepSliver of `interval`, at least a few float steps) before or after `t`
 // (direction -1 or +1), where a linear key can hold the value on that side of a jump at t.
 float beside(float t, float interval, float direction) {
@@ -28,23 +22,23 @@ float beside(float t, float interval, float direction) {
 }
 
 // A track's value at time t as the original clip plays it, as a vec4 (x, y, z[, w]).
-glm::vec4 sampled(const Clip& clip, const Skeleton& skeleton, int joint, Part p, float t) {
+glm::vec4 sampled(const Clip& clip, const Skeleton& skeleton, int joint, Channel p, float t) {
   const Transform local = probe_joint(clip, skeleton, joint, t).local;
-  if (p == Part::kRotation) return glm::vec4(local.rotation.x, local.rotation.y, local.rotation.z, local.rotation.w);
-  const glm::vec3 v = p == Part::kTranslation ? local.translation : local.scale;
+  if (p == Channel::kRotation) return glm::vec4(local.rotation.x, local.rotation.y, local.rotation.z, local.rotation.w);
+  const glm::vec3 v = p == Channel::kTranslation ? local.translation : local.scale;
   return glm::vec4(v, 0.0f);
 }
 
 // What linear interpolation at factor f between a and b gives (slerp for rotations).
-glm::vec4 linear_between(const glm::vec4& a, const glm::vec4& b, float f, Part p) {
-  if (p != Part::kRotation) return a + (b - a) * f;
+glm::vec4 linear_between(const glm::vec4& a, const glm::vec4& b, float f, Channel p) {
+  if (p != Channel::kRotation) return a + (b - a) * f;
   const glm::quat q = slerp_shortest(glm::quat(a.w, a.x, a.y, a.z), glm::quat(b.w, b.x, b.y, b.z), f);
   return glm::vec4(q.x, q.y, q.z, q.w);
 }
 
-float distance(const glm::vec4& a, const glm::vec4& b, Part p) {
+float distance(const glm::vec4& a, const glm::vec4& b, Channel p) {
   // q and -q are one rotation; for unit quaternions |q1 - q2| is about half the angle between.
-  if (p == Part::kRotation) return std::min(glm::length(a - b), glm::length(a + b));
+  if (p == Channel::kRotation) return std::min(glm::length(a - b), glm::length(a + b));
   return glm::length(a - b);
 }
 
@@ -55,7 +49,7 @@ struct Baker {
 
   // Adds the times inside (a, b) at which a linear track must be keyed to follow the cubic
   // curve of `p` within `tolerance`: midpoints, recursively, until the quarter points fit.
-  void split(Part p, float a, float b, const glm::vec4& va, const glm::vec4& vb, float tolerance, int depth,
+  void split(Channel p, float a, float b, const glm::vec4& va, const glm::vec4& vb, float tolerance, int depth,
              std::vector<float>* out) const {
     if (depth >= kMaxSplitDepth) return;
     const float mid = a + (b - a) * 0.5f;
@@ -73,9 +67,9 @@ struct Baker {
   }
 
   // Every time at which the linear version of track `p` needs a key. Unsorted, may repeat.
-  std::vector<float> key_times(Part p) const {
+  std::vector<float> key_times(Channel p) const {
     const JointChannels& channels = clip.joints[static_cast<size_t>(joint)];
-    const Track& track = track_of(channels, p);
+    const Track& track = channels.track(p);
     std::vector<float> out;
     if (track.count == 0) return out;
     const float* t = clip.times_s(track);
@@ -92,7 +86,7 @@ struct Baker {
         const glm::vec4 v = sampled(clip, skeleton, joint, p, t[k]);
         largest = std::max({largest, std::fabs(v.x), std::fabs(v.y), std::fabs(v.z)});
       }
-      const float tolerance = p == Part::kRotation ? 0.5f * kRelativeTolerance : kRelativeTolerance * largest;
+      const float tolerance = p == Channel::kRotation ? 0.5f * kRelativeTolerance : kRelativeTolerance * largest;
       for (uint32_t k = 0; k + 1 < n; ++k) {
         const glm::vec4 va = sampled(clip, skeleton, joint, p, t[k]);
         const glm::vec4 vb = sampled(clip, skeleton, joint, p, t[k + 1]);
@@ -141,29 +135,28 @@ void sort_unique(std::vector<float>* v) {
 }
 
 // Appends a linear track of `p` for `joint` keyed at `times` (sorted) with the original's values.
-void append(const Clip& in, const Skeleton& skeleton, int joint, Part p, const std::vector<float>& times, Clip* out,
+void append(const Clip& in, const Skeleton& skeleton, int joint, Channel p, const std::vector<float>& times, Clip* out,
             Track* track) {
   std::vector<glm::vec3> vectors;
   std::vector<glm::quat> rotations;
   for (float t : times) {
     const glm::vec4 v = sampled(in, skeleton, joint, p, t);
-    if (p == Part::kRotation) {
+    if (p == Channel::kRotation) {
       rotations.emplace_back(v.w, v.x, v.y, v.z);
     } else {
       vectors.emplace_back(v.x, v.y, v.z);
     }
   }
   const uint32_t n = static_cast<uint32_t>(times.size());
-  *track = p == Part::kRotation ? out->append_track(times.data(), rotations.data(), n)
-                                : out->append_track(p == Part::kTranslation ? Channel::kTranslation : Channel::kScale,
-                                                    times.data(), vectors.data(), n);
+  *track = p == Channel::kRotation ? out->append_track(times.data(), rotations.data(), n)
+                                   : out->append_track(p, times.data(), vectors.data(), n);
 }
 
 }  // namespace
 
 Clip bake_linear_clip(const Clip& clip, const Skeleton& skeleton, const LinearBakeOptions& options) {
   const int joints = skeleton.joint_count();
-  const Part parts[] = {Part::kTranslation, Part::kRotation, Part::kScale};
+  const Channel parts[] = {Channel::kTranslation, Channel::kRotation, Channel::kScale};
   // Per joint and part, the key times of the result; empty where the result has no track.
   std::vector<std::vector<float>> times(static_cast<size_t>(joints) * 3);
   auto at = [&](int j, int p) -> std::vector<float>& { return times[static_cast<size_t>(j) * 3 + p]; };

@@ -46,7 +46,7 @@ struct Bytes {
   void add(const rig::Clip& c) {
     keys += key_count(c);
     before += unshared_layout_bytes(c);
-    after += rig::key_bytes(c);
+    after += fixture::key_bytes(c);
     for (const rig::JointChannels& j : c.joints)
       for (const rig::Track* t : {&j.translation, &j.rotation, &j.scale}) {
         tracks += t->count > 0 ? 1 : 0;
@@ -141,7 +141,7 @@ TEST(KeySharingModels, EveryModelKeepsItsKeysSamplesAsUnsharedAndShrinks) {
         }
       }
       const rig::Clip plain = fixture::unshared(clip);
-      EXPECT_LE(rig::key_bytes(clip), rig::key_bytes(plain)) << m.label;
+      EXPECT_LE(fixture::key_bytes(clip), fixture::key_bytes(plain)) << m.label;
       fixture::expect_same_sampling(r.skeleton, clip, plain, m.label + " clip " + std::to_string(c));
     }
     if (!r.clips.empty()) {

@@ -14,6 +14,17 @@
 
 namespace fixture {
 
+// The bytes `clip`'s keys take: its JointChannels, key times, values and tangents (the vectors'
+// sizes, not their capacity; the name and the clip's scalars are not counted). What
+// docs/PERFORMANCE.md's clip-memory figures count.
+inline size_t key_bytes(const rig::Clip& c) {
+  auto size = [](const auto& v) { return v.size() * sizeof(v[0]); };
+  return size(c.joints) + size(c.key_times_s) + size(c.translation_values) + size(c.rotation_values) +
+         size(c.scale_values) + size(c.translation_in_tangents) + size(c.translation_out_tangents) +
+         size(c.rotation_in_tangents) + size(c.rotation_out_tangents) + size(c.scale_in_tangents) +
+         size(c.scale_out_tangents);
+}
+
 // True when the two probes' results, methods, keys and factors are equal bit for bit.
 inline bool same_probe(const rig::ChannelProbe& a, const rig::ChannelProbe& b) {
   return a.method == b.method && a.key_before == b.key_before && a.key_after == b.key_after &&

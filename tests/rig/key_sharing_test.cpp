@@ -75,7 +75,7 @@ TEST(ShareKeys, EqualTimesOfAnyChannelAreStoredOnceAndConstantTracksKeepOneValue
   EXPECT_EQ(shared.translation_values.size(), 3u + 1u + 2u);
   EXPECT_EQ(shared.rotation_values.size(), 1u + 3u);
   EXPECT_EQ(shared.scale_values.size(), 1u + 1u + 3u);
-  EXPECT_LT(rig::key_bytes(shared), rig::key_bytes(raw));
+  EXPECT_LT(fixture::key_bytes(shared), fixture::key_bytes(raw));
 
   rig::Clip again = shared;
   rig::share_keys(&again);
@@ -117,7 +117,7 @@ TEST(ShareKeys, DemoAndSyntheticRigsSampleAsTheirUnsharedLayout) {
     ASSERT_TRUE(rig::make_demo_rig(name, &r)) << name;
     for (const rig::Clip& c : r.clips) {
       const rig::Clip plain = fixture::unshared(c);
-      EXPECT_LT(rig::key_bytes(c), rig::key_bytes(plain)) << name;
+      EXPECT_LT(fixture::key_bytes(c), fixture::key_bytes(plain)) << name;
       rig::Clip reshared = plain;
       rig::share_keys(&reshared);
       expect_same_keys(plain, reshared);
