@@ -59,7 +59,7 @@ std::string check_track(const Clip& c, const Track& t, const std::vector<V>& val
   if (static_cast<size_t>(t.times_first) + t.count > c.key_times_s.size() ||
       static_cast<size_t>(t.values_first) + t.value_count() > values.size())
     return std::string(what) + " track lies outside the key arrays";
-  if ((in_tan != 0 && in_tan != values.size()) || (out_tan != 0 && out_tan != values.size()))
+  if (in_tan != out_tan || (in_tan != 0 && in_tan != values.size()))
     return std::string(what) + " tangent arrays do not match the values";
   if (t.interpolation == Interpolation::kCubicSpline && t.count > 0 && in_tan == 0)
     return std::string(what) + " cubic-spline track has no tangents";

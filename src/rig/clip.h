@@ -127,8 +127,8 @@ double effective_ticks_per_second(double raw);
 
 // Returns an empty string when the clip has `joint_count` joint entries, every track's times and
 // values lie inside the key arrays (constant 0 or 1), key times ascend and are finite, and
-// tangent arrays are empty or as long as their value arrays (cubic tracks need them); else the
-// problem.
+// each channel's two tangent arrays are both empty or both as long as its value array (cubic
+// tracks need them); else the problem.
 std::string validate(const Clip& clip, int joint_count);
 
 }  // namespace rig

@@ -49,6 +49,15 @@ TEST(ClipValidate, RejectsBadInput) {
   fixture::key_translation(&no_tangents, 0, {0.0f, 1.0f}, {glm::vec3(0), glm::vec3(1)},
                            rig::Interpolation::kCubicSpline);
   EXPECT_NE(rig::validate(no_tangents, 1), "");
+
+  // In-tangents without out-tangents: a cubic key would read past the empty array.
+  rig::Clip half_tangents = fixture::empty_clip(1, 1.0f);
+  fixture::key_translation(&half_tangents, 0, {0.0f, 1.0f}, {glm::vec3(0), glm::vec3(1)},
+                           rig::Interpolation::kCubicSpline);
+  half_tangents.translation_in_tangents.assign(2, glm::vec3(0));
+  EXPECT_NE(rig::validate(half_tangents, 1), "");
+  half_tangents.translation_out_tangents.assign(2, glm::vec3(0));
+  EXPECT_EQ(rig::validate(half_tangents, 1), "");
 }
 
 }  // namespace
