@@ -16,14 +16,13 @@ void JointTexture::create(int joints) {
   capacity_ = std::max(joints, 1);
   if (!buffer_) glGenBuffers(1, &buffer_);
   if (!texture_) glGenTextures(1, &texture_);
-  rows_.assign(static_cast<size_t>(capacity_) * 3, glm::vec4(0.0f));
+  // Room for the largest palette, four texels per joint (rows_ the same size, so that it is also
+  // the buffer's first contents); the matrix layout's identity rows at first.
+  rows_.assign(static_cast<size_t>(capacity_) * 4, glm::vec4(0.0f));
   for (int j = 0; j < capacity_; ++j)
-    for (int r = 0; r < 3; ++r) rows_[static_cast<size_t>(j) * 3 + r][r] = 1.0f;  // identity
-  // Room for the largest palette, four texels per joint; the identity matrices' rows at first.
-  std::vector<glm::vec4> initial(static_cast<size_t>(capacity_) * 4, glm::vec4(0.0f));
-  std::copy(rows_.begin(), rows_.end(), initial.begin());
+    for (int r = 0; r < 3; ++r) rows_[static_cast<size_t>(j) * 3 + r][r] = 1.0f;
   glBindBuffer(GL_TEXTURE_BUFFER, buffer_);
-  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(initial.size() * sizeof(glm::vec4)), initial.data(),
+  glBufferData(GL_TEXTURE_BUFFER, static_cast<GLsizeiptr>(rows_.size() * sizeof(glm::vec4)), rows_.data(),
                GL_DYNAMIC_DRAW);
   glBindTexture(GL_TEXTURE_BUFFER, texture_);
   glTexBuffer(GL_TEXTURE_BUFFER, GL_RGBA32F, buffer_);

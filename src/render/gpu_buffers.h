@@ -21,7 +21,8 @@ class JointTexture {
   ~JointTexture();
   JointTexture(const JointTexture&) = delete;
   JointTexture& operator=(const JointTexture&) = delete;
-  // Sizes the buffer for `joints` joints (at least one) of any palette, identity at first.
+  // Sizes the buffer for `joints` joints (at least one) of any palette, identity matrices (in the
+  // linear blend layout) at first.
   // Allocates; call per load.
   void create(int joints);
   // Uploads the rows of `count` matrices (at most the created size). No allocation.
@@ -34,7 +35,7 @@ class JointTexture {
  private:
   unsigned buffer_ = 0, texture_ = 0;
   int capacity_ = 0;
-  std::vector<glm::vec4> rows_;  // three per joint, reused by every upload of matrices
+  std::vector<glm::vec4> rows_;  // room for four per joint; matrices fill three per joint
 };
 
 // A growable vertex buffer of FlatVertex for lines and triangles; it only reallocates when a
