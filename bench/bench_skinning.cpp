@@ -92,9 +92,10 @@ void BM_SkinPackedPositionsNormals(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<int64_t>(m.vertex_count()));
 }
 
-// The product path as a frame runs it: classify_similarity on the pose's matrices, then
-// skin_packed with the classification (the fastest kernel this machine has); range(1) is the
-// palette's offset from a 64-byte boundary.
+// Linear blend's per-frame work without the palette's aligned copy: classify_similarity on the
+// pose's matrices, then skin_packed with the classification (the fastest kernel this machine
+// has), reading the matrices where they lie; range(1) is their offset from a 64-byte boundary,
+// which the palette's copy (BM_SkinMethod, what a frame runs) removes.
 void BM_SkinProduct(benchmark::State& state) {
   Posed posed(static_cast<int>(state.range(0)), static_cast<size_t>(state.range(1)));
   const rig::Rig& r = posed.rig;
